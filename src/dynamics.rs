@@ -1,0 +1,436 @@
+//! Exact rigid-body dynamics of the 8-DOF tree: floating quadrotor body (with link 0 fixed to
+//! it), link 1 on joint 1, link 2 (and the payload) on joint 2.
+//!
+//! The paper's eqs. (28)-(35) are this model written axis by axis (with eq. 33's
+//! `dtheta*dphi` read as `dtheta*dpsi`). Here it is derived once, in spatial-vector form:
+//!
+//! - Internally the velocity is `u = [v_B, omega_B, dtheta1, dtheta2]`, the body-origin velocity
+//!   and the angular velocity both in body coordinates, related to `dq` by
+//!   `u = S(q) dq`, `S = blockdiag(R^T, Jv, I_2)`.
+//! - `M_u(q) du/dt + C_u(q, u) = tau_u` with `M_u` from the composite-rigid-body algorithm and
+//!   `C_u` (Coriolis, centrifugal and gravity) from the recursive Newton-Euler algorithm with
+//!   gravity entered as a fictitious base acceleration; solved by Cholesky.
+//! - Back to `q`: `ddX = R (dv_B + omega_B x v_B)` and
+//!   `d2(eta2) = Jv^-1 (domega_B - dJv d(eta2))`.
+//!
+//! The generalized mass matrix in `q` is `M(q) = S^T M_u S`.
+
+use crate::frames::{
+    EULER_SINGULARITY_COS, Mat3, Vec3, jv, jv_dot, jv_inverse, rot_x, rot_z, world_from_body_rotation,
+};
+use crate::kinematics::{ArmGeometry, Q, body_from_frame0_rotation, idx};
+use crate::params::Params;
+use crate::spatial::{Force, Inertia, Motion, Xform};
+use nalgebra::{SMatrix, SVector};
+use std::f64::consts::FRAC_PI_2;
+
+/// An 8x8 matrix (mass matrices).
+pub type Mat8 = SMatrix<f64, 8, 8>;
+/// An 8-vector.
+pub type Vec8 = SVector<f64, 8>;
+
+/// What drives the tree besides gravity: the rotor wrench on the body and the joint torques.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GeneralizedInputs {
+    /// Moment about the body origin and force on the body, both in body coordinates.
+    pub body_wrench: Force,
+    /// Tm1 (body on link 1) and Tm2 (link 1 on link 2), N m.
+    pub joint_torques_nm: [f64; 2],
+}
+
+impl GeneralizedInputs {
+    /// No wrench, no torque.
+    pub fn zero() -> Self {
+        Self {
+            body_wrench: Force::zero(),
+            joint_torques_nm: [0.0; 2],
+        }
+    }
+}
+
+/// Why the dynamics could not be evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum DynamicsError {
+    /// The pitch is at +-pi/2, where Z-Y-X Euler rates are undefined.
+    #[error("pitch theta = {theta_rad:.6} rad is at the Z-Y-X Euler singularity (|cos(theta)| < 1e-6)")]
+    EulerSingularity {
+        /// The pitch, rad.
+        theta_rad: f64,
+    },
+    /// The mass matrix is not positive definite (non-finite input).
+    #[error("the mass matrix is not positive definite (non-finite state or parameters)")]
+    NotPositiveDefinite,
+}
+
+/// Per-body pose, velocity and inertia, in the body's own frame.
+#[derive(Clone, Copy, Debug)]
+pub struct BodyState {
+    /// World rotation of the body frame.
+    pub world_from_body_rotation: Mat3,
+    /// World position of the body-frame origin, m.
+    pub origin_world_m: Vec3,
+    /// Spatial velocity in body coordinates.
+    pub velocity: Motion,
+    /// Inertia in body coordinates.
+    pub inertia: Inertia,
+}
+
+/// Energy, momentum and centre of mass of the whole system.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Invariants {
+    /// Kinetic energy, J.
+    pub kinetic_j: f64,
+    /// Gravitational potential energy relative to Z = 0, J.
+    pub potential_j: f64,
+    /// Linear momentum in the world frame, kg m/s.
+    pub linear_momentum_world: Vec3,
+    /// Angular momentum about the world origin, world frame, kg m^2/s.
+    pub angular_momentum_world: Vec3,
+    /// Centre of mass of the whole system (body, links, payload), world, m.
+    pub com_world_m: Vec3,
+    /// Total mass, kg.
+    pub mass_kg: f64,
+}
+
+impl Invariants {
+    /// Kinetic plus potential energy, J.
+    pub fn total_energy_j(&self) -> f64 {
+        self.kinetic_j + self.potential_j
+    }
+}
+
+/// The multibody model: constant mass properties and geometry derived from [`Params`]. It
+/// holds no state; every call takes the state it works on.
+#[derive(Clone, Debug)]
+pub struct Multibody {
+    /// The arm geometry.
+    pub geometry: ArmGeometry,
+    /// Quadrotor plus link 0, body coordinates.
+    base_inertia: Inertia,
+    /// Link 1 in its joint frame (x along the link).
+    link1_inertia: Inertia,
+    /// Link 2 (without payload) in its joint frame.
+    link2_inertia: Inertia,
+    /// `R_body_from_0`.
+    tree1_rotation: Mat3,
+    /// Joint 1 in body coordinates.
+    tree1_origin: Vec3,
+    /// `R_link1_from_frame1 = Rx(pi/2)`.
+    tree2_rotation: Mat3,
+    /// Joint 2 in link-1 coordinates.
+    tree2_origin: Vec3,
+    /// g, m/s^2.
+    gravity_m_s2: f64,
+}
+
+fn rod_along(m: f64, axis: Vec3, length: f64) -> Inertia {
+    // Uniform slender rod from the origin along `axis`: centre at half length, inertia
+    // m L^2 / 12 about the two axes perpendicular to it through the centre, zero along it.
+    let com = axis * (length / 2.0);
+    let i_perp = m * length * length / 12.0;
+    let i_c = (Mat3::identity() - axis * axis.transpose()) * i_perp;
+    Inertia::from_com(m, &com, &i_c)
+}
+
+/// Everything the recursions compute once per state.
+struct Kin {
+    r: Mat3,
+    x1: Xform,
+    x2: Xform,
+    v0: Motion,
+    v1: Motion,
+    v2: Motion,
+    i2: Inertia,
+}
+
+impl Multibody {
+    /// Build the model from parameters (assumed validated).
+    pub fn new(params: &Params) -> Self {
+        let a = &params.arm;
+        let q = &params.quadrotor;
+        let quad = Inertia::from_com(
+            q.mass_kg,
+            &Vec3::zeros(),
+            &Mat3::from_diagonal(&Vec3::new(
+                q.inertia_xx_kg_m2,
+                q.inertia_yy_kg_m2,
+                q.inertia_zz_kg_m2,
+            )),
+        );
+        let link0 = rod_along(a.link0_mass_kg, -Vec3::z(), a.link0_length_m);
+        Self {
+            geometry: ArmGeometry::from(a),
+            base_inertia: quad + link0,
+            link1_inertia: rod_along(a.link1_mass_kg, Vec3::x(), a.link1_length_m),
+            link2_inertia: rod_along(a.link2_mass_kg, Vec3::x(), a.link2_length_m),
+            tree1_rotation: body_from_frame0_rotation(),
+            tree1_origin: Vec3::new(0.0, 0.0, -a.link0_length_m),
+            tree2_rotation: rot_x(FRAC_PI_2),
+            tree2_origin: Vec3::new(a.link1_length_m, 0.0, 0.0),
+            gravity_m_s2: params.environment.gravity_m_s2,
+        }
+    }
+
+    /// Total mass with a payload of `payload_kg`, kg.
+    pub fn total_mass_kg(&self, payload_kg: f64) -> f64 {
+        self.base_inertia.m + self.link1_inertia.m + self.link2_inertia.m + payload_kg
+    }
+
+    /// g, m/s^2.
+    pub fn gravity_m_s2(&self) -> f64 {
+        self.gravity_m_s2
+    }
+
+    /// Link 2's inertia with the payload as a point mass at its tip.
+    #[inline]
+    fn link2_with_payload(&self, payload_kg: f64) -> Inertia {
+        if payload_kg > 0.0 {
+            self.link2_inertia
+                + Inertia::point(payload_kg, &Vec3::new(self.geometry.l2_m, 0.0, 0.0))
+        } else {
+            self.link2_inertia
+        }
+    }
+
+    #[inline]
+    fn kin(&self, q: &Q, dq: &Q, payload_kg: f64) -> Kin {
+        let (phi, theta, psi) = (q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let r = world_from_body_rotation(phi, theta, psi);
+        let omega_b = jv(phi, theta) * Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let v_b = r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z]));
+        let x1 = Xform::from_parent_pose(&(self.tree1_rotation * rot_z(q[idx::THETA1])), &self.tree1_origin);
+        let x2 = Xform::from_parent_pose(&(self.tree2_rotation * rot_z(q[idx::THETA2])), &self.tree2_origin);
+        let v0 = Motion {
+            ang: omega_b,
+            lin: v_b,
+        };
+        let v1 = x1.apply_motion(&v0) + Motion::about_z(dq[idx::THETA1]);
+        let v2 = x2.apply_motion(&v1) + Motion::about_z(dq[idx::THETA2]);
+        Kin {
+            r,
+            x1,
+            x2,
+            v0,
+            v1,
+            v2,
+            i2: self.link2_with_payload(payload_kg),
+        }
+    }
+
+    /// `M_u` (composite-rigid-body algorithm) in the internal velocity `u`.
+    fn mass_matrix_u(&self, k: &Kin) -> Mat8 {
+        let ic2 = k.i2;
+        let ic1 = self.link1_inertia + k.x2.transpose_inertia(&ic2);
+        let ic0 = self.base_inertia + k.x1.transpose_inertia(&ic1);
+        let mut m = Mat8::zeros();
+        // Base block, u order (lin, ang): [[m 1, -[h]x^T...]] from the 6x6 [[ibar, [h]x], [-[h]x, m 1]]
+        // in (ang, lin) order.
+        let hx = crate::frames::skew(&ic0.h);
+        for i in 0..3 {
+            m[(i, i)] = ic0.m;
+            for j in 0..3 {
+                m[(3 + i, 3 + j)] = ic0.ibar[(i, j)];
+                // (ang row i, lin col j) = [h]x(i, j); (lin row i, ang col j) = -[h]x(i, j).
+                m[(3 + i, j)] = hx[(i, j)];
+                m[(i, 3 + j)] = -hx[(i, j)];
+            }
+        }
+        // Joint 2 column.
+        let f2 = ic2.mul_about_z();
+        m[(7, 7)] = f2.ang.z;
+        let f2_1 = k.x2.transpose_force(&f2);
+        m[(6, 7)] = f2_1.ang.z;
+        let f2_0 = k.x1.transpose_force(&f2_1);
+        // Joint 1 column.
+        let f1 = ic1.mul_about_z();
+        m[(6, 6)] = f1.ang.z;
+        let f1_0 = k.x1.transpose_force(&f1);
+        for i in 0..3 {
+            m[(i, 7)] = f2_0.lin[i];
+            m[(3 + i, 7)] = f2_0.ang[i];
+            m[(i, 6)] = f1_0.lin[i];
+            m[(3 + i, 6)] = f1_0.ang[i];
+        }
+        for i in 0..6 {
+            m[(6, i)] = m[(i, 6)];
+            m[(7, i)] = m[(i, 7)];
+        }
+        m[(7, 6)] = m[(6, 7)];
+        m
+    }
+
+    /// `C_u` (recursive Newton-Euler with zero acceleration, gravity as base acceleration).
+    fn bias_u(&self, k: &Kin, dq: &Q) -> Vec8 {
+        let g0 = k.r.tr_mul(&Vec3::new(0.0, 0.0, -self.gravity_m_s2));
+        let a0 = Motion {
+            ang: Vec3::zeros(),
+            lin: -g0,
+        };
+        let a1 = k.x1.apply_motion(&a0) + k.v1.cross_motion(&Motion::about_z(dq[idx::THETA1]));
+        let a2 = k.x2.apply_motion(&a1) + k.v2.cross_motion(&Motion::about_z(dq[idx::THETA2]));
+        let f0 = self.base_inertia.mul_motion(&a0)
+            + k.v0.cross_force(&self.base_inertia.mul_motion(&k.v0));
+        let f1 = self.link1_inertia.mul_motion(&a1)
+            + k.v1.cross_force(&self.link1_inertia.mul_motion(&k.v1));
+        let f2 = k.i2.mul_motion(&a2) + k.v2.cross_force(&k.i2.mul_motion(&k.v2));
+        let f1 = f1 + k.x2.transpose_force(&f2);
+        let f0 = f0 + k.x1.transpose_force(&f1);
+        Vec8::from([
+            f0.lin.x, f0.lin.y, f0.lin.z, f0.ang.x, f0.ang.y, f0.ang.z, f1.ang.z, f2.ang.z,
+        ])
+    }
+
+    fn check_pitch(q: &Q) -> Result<(), DynamicsError> {
+        if q[idx::THETA].cos().abs() < EULER_SINGULARITY_COS {
+            return Err(DynamicsError::EulerSingularity {
+                theta_rad: q[idx::THETA],
+            });
+        }
+        Ok(())
+    }
+
+    /// Forward dynamics: `ddq` from `q`, `dq`, the inputs and the payload mass on the gripper.
+    pub fn forward_dynamics(
+        &self,
+        q: &Q,
+        dq: &Q,
+        inputs: &GeneralizedInputs,
+        payload_kg: f64,
+    ) -> Result<Q, DynamicsError> {
+        Self::check_pitch(q)?;
+        let k = self.kin(q, dq, payload_kg);
+        let m = self.mass_matrix_u(&k);
+        let c = self.bias_u(&k, dq);
+        let w = &inputs.body_wrench;
+        let tau = Vec8::from([
+            w.lin.x,
+            w.lin.y,
+            w.lin.z,
+            w.ang.x,
+            w.ang.y,
+            w.ang.z,
+            inputs.joint_torques_nm[0],
+            inputs.joint_torques_nm[1],
+        ]);
+        let chol = m.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
+        let du = chol.solve(&(tau - c));
+        let dv = Vec3::new(du[0], du[1], du[2]);
+        let domega = Vec3::new(du[3], du[4], du[5]);
+        let dd_pos = k.r * (dv + k.v0.ang.cross(&k.v0.lin));
+        let (phi, theta) = (q[idx::PHI], q[idx::THETA]);
+        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let dd_eta = jv_inverse(phi, theta)
+            * (domega - jv_dot(phi, theta, dq[idx::PHI], dq[idx::THETA]) * deta);
+        Ok([
+            dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
+        ])
+    }
+
+    /// `S(q) = blockdiag(R^T, Jv, I_2)`, so that `u = S dq`.
+    fn velocity_map(q: &Q) -> Mat8 {
+        let r = world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let j = jv(q[idx::PHI], q[idx::THETA]);
+        let mut s = Mat8::zeros();
+        for i in 0..3 {
+            for c in 0..3 {
+                s[(i, c)] = r[(c, i)];
+                s[(3 + i, 3 + c)] = j[(i, c)];
+            }
+        }
+        s[(6, 6)] = 1.0;
+        s[(7, 7)] = 1.0;
+        s
+    }
+
+    /// The generalized mass matrix `M(q)` in `ddq` (`M(q) ddq + h(q, dq) = tau`).
+    pub fn mass_matrix(&self, q: &Q, payload_kg: f64) -> Mat8 {
+        let k = self.kin(q, &[0.0; 8], payload_kg);
+        let s = Self::velocity_map(q);
+        s.transpose() * self.mass_matrix_u(&k) * s
+    }
+
+    /// Generalized momentum `M(q) dq`.
+    pub fn generalized_momentum(&self, q: &Q, dq: &Q, payload_kg: f64) -> Vec8 {
+        self.mass_matrix(q, payload_kg) * Vec8::from(*dq)
+    }
+
+    /// Pose, velocity and inertia of the three bodies (base, link 1, link 2 with payload).
+    pub fn body_states(&self, q: &Q, dq: &Q, payload_kg: f64) -> [BodyState; 3] {
+        let k = self.kin(q, dq, payload_kg);
+        let p0 = Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]);
+        let r1 = k.r * k.x1.e.transpose();
+        let p1 = k.r * k.x1.r + p0;
+        let r2 = r1 * k.x2.e.transpose();
+        let p2 = r1 * k.x2.r + p1;
+        [
+            BodyState {
+                world_from_body_rotation: k.r,
+                origin_world_m: p0,
+                velocity: k.v0,
+                inertia: self.base_inertia,
+            },
+            BodyState {
+                world_from_body_rotation: r1,
+                origin_world_m: p1,
+                velocity: k.v1,
+                inertia: self.link1_inertia,
+            },
+            BodyState {
+                world_from_body_rotation: r2,
+                origin_world_m: p2,
+                velocity: k.v2,
+                inertia: k.i2,
+            },
+        ]
+    }
+
+    /// Energy, momentum and centre of mass.
+    pub fn invariants(&self, q: &Q, dq: &Q, payload_kg: f64) -> Invariants {
+        let bodies = self.body_states(q, dq, payload_kg);
+        let mut out = Invariants {
+            kinetic_j: 0.0,
+            potential_j: 0.0,
+            linear_momentum_world: Vec3::zeros(),
+            angular_momentum_world: Vec3::zeros(),
+            com_world_m: Vec3::zeros(),
+            mass_kg: 0.0,
+        };
+        for b in &bodies {
+            let i = &b.inertia;
+            let v = &b.velocity;
+            let momentum = i.mul_motion(v);
+            out.kinetic_j += 0.5 * v.dot(&momentum);
+            let c_local = i.com();
+            let c_world = b.world_from_body_rotation * c_local + b.origin_world_m;
+            out.potential_j += i.m * self.gravity_m_s2 * c_world.z;
+            // Linear momentum: m v_com; v_com = v_origin + omega x c (body coordinates).
+            let p_world = b.world_from_body_rotation * momentum.lin;
+            out.linear_momentum_world += p_world;
+            // Angular momentum about the body origin is momentum.ang; about the world origin
+            // add origin x p.
+            out.angular_momentum_world +=
+                b.world_from_body_rotation * momentum.ang + b.origin_world_m.cross(&p_world);
+            out.com_world_m += c_world * i.m;
+            out.mass_kg += i.m;
+        }
+        out.com_world_m /= out.mass_kg;
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mass_matrix_matches_kinetic_energy() {
+        let mb = Multibody::new(&Params::default());
+        let q = [0.1, -0.2, 1.0, 0.3, -0.2, 0.8, 1.2, -0.4];
+        let dq = [0.5, -0.3, 0.2, 0.7, -0.4, 0.9, 1.5, -2.0];
+        let m = mb.mass_matrix(&q, 0.15);
+        let v = Vec8::from(dq);
+        let ke = 0.5 * (v.transpose() * m * v)[0];
+        let inv = mb.invariants(&q, &dq, 0.15);
+        assert!((ke - inv.kinetic_j).abs() < 1e-13 * ke.max(1.0), "{ke} vs {}", inv.kinetic_j);
+    }
+}

@@ -1,0 +1,265 @@
+//! Frames and rotations: Z-Y-X Euler angles, the body-rate Jacobian `Jv` and rigid poses.
+//!
+//! Conventions (`MODEL.md`): the world frame {E} has Z up; the body attitude is
+//! `world_from_body = Rz(psi) * Ry(theta) * Rx(phi)` (the paper's eq. 8 is the transpose of
+//! this with misprints in entries (2,1) and (2,2)); the body angular velocity is
+//! `omega_body = Jv(phi, theta) * d(eta2)/dt` (the paper's eq. 7 with entry (3,2) corrected to
+//! `-sin(phi)`).
+
+use nalgebra::{Matrix3, Vector3};
+
+/// A 3-vector of `f64` (SI units; the frame is named by the variable).
+pub type Vec3 = Vector3<f64>;
+/// A 3x3 matrix of `f64`.
+pub type Mat3 = Matrix3<f64>;
+
+/// Rotation about x by `angle_rad`.
+#[inline]
+pub fn rot_x(angle_rad: f64) -> Mat3 {
+    let (s, c) = angle_rad.sin_cos();
+    Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+
+/// Rotation about y by `angle_rad`.
+#[inline]
+pub fn rot_y(angle_rad: f64) -> Mat3 {
+    let (s, c) = angle_rad.sin_cos();
+    Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+/// Rotation about z by `angle_rad`.
+#[inline]
+pub fn rot_z(angle_rad: f64) -> Mat3 {
+    let (s, c) = angle_rad.sin_cos();
+    Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// `R_world_from_body = Rz(psi) Ry(theta) Rx(phi)` (eq. 8, corrected: see the module docs).
+#[inline]
+pub fn world_from_body_rotation(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Mat3 {
+    let (sf, cf) = phi_rad.sin_cos();
+    let (st, ct) = theta_rad.sin_cos();
+    let (sp, cp) = psi_rad.sin_cos();
+    Mat3::new(
+        cp * ct,
+        cp * st * sf - sp * cf,
+        cp * st * cf + sp * sf,
+        sp * ct,
+        sp * st * sf + cp * cf,
+        sp * st * cf - cp * sf,
+        -st,
+        ct * sf,
+        ct * cf,
+    )
+}
+
+/// Z-Y-X Euler angles `(phi, theta, psi)` of a rotation matrix, with `theta` in
+/// `[-pi/2, pi/2]`. At the singularity (`|r31| = 1`) `phi` is set to 0 and the whole rotation
+/// about z goes into `psi`.
+pub fn euler_zyx_from_rotation(r: &Mat3) -> Vec3 {
+    let r31 = r[(2, 0)].clamp(-1.0, 1.0);
+    let theta = -r31.asin();
+    if 1.0 - r31.abs() < 1e-12 {
+        // Gimbal lock: only psi - phi (or psi + phi) is defined; choose phi = 0.
+        let psi = (-r[(0, 1)]).atan2(r[(1, 1)]);
+        Vec3::new(0.0, theta, psi)
+    } else {
+        let phi = r[(2, 1)].atan2(r[(2, 2)]);
+        let psi = r[(1, 0)].atan2(r[(0, 0)]);
+        Vec3::new(phi, theta, psi)
+    }
+}
+
+/// `Jv(phi, theta)`: body angular velocity from Euler-angle rates, `omega_body = Jv * d(eta2)/dt`
+/// (eq. 7, with entry (3,2) corrected to `-sin(phi)`).
+#[inline]
+pub fn jv(phi_rad: f64, theta_rad: f64) -> Mat3 {
+    let (sf, cf) = phi_rad.sin_cos();
+    let (st, ct) = theta_rad.sin_cos();
+    Mat3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct)
+}
+
+/// `Jv^-1`: Euler-angle rates from the body angular velocity. Singular at `cos(theta) = 0`
+/// (the caller checks; see [`EULER_SINGULARITY_COS`]).
+#[inline]
+pub fn jv_inverse(phi_rad: f64, theta_rad: f64) -> Mat3 {
+    let (sf, cf) = phi_rad.sin_cos();
+    let (st, ct) = theta_rad.sin_cos();
+    let tt = st / ct;
+    Mat3::new(
+        1.0,
+        sf * tt,
+        cf * tt,
+        0.0,
+        cf,
+        -sf,
+        0.0,
+        sf / ct,
+        cf / ct,
+    )
+}
+
+/// `d(Jv)/dt` for the given angles and their rates.
+#[inline]
+pub fn jv_dot(phi_rad: f64, theta_rad: f64, dphi_rad_s: f64, dtheta_rad_s: f64) -> Mat3 {
+    let (sf, cf) = phi_rad.sin_cos();
+    let (st, ct) = theta_rad.sin_cos();
+    Mat3::new(
+        0.0,
+        0.0,
+        -ct * dtheta_rad_s,
+        0.0,
+        -sf * dphi_rad_s,
+        cf * ct * dphi_rad_s - sf * st * dtheta_rad_s,
+        0.0,
+        -cf * dphi_rad_s,
+        -sf * ct * dphi_rad_s - cf * st * dtheta_rad_s,
+    )
+}
+
+/// Below this `|cos(theta)|` the Z-Y-X Euler angles are treated as singular (gimbal lock).
+pub const EULER_SINGULARITY_COS: f64 = 1e-6;
+
+/// The skew-symmetric matrix `[v]x`, so that `skew(a) * b = a x b`.
+#[inline]
+pub fn skew(v: &Vec3) -> Mat3 {
+    Mat3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// A rigid transform `a_from_b`: a point `p_b` in frame b is `rotation * p_b + translation`
+/// in frame a.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Rotation `R_a_from_b` (columns: b's axes in a's coordinates).
+    pub rotation: Mat3,
+    /// Origin of b in a's coordinates, metres.
+    pub translation: Vec3,
+}
+
+impl Pose {
+    /// The identity transform.
+    pub fn identity() -> Self {
+        Self {
+            rotation: Mat3::identity(),
+            translation: Vec3::zeros(),
+        }
+    }
+
+    /// A transform from a rotation and a translation.
+    pub fn new(rotation: Mat3, translation: Vec3) -> Self {
+        Self {
+            rotation,
+            translation,
+        }
+    }
+
+    /// A pure translation.
+    pub fn translation(x_m: f64, y_m: f64, z_m: f64) -> Self {
+        Self::new(Mat3::identity(), Vec3::new(x_m, y_m, z_m))
+    }
+
+    /// Composition: `a_from_b * b_from_c = a_from_c`.
+    #[inline]
+    pub fn compose(&self, b_from_c: &Pose) -> Pose {
+        Pose {
+            rotation: self.rotation * b_from_c.rotation,
+            translation: self.rotation * b_from_c.translation + self.translation,
+        }
+    }
+
+    /// Apply to a point.
+    #[inline]
+    pub fn transform_point(&self, p: &Vec3) -> Vec3 {
+        self.rotation * p + self.translation
+    }
+
+    /// The inverse transform `b_from_a`.
+    pub fn inverse(&self) -> Pose {
+        let rt = self.rotation.transpose();
+        Pose {
+            rotation: rt,
+            translation: -(rt * self.translation),
+        }
+    }
+}
+
+impl std::ops::Mul for Pose {
+    type Output = Pose;
+    fn mul(self, rhs: Pose) -> Pose {
+        self.compose(&rhs)
+    }
+}
+
+/// Whether `r` is a proper rotation (orthonormal, determinant +1) to `tolerance` (max abs
+/// entry of `R^T R - I`).
+pub fn is_rotation(r: &Mat3, tolerance: f64) -> bool {
+    if !r.iter().all(|x| x.is_finite()) {
+        return false;
+    }
+    let err = (r.transpose() * r - Mat3::identity()).abs().max();
+    err <= tolerance && r.determinant() > 0.0
+}
+
+/// Wrap an angle to `(-pi, pi]`.
+pub fn wrap_angle(angle_rad: f64) -> f64 {
+    use std::f64::consts::PI;
+    let mut a = angle_rad % (2.0 * PI);
+    if a > PI {
+        a -= 2.0 * PI;
+    } else if a <= -PI {
+        a += 2.0 * PI;
+    }
+    a
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn world_from_body_is_the_product_rz_ry_rx() {
+        let (phi, theta, psi) = (0.3, -0.7, 2.1);
+        let expected = rot_z(psi) * rot_y(theta) * rot_x(phi);
+        let got = world_from_body_rotation(phi, theta, psi);
+        assert!((expected - got).abs().max() < 1e-15);
+    }
+
+    #[test]
+    fn euler_round_trip() {
+        for &(phi, theta, psi) in &[(0.3, -0.7, 2.1), (-2.9, 1.2, -0.4), (0.0, 0.0, 3.0)] {
+            let r = world_from_body_rotation(phi, theta, psi);
+            let e = euler_zyx_from_rotation(&r);
+            assert!((e - Vec3::new(phi, theta, psi)).abs().max() < 1e-12, "{e:?}");
+        }
+    }
+
+    #[test]
+    fn jv_maps_euler_rates_to_body_rates() {
+        // omega_body = R^T * omega_world, omega_world = dpsi z + dtheta Rz y' + dphi RzRy x''.
+        let (phi, theta, psi) = (0.4, -0.3, 1.1);
+        let rates = Vec3::new(0.7, -1.3, 0.2);
+        let omega_world = Vec3::z() * rates.z
+            + rot_z(psi) * Vec3::y() * rates.y
+            + rot_z(psi) * rot_y(theta) * Vec3::x() * rates.x;
+        let r = world_from_body_rotation(phi, theta, psi);
+        let omega_body = r.transpose() * omega_world;
+        assert!((jv(phi, theta) * rates - omega_body).abs().max() < 1e-14);
+        assert!((jv_inverse(phi, theta) * jv(phi, theta) - Mat3::identity()).abs().max() < 1e-14);
+    }
+
+    #[test]
+    fn jv_dot_is_the_time_derivative() {
+        let (phi, theta, dphi, dtheta) = (0.4, -0.3, 0.9, -0.5);
+        let h = 1e-6;
+        let numeric = (jv(phi + dphi * h, theta + dtheta * h) - jv(phi - dphi * h, theta - dtheta * h))
+            / (2.0 * h);
+        assert!((numeric - jv_dot(phi, theta, dphi, dtheta)).abs().max() < 1e-8);
+    }
+
+    #[test]
+    fn wrap_angle_range() {
+        assert!((wrap_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+        assert!((wrap_angle(-0.5) + 0.5).abs() < 1e-15);
+        assert!((wrap_angle(7.0) - (7.0 - 2.0 * std::f64::consts::PI)).abs() < 1e-12);
+    }
+}

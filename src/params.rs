@@ -1,0 +1,481 @@
+//! Plant parameters: the paper's Table 1 and the assumptions of `MODEL.md`, read from and
+//! written to TOML files whose field names carry their units.
+//!
+//! Every field is validated (finite; positive where it must be; joint ranges ordered); an
+//! error names the file, the line and the field. Fields missing from a file keep their
+//! Table 1 defaults, so a file may override only what it changes; unknown fields are errors.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// The quadrotor body (Table 1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct QuadrotorParams {
+    /// m, the quadrotor alone (without arm), kg.
+    pub mass_kg: f64,
+    /// d, distance from the centre of mass to each rotor axis, m.
+    pub arm_length_m: f64,
+    /// Ix, kg m^2.
+    pub inertia_xx_kg_m2: f64,
+    /// Iy, kg m^2.
+    pub inertia_yy_kg_m2: f64,
+    /// Iz, kg m^2.
+    pub inertia_zz_kg_m2: f64,
+}
+
+impl Default for QuadrotorParams {
+    fn default() -> Self {
+        Self {
+            mass_kg: 1.0,
+            arm_length_m: 0.2235,
+            inertia_xx_kg_m2: 13.215e-3,
+            inertia_yy_kg_m2: 12.522e-3,
+            inertia_zz_kg_m2: 23.527e-3,
+        }
+    }
+}
+
+/// The four rotors (Table 1, eqs. 36-43) and their limits (`MODEL.md`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RotorParams {
+    /// KF1..KF4: thrust `F = KF W^2`, N s^2.
+    pub thrust_coefficients_n_s2: [f64; 4],
+    /// KM1..KM4: drag moment `M = KM W^2`, N m s^2.
+    pub drag_coefficients_n_m_s2: [f64; 4],
+    /// Ir, rotor inertia about its axis, kg m^2.
+    pub rotor_inertia_kg_m2: f64,
+    /// Wmax, the highest rotor speed, rad/s.
+    pub max_speed_rad_s: f64,
+    /// Whether rotor speeds follow their commands through a first-order lag.
+    pub motor_lag: bool,
+    /// Lag time constant while speeding up, s.
+    pub time_constant_up_s: f64,
+    /// Lag time constant while slowing down, s.
+    pub time_constant_down_s: f64,
+}
+
+impl Default for RotorParams {
+    fn default() -> Self {
+        Self {
+            thrust_coefficients_n_s2: [1.667e-5, 1.285e-5, 1.711e-5, 1.556e-5],
+            drag_coefficients_n_m_s2: [3.965e-7, 2.847e-7, 4.404e-7, 3.170e-7],
+            rotor_inertia_kg_m2: 33.216e-6,
+            max_speed_rad_s: 838.0,
+            motor_lag: false,
+            time_constant_up_s: 0.0125,
+            time_constant_down_s: 0.025,
+        }
+    }
+}
+
+/// The 2-link arm: DH lengths, link masses (uniform slender rods), joint and torque limits.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ArmParams {
+    /// L0, body centre of mass to joint 1, m.
+    pub link0_length_m: f64,
+    /// L1, joint 1 to joint 2, m.
+    pub link1_length_m: f64,
+    /// L2, joint 2 to the end effector, m.
+    pub link2_length_m: f64,
+    /// m0, the rod fixed to the body, kg.
+    pub link0_mass_kg: f64,
+    /// m1, kg.
+    pub link1_mass_kg: f64,
+    /// m2, kg.
+    pub link2_mass_kg: f64,
+    /// Lower limit of theta1, rad.
+    pub joint1_min_rad: f64,
+    /// Upper limit of theta1, rad.
+    pub joint1_max_rad: f64,
+    /// Lower limit of theta2, rad.
+    pub joint2_min_rad: f64,
+    /// Upper limit of theta2, rad.
+    pub joint2_max_rad: f64,
+    /// |Tm1| limit (HS-5485HB at 6 V), N m.
+    pub joint1_max_torque_n_m: f64,
+    /// |Tm2| limit (HS-422 at 6 V), N m.
+    pub joint2_max_torque_n_m: f64,
+}
+
+impl Default for ArmParams {
+    fn default() -> Self {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        Self {
+            link0_length_m: 0.030,
+            link1_length_m: 0.070,
+            link2_length_m: 0.085,
+            link0_mass_kg: 0.030,
+            link1_mass_kg: 0.055,
+            link2_mass_kg: 0.112,
+            joint1_min_rad: 0.0,
+            joint1_max_rad: PI,
+            joint2_min_rad: -FRAC_PI_2,
+            joint2_max_rad: FRAC_PI_2,
+            joint1_max_torque_n_m: 0.63,
+            joint2_max_torque_n_m: 0.40,
+        }
+    }
+}
+
+/// The environment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EnvironmentParams {
+    /// g, acting along -Z, m/s^2 (0 allowed, for experiments without gravity).
+    pub gravity_m_s2: f64,
+}
+
+impl Default for EnvironmentParams {
+    fn default() -> Self {
+        Self { gravity_m_s2: 9.81 }
+    }
+}
+
+/// All plant parameters. `Params::default()` is Table 1 plus `MODEL.md`'s assumptions.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    /// The quadrotor body.
+    pub quadrotor: QuadrotorParams,
+    /// The rotors.
+    pub rotors: RotorParams,
+    /// The arm.
+    pub arm: ArmParams,
+    /// Gravity.
+    pub environment: EnvironmentParams,
+}
+
+/// A parameter (or other input file) error: where and what.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamsError {
+    /// The file, when the parameters came from one.
+    pub file: Option<PathBuf>,
+    /// 1-based line, when known.
+    pub line: Option<usize>,
+    /// The field's dotted path, e.g. `quadrotor.mass_kg`, when known.
+    pub field: Option<String>,
+    /// What is wrong and what is allowed.
+    pub message: String,
+}
+
+impl fmt::Display for ParamsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (&self.file, self.line) {
+            (Some(file), Some(line)) => write!(f, "{}:{}: ", file.display(), line)?,
+            (Some(file), None) => write!(f, "{}: ", file.display())?,
+            (None, Some(line)) => write!(f, "line {line}: ")?,
+            (None, None) => {}
+        }
+        if let Some(field) = &self.field {
+            write!(f, "field `{field}`: ")?;
+        }
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ParamsError {}
+
+/// A validation failure before its location in a file is known.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FieldError {
+    /// Dotted path, e.g. `arm.link1_length_m` or `rotors.thrust_coefficients_n_s2[2]`.
+    pub field: String,
+    /// What is wrong and what is allowed.
+    pub message: String,
+}
+
+fn require_positive(errors: &mut Vec<FieldError>, field: &str, v: f64) {
+    if !(v.is_finite() && v > 0.0) {
+        errors.push(FieldError {
+            field: field.to_owned(),
+            message: format!("must be a finite number > 0, got {v}"),
+        });
+    }
+}
+
+fn require_non_negative(errors: &mut Vec<FieldError>, field: &str, v: f64) {
+    if !(v.is_finite() && v >= 0.0) {
+        errors.push(FieldError {
+            field: field.to_owned(),
+            message: format!("must be a finite number >= 0, got {v}"),
+        });
+    }
+}
+
+fn require_finite(errors: &mut Vec<FieldError>, field: &str, v: f64) {
+    if !v.is_finite() {
+        errors.push(FieldError {
+            field: field.to_owned(),
+            message: format!("must be a finite number, got {v}"),
+        });
+    }
+}
+
+impl Params {
+    /// Every violated constraint, in file order. Empty when the parameters are valid.
+    pub fn validate(&self) -> Vec<FieldError> {
+        let mut e = Vec::new();
+        let q = &self.quadrotor;
+        require_positive(&mut e, "quadrotor.mass_kg", q.mass_kg);
+        require_positive(&mut e, "quadrotor.arm_length_m", q.arm_length_m);
+        require_positive(&mut e, "quadrotor.inertia_xx_kg_m2", q.inertia_xx_kg_m2);
+        require_positive(&mut e, "quadrotor.inertia_yy_kg_m2", q.inertia_yy_kg_m2);
+        require_positive(&mut e, "quadrotor.inertia_zz_kg_m2", q.inertia_zz_kg_m2);
+        if e.is_empty() {
+            let (a, b, c) = (q.inertia_xx_kg_m2, q.inertia_yy_kg_m2, q.inertia_zz_kg_m2);
+            for (name, lhs, rhs) in [
+                ("quadrotor.inertia_xx_kg_m2", b + c, a),
+                ("quadrotor.inertia_yy_kg_m2", a + c, b),
+                ("quadrotor.inertia_zz_kg_m2", a + b, c),
+            ] {
+                if rhs > lhs {
+                    e.push(FieldError {
+                        field: name.to_owned(),
+                        message: format!(
+                            "{rhs} exceeds the sum of the other two principal moments ({lhs}): \
+                             no rigid body has such an inertia (triangle inequality)"
+                        ),
+                    });
+                }
+            }
+        }
+        let r = &self.rotors;
+        for (i, &kf) in r.thrust_coefficients_n_s2.iter().enumerate() {
+            require_positive(&mut e, &format!("rotors.thrust_coefficients_n_s2[{i}]"), kf);
+        }
+        for (i, &km) in r.drag_coefficients_n_m_s2.iter().enumerate() {
+            require_positive(&mut e, &format!("rotors.drag_coefficients_n_m_s2[{i}]"), km);
+        }
+        require_non_negative(&mut e, "rotors.rotor_inertia_kg_m2", r.rotor_inertia_kg_m2);
+        require_positive(&mut e, "rotors.max_speed_rad_s", r.max_speed_rad_s);
+        require_positive(&mut e, "rotors.time_constant_up_s", r.time_constant_up_s);
+        require_positive(&mut e, "rotors.time_constant_down_s", r.time_constant_down_s);
+        let a = &self.arm;
+        require_positive(&mut e, "arm.link0_length_m", a.link0_length_m);
+        require_positive(&mut e, "arm.link1_length_m", a.link1_length_m);
+        require_positive(&mut e, "arm.link2_length_m", a.link2_length_m);
+        require_positive(&mut e, "arm.link0_mass_kg", a.link0_mass_kg);
+        require_positive(&mut e, "arm.link1_mass_kg", a.link1_mass_kg);
+        require_positive(&mut e, "arm.link2_mass_kg", a.link2_mass_kg);
+        for (lo_name, lo, hi_name, hi) in [
+            ("arm.joint1_min_rad", a.joint1_min_rad, "arm.joint1_max_rad", a.joint1_max_rad),
+            ("arm.joint2_min_rad", a.joint2_min_rad, "arm.joint2_max_rad", a.joint2_max_rad),
+        ] {
+            require_finite(&mut e, lo_name, lo);
+            require_finite(&mut e, hi_name, hi);
+            if lo.is_finite() && hi.is_finite() && lo >= hi {
+                e.push(FieldError {
+                    field: hi_name.to_owned(),
+                    message: format!("must be greater than {lo_name} ({lo}), got {hi}"),
+                });
+            }
+        }
+        require_positive(&mut e, "arm.joint1_max_torque_n_m", a.joint1_max_torque_n_m);
+        require_positive(&mut e, "arm.joint2_max_torque_n_m", a.joint2_max_torque_n_m);
+        require_non_negative(&mut e, "environment.gravity_m_s2", self.environment.gravity_m_s2);
+        e
+    }
+
+    /// Parse and validate TOML text. `file` only labels errors.
+    pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Params, ParamsError> {
+        let params: Params = parse_toml(text, file)?;
+        if let Some(first) = params.validate().into_iter().next() {
+            return Err(locate_field_error(text, file, first));
+        }
+        Ok(params)
+    }
+
+    /// Read and validate a parameter file.
+    pub fn load(path: &Path) -> Result<Params, ParamsError> {
+        let text = std::fs::read_to_string(path).map_err(|err| ParamsError {
+            file: Some(path.to_owned()),
+            line: None,
+            field: None,
+            message: format!("cannot read the file: {err}"),
+        })?;
+        Self::from_toml_str(&text, Some(path))
+    }
+
+    /// The parameters as TOML, every field written, with a header comment.
+    pub fn to_toml_string(&self) -> String {
+        let body = toml::to_string(self).expect("plain structs of numbers always serialize");
+        format!(
+            "# QMS plant parameters: Table 1 of Khalifa and Fanni plus the assumptions of MODEL.md.\n\
+             # SI units and radians; each field's unit is in its name.\n\n{body}"
+        )
+    }
+
+    /// Write the parameters to a file (whole-file write through a temporary, so a failed write
+    /// leaves the old file intact).
+    pub fn save(&self, path: &Path) -> std::io::Result<()> {
+        write_atomically(path, self.to_toml_string().as_bytes())
+    }
+}
+
+/// Write `bytes` to `path` through a temporary file in the same folder and a rename.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    std::fs::write(&tmp, bytes)?;
+    std::fs::rename(&tmp, path)
+}
+
+/// Deserialize TOML into `T`, turning a syntax or type error into a [`ParamsError`] with the
+/// line and the field it happened at.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: Option<&Path>,
+) -> Result<T, ParamsError> {
+    toml::from_str::<T>(text).map_err(|err| {
+        let line = err.span().map(|s| line_of_offset(text, s.start));
+        let field = line.and_then(|l| key_path_at_line(text, l));
+        ParamsError {
+            file: file.map(Path::to_owned),
+            line,
+            field,
+            message: err.message().trim().to_owned(),
+        }
+    })
+}
+
+/// Give a validation error its file and line (found by scanning for the key).
+pub fn locate_field_error(text: &str, file: Option<&Path>, e: FieldError) -> ParamsError {
+    ParamsError {
+        file: file.map(Path::to_owned),
+        line: line_of_key_path(text, &e.field),
+        field: Some(e.field),
+        message: e.message,
+    }
+}
+
+/// 1-based line of a byte offset.
+pub fn line_of_offset(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// Split a TOML line into its table header (`[a.b]` -> `a.b`, `[[a]]` -> `a`) or its key.
+enum LineKind {
+    Header(String),
+    Key(String),
+    Other,
+}
+
+fn classify_line(line: &str) -> LineKind {
+    let t = line.trim();
+    if let Some(rest) = t.strip_prefix("[[") {
+        if let Some(end) = rest.find("]]") {
+            return LineKind::Header(rest[..end].trim().to_owned());
+        }
+    } else if let Some(rest) = t.strip_prefix('[') {
+        if let Some(end) = rest.find(']') {
+            return LineKind::Header(rest[..end].trim().to_owned());
+        }
+    } else if !t.starts_with('#') {
+        if let Some(eq) = t.find('=') {
+            let key = t[..eq].trim().trim_matches('"').to_owned();
+            if !key.is_empty() {
+                return LineKind::Key(key);
+            }
+        }
+    }
+    LineKind::Other
+}
+
+/// The dotted key path written at a 1-based line (header plus key), if the line holds a key
+/// or a header.
+pub fn key_path_at_line(text: &str, line: usize) -> Option<String> {
+    let mut table = String::new();
+    for (i, l) in text.lines().enumerate() {
+        let kind = classify_line(l);
+        if i + 1 == line {
+            return match kind {
+                LineKind::Header(h) => Some(h),
+                LineKind::Key(k) if table.is_empty() => Some(k),
+                LineKind::Key(k) => Some(format!("{table}.{k}")),
+                LineKind::Other => {
+                    // Inside a multi-line value: report the table.
+                    (!table.is_empty()).then_some(table)
+                }
+            };
+        }
+        if let LineKind::Header(h) = kind {
+            table = h;
+        }
+    }
+    None
+}
+
+/// The 1-based line where a dotted field path (`a.b.c`, indices like `[2]` ignored) is written,
+/// for files laid out as `[table]` headers and `key = value` lines. For array-of-table paths
+/// (`waypoints[3].time_s`) the n-th `[[waypoints]]` table is searched.
+pub fn line_of_key_path(text: &str, path: &str) -> Option<usize> {
+    // Split into (table path, key), remembering an array-of-tables index if any.
+    let mut parts: Vec<(String, Option<usize>)> = Vec::new();
+    for seg in path.split('.') {
+        let (name, idx) = match seg.find('[') {
+            Some(b) => (
+                seg[..b].to_owned(),
+                seg[b + 1..].trim_end_matches(']').parse::<usize>().ok(),
+            ),
+            None => (seg.to_owned(), None),
+        };
+        parts.push((name, idx));
+    }
+    let (key, _) = parts.pop()?;
+    let want_table: String = parts
+        .iter()
+        .map(|(n, _)| n.as_str())
+        .collect::<Vec<_>>()
+        .join(".");
+    let want_index = parts.last().and_then(|(_, i)| *i);
+    let mut table = String::new();
+    let mut seen_of_table = 0usize;
+    let mut header_line = None;
+    for (i, l) in text.lines().enumerate() {
+        match classify_line(l) {
+            LineKind::Header(h) => {
+                if h == want_table {
+                    seen_of_table += 1;
+                }
+                table = h;
+                if table == want_table && want_index.is_none_or(|n| n + 1 == seen_of_table) {
+                    header_line = Some(i + 1);
+                }
+            }
+            LineKind::Key(k) => {
+                let matches_index = want_index.is_none_or(|n| n + 1 == seen_of_table);
+                if table == want_table && k == key && matches_index {
+                    return Some(i + 1);
+                }
+            }
+            LineKind::Other => {}
+        }
+    }
+    header_line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table1_defaults_are_valid() {
+        assert!(Params::default().validate().is_empty());
+    }
+
+    #[test]
+    fn key_paths_and_lines() {
+        let text = "a = 1\n[quadrotor]\nmass_kg = 2\n\n[[w]]\nt = 1\n[[w]]\nt = 2\n";
+        assert_eq!(key_path_at_line(text, 3).as_deref(), Some("quadrotor.mass_kg"));
+        assert_eq!(key_path_at_line(text, 1).as_deref(), Some("a"));
+        assert_eq!(line_of_key_path(text, "quadrotor.mass_kg"), Some(3));
+        assert_eq!(line_of_key_path(text, "w[1].t"), Some(8));
+        assert_eq!(line_of_key_path(text, "w[0].t"), Some(6));
+        assert_eq!(line_of_key_path(text, "quadrotor.inertia_xx_kg_m2"), Some(2));
+    }
+}

@@ -1,0 +1,343 @@
+//! The plant as a system: parameters and derived models in [`Plant`] (no state), the state in
+//! [`PlantState`], advanced by [`Plant::step`] (RK4, fixed step, allocation-free).
+//!
+//! Actuators saturate in the plant: rotor speed commands are clamped to [0, Wmax] and joint
+//! torques to the servo limits. A non-finite or runaway state stops the simulation in
+//! [`SimStatus::Diverged`]; the vehicle or the arm touching the ground plane Z = 0 stops it in
+//! [`SimStatus::Crashed`]. A stopped state is never advanced again until it is reset.
+
+use crate::dynamics::{DynamicsError, GeneralizedInputs, Multibody};
+use crate::frames::Vec3;
+use crate::integrator::rk4_step;
+use crate::kinematics::{Q, idx};
+use crate::params::{FieldError, Params};
+use crate::rotors::{MotorLag, RotorModel};
+use std::f64::consts::FRAC_PI_2;
+
+/// Whether the simulation runs, and if not, why.
+#[derive(Clone, Debug, PartialEq, Default, serde::Serialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum SimStatus {
+    /// Advancing.
+    #[default]
+    Running,
+    /// Stopped: the state became non-finite or ran away.
+    Diverged {
+        /// When, s.
+        time_s: f64,
+        /// What happened.
+        reason: String,
+    },
+    /// Stopped: the vehicle or the arm touched the ground.
+    Crashed {
+        /// When, s.
+        time_s: f64,
+        /// What touched, where.
+        reason: String,
+    },
+}
+
+impl SimStatus {
+    /// Whether the simulation still runs.
+    pub fn is_running(&self) -> bool {
+        matches!(self, SimStatus::Running)
+    }
+}
+
+/// The plant's state: everything that changes while it runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantState {
+    /// Simulation time, s.
+    pub time_s: f64,
+    /// `q = [X, Y, Z, phi, theta, psi, theta1, theta2]`, m and rad.
+    pub q: Q,
+    /// `dq/dt`, m/s and rad/s.
+    pub dq: Q,
+    /// Actual rotor speeds, rad/s (equal to the last commands without motor lag).
+    pub rotor_speeds_rad_s: [f64; 4],
+    /// Mass of the payload in the gripper, kg (0 when none).
+    pub payload_kg: f64,
+    /// Running, diverged or crashed.
+    pub status: SimStatus,
+}
+
+impl PlantState {
+    /// At rest at `q` (rotors stopped, no payload, time 0).
+    pub fn at_rest(q: Q) -> Self {
+        Self {
+            time_s: 0.0,
+            q,
+            dq: [0.0; 8],
+            rotor_speeds_rad_s: [0.0; 4],
+            payload_kg: 0.0,
+            status: SimStatus::Running,
+        }
+    }
+
+    /// At rest at (X, Y, Z) with psi and the arm at home (theta1 = pi/2, theta2 = 0).
+    pub fn hovering_at(x_m: f64, y_m: f64, z_m: f64, psi_rad: f64) -> Self {
+        Self::at_rest([x_m, y_m, z_m, 0.0, 0.0, psi_rad, FRAC_PI_2, 0.0])
+    }
+}
+
+/// The plant's inputs, held over a step (zero-order hold).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct PlantInput {
+    /// Rotor speed commands, rad/s.
+    pub rotor_speed_commands_rad_s: [f64; 4],
+    /// Joint torque commands Tm1, Tm2, N m.
+    pub joint_torques_nm: [f64; 2],
+}
+
+/// Which actuators the plant clamped in a step.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ActuatorSaturation {
+    /// Rotor commands clamped to [0, Wmax].
+    pub rotors: [bool; 4],
+    /// Joint torques clamped to the servo limits.
+    pub joints: [bool; 2],
+}
+
+/// Bounds beyond which the state counts as runaway.
+pub mod runaway {
+    /// |X|, |Y|, |Z| limit, m.
+    pub const POSITION_M: f64 = 1.0e4;
+    /// Linear speed limit, m/s.
+    pub const SPEED_M_S: f64 = 1.0e3;
+    /// Angular rate limit (Euler and joint rates), rad/s.
+    pub const RATE_RAD_S: f64 = 1.0e4;
+}
+
+/// The plant system: parameters and the models derived from them. Holds no state, so one
+/// `Plant` can advance any number of [`PlantState`]s.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    params: Params,
+    /// The multibody model.
+    pub multibody: Multibody,
+    /// The plant's true rotors.
+    pub rotors: RotorModel,
+    lag: Option<MotorLag>,
+    joint_torque_limits_nm: [f64; 2],
+}
+
+impl Plant {
+    /// A plant from validated parameters; the validation errors otherwise.
+    pub fn new(params: Params) -> Result<Self, Vec<FieldError>> {
+        let errors = params.validate();
+        if !errors.is_empty() {
+            return Err(errors);
+        }
+        Ok(Self {
+            multibody: Multibody::new(&params),
+            rotors: RotorModel::new(&params),
+            lag: MotorLag::from_params(&params),
+            joint_torque_limits_nm: [
+                params.arm.joint1_max_torque_n_m,
+                params.arm.joint2_max_torque_n_m,
+            ],
+            params,
+        })
+    }
+
+    /// The parameters the plant was built from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Clamp the commands to the actuator limits.
+    pub fn saturate(&self, input: &PlantInput) -> (PlantInput, ActuatorSaturation) {
+        let mut out = *input;
+        let mut sat = ActuatorSaturation::default();
+        let wmax = self.rotors.max_speed_rad_s;
+        for i in 0..4 {
+            let w = input.rotor_speed_commands_rad_s[i];
+            let c = w.clamp(0.0, wmax);
+            sat.rotors[i] = c != w;
+            out.rotor_speed_commands_rad_s[i] = c;
+        }
+        for i in 0..2 {
+            let t = input.joint_torques_nm[i];
+            let lim = self.joint_torque_limits_nm[i];
+            let c = t.clamp(-lim, lim);
+            sat.joints[i] = c != t;
+            out.joint_torques_nm[i] = c;
+        }
+        (out, sat)
+    }
+
+    /// `ddq` for a state with given rotor speeds and joint torques (no clamping).
+    pub fn accelerations(
+        &self,
+        q: &Q,
+        dq: &Q,
+        rotor_speeds_rad_s: &[f64; 4],
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+    ) -> Result<Q, DynamicsError> {
+        let omega_b = crate::frames::jv(q[idx::PHI], q[idx::THETA])
+            * Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let inputs = GeneralizedInputs {
+            body_wrench: self.rotors.body_wrench(rotor_speeds_rad_s, &omega_b),
+            joint_torques_nm,
+        };
+        self.multibody
+            .forward_dynamics(q, dq, &inputs, payload_kg)
+    }
+
+    /// Advance `state` by `dt_s` with `input` held. Does nothing to a stopped state. Returns
+    /// which actuators were clamped.
+    pub fn step(&self, state: &mut PlantState, input: &PlantInput, dt_s: f64) -> ActuatorSaturation {
+        if !state.status.is_running() {
+            return ActuatorSaturation::default();
+        }
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            state.status = SimStatus::Diverged {
+                time_s: state.time_s,
+                reason: format!("the time step must be a finite number > 0 s, got {dt_s}"),
+            };
+            return ActuatorSaturation::default();
+        }
+        if let Some(bad) = input
+            .rotor_speed_commands_rad_s
+            .iter()
+            .chain(input.joint_torques_nm.iter())
+            .find(|x| !x.is_finite())
+        {
+            state.status = SimStatus::Diverged {
+                time_s: state.time_s,
+                reason: format!("an actuator command is not finite ({bad})"),
+            };
+            return ActuatorSaturation::default();
+        }
+        let (input, sat) = self.saturate(input);
+        let payload = state.payload_kg;
+        let cmd = input.rotor_speed_commands_rad_s;
+        let mut y = [0.0; 20];
+        y[..8].copy_from_slice(&state.q);
+        y[8..16].copy_from_slice(&state.dq);
+        match self.lag {
+            Some(_) => y[16..].copy_from_slice(&state.rotor_speeds_rad_s),
+            None => y[16..].copy_from_slice(&cmd),
+        }
+        let result = rk4_step(&mut y, dt_s, |s: &[f64; 20]| {
+            let q: &Q = s[..8].try_into().expect("8 coordinates");
+            let dq: &Q = s[8..16].try_into().expect("8 rates");
+            let w: [f64; 4] = s[16..].try_into().expect("4 rotor speeds");
+            let ddq = self.accelerations(q, dq, &w, input.joint_torques_nm, payload)?;
+            let mut d = [0.0; 20];
+            d[..8].copy_from_slice(dq);
+            d[8..16].copy_from_slice(&ddq);
+            if let Some(lag) = &self.lag {
+                for i in 0..4 {
+                    d[16 + i] = lag.rate(cmd[i], w[i]);
+                }
+            }
+            Ok::<_, DynamicsError>(d)
+        });
+        if let Err(e) = result {
+            state.status = SimStatus::Diverged {
+                time_s: state.time_s,
+                reason: e.to_string(),
+            };
+            return sat;
+        }
+        state.q.copy_from_slice(&y[..8]);
+        state.dq.copy_from_slice(&y[8..16]);
+        state.rotor_speeds_rad_s.copy_from_slice(&y[16..]);
+        state.time_s += dt_s;
+        if let Some(reason) = runaway_reason(state) {
+            state.status = SimStatus::Diverged {
+                time_s: state.time_s,
+                reason,
+            };
+        } else if let Some(reason) = self.ground_contact(&state.q) {
+            state.status = SimStatus::Crashed {
+                time_s: state.time_s,
+                reason,
+            };
+        }
+        sat
+    }
+
+    /// The points that can touch the ground, in world coordinates: body centre, four rotor
+    /// hubs, joint 1, joint 2 and the gripper.
+    pub fn contact_points(&self, q: &Q) -> [(&'static str, Vec3); 8] {
+        let poses = self.multibody.geometry.link_poses(q);
+        let b = &poses.world_from_body;
+        let d = self.rotors.arm_length_m;
+        [
+            ("the body", b.translation),
+            ("rotor 1", b.transform_point(&Vec3::new(d, 0.0, 0.0))),
+            ("rotor 2", b.transform_point(&Vec3::new(0.0, -d, 0.0))),
+            ("rotor 3", b.transform_point(&Vec3::new(-d, 0.0, 0.0))),
+            ("rotor 4", b.transform_point(&Vec3::new(0.0, d, 0.0))),
+            ("joint 1", poses.world_from_frame0.translation),
+            ("joint 2", poses.world_from_frame1.translation),
+            ("the gripper", poses.world_from_ee.translation),
+        ]
+    }
+
+    /// What touches the ground plane Z = 0, if anything.
+    pub fn ground_contact(&self, q: &Q) -> Option<String> {
+        self.contact_points(q)
+            .iter()
+            .find(|(_, p)| p.z <= 0.0)
+            .map(|(name, p)| {
+                format!(
+                    "{name} touched the ground (Z = {:.4} m) at X = {:.3} m, Y = {:.3} m",
+                    p.z, p.x, p.y
+                )
+            })
+    }
+}
+
+fn runaway_reason(state: &PlantState) -> Option<String> {
+    const NAMES: [&str; 8] = ["X", "Y", "Z", "phi", "theta", "psi", "theta1", "theta2"];
+    for i in 0..8 {
+        if !state.q[i].is_finite() {
+            return Some(format!("{} became non-finite ({})", NAMES[i], state.q[i]));
+        }
+        if !state.dq[i].is_finite() {
+            return Some(format!("the rate of {} became non-finite ({})", NAMES[i], state.dq[i]));
+        }
+    }
+    for i in 0..3 {
+        if state.q[i].abs() > runaway::POSITION_M {
+            return Some(format!(
+                "{} = {:.3e} m ran beyond +-{:.0e} m",
+                NAMES[i],
+                state.q[i],
+                runaway::POSITION_M
+            ));
+        }
+        if state.dq[i].abs() > runaway::SPEED_M_S {
+            return Some(format!(
+                "the speed along {} ({:.3e} m/s) ran beyond +-{:.0e} m/s",
+                NAMES[i],
+                state.dq[i],
+                runaway::SPEED_M_S
+            ));
+        }
+    }
+    for i in 3..8 {
+        if state.dq[i].abs() > runaway::RATE_RAD_S {
+            return Some(format!(
+                "the rate of {} ({:.3e} rad/s) ran beyond +-{:.0e} rad/s",
+                NAMES[i],
+                state.dq[i],
+                runaway::RATE_RAD_S
+            ));
+        }
+    }
+    if state.q[idx::THETA].cos().abs() < 1e-3 {
+        return Some(format!(
+            "pitch theta = {:.4} rad reached the Z-Y-X Euler singularity at +-pi/2 (the vehicle flipped over)",
+            state.q[idx::THETA]
+        ));
+    }
+    if state.rotor_speeds_rad_s.iter().any(|w| !w.is_finite()) {
+        return Some("a rotor speed became non-finite".to_owned());
+    }
+    None
+}
