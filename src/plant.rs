@@ -320,8 +320,18 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             ));
         }
     }
+    let near_gimbal_lock = state.q[idx::THETA].cos().abs() < 0.1;
     for i in 3..8 {
         if state.dq[i].abs() > runaway::RATE_RAD_S {
+            if near_gimbal_lock && (i == idx::PHI || i == idx::PSI) {
+                return Some(format!(
+                    "the rate of {} ({:.3e} rad/s) blew up near the Z-Y-X Euler singularity \
+                     (pitch theta = {:.4} rad, close to +-pi/2: the vehicle pitched over)",
+                    NAMES[i],
+                    state.dq[i],
+                    state.q[idx::THETA]
+                ));
+            }
             return Some(format!(
                 "the rate of {} ({:.3e} rad/s) ran beyond +-{:.0e} rad/s",
                 NAMES[i],
