@@ -15,9 +15,7 @@
 //!
 //! The generalized mass matrix in `q` is `M(q) = S^T M_u S`.
 
-use crate::frames::{
-    EULER_SINGULARITY_COS, Mat3, Vec3, jv, jv_dot, jv_inverse, rot_x, rot_z, world_from_body_rotation,
-};
+use crate::frames::{EULER_SINGULARITY_COS, EulerTrig, Mat3, Vec3, rot_x};
 use crate::kinematics::{ArmGeometry, Q, body_from_frame0_rotation, idx};
 use crate::params::Params;
 use crate::spatial::{Force, Inertia, Motion, Xform};
@@ -52,7 +50,9 @@ impl GeneralizedInputs {
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
     /// The pitch is at +-pi/2, where Z-Y-X Euler rates are undefined.
-    #[error("pitch theta = {theta_rad:.6} rad is at the Z-Y-X Euler singularity (|cos(theta)| < 1e-6)")]
+    #[error(
+        "pitch theta = {theta_rad:.6} rad is at the Z-Y-X Euler singularity (|cos(theta)| < 1e-6)"
+    )]
     EulerSingularity {
         /// The pitch, rad.
         theta_rad: f64,
@@ -111,16 +111,127 @@ pub struct Multibody {
     link1_inertia: Inertia,
     /// Link 2 (without payload) in its joint frame.
     link2_inertia: Inertia,
-    /// `R_body_from_0`.
-    tree1_rotation: Mat3,
+    /// `R_body_from_0^T`.
+    tree1_rotation_t: Mat3,
     /// Joint 1 in body coordinates.
     tree1_origin: Vec3,
-    /// `R_link1_from_frame1 = Rx(pi/2)`.
-    tree2_rotation: Mat3,
+    /// `R_link1_from_frame1^T = Rx(pi/2)^T`.
+    tree2_rotation_t: Mat3,
     /// Joint 2 in link-1 coordinates.
     tree2_origin: Vec3,
     /// g, m/s^2.
     gravity_m_s2: f64,
+}
+
+/// The composite-rigid-body terms of `M_u`, kept in block form
+/// `M_u = [[A, B], [B^T, D]]`: `A` the 6x6 inertia of the whole system about the body origin,
+/// `B` the two joint columns as forces on the body, `D` the 2x2 joint block.
+#[derive(Clone, Copy, Debug)]
+struct Crba {
+    /// The composite inertia of everything, body coordinates (block A).
+    ic0: Inertia,
+    /// Joint 1's column of B, as a force in body coordinates.
+    b1: Force,
+    /// Joint 2's column of B.
+    b2: Force,
+    /// D = [[d11, d12], [d12, d22]].
+    d11: f64,
+    d12: f64,
+    d22: f64,
+}
+
+/// `A^-1 (f, n)` for a rigid-body inertia A = (m, h = m c, ibar) about the body origin, given
+/// `I_c^-1` (rotational inertia about the centre of mass): `domega = I_c^-1 (n - c x f)`,
+/// `a = (f + h x domega) / m`. Returns (linear, angular).
+#[inline]
+fn rbi_solve(ic0: &Inertia, ic_inv: &Mat3, com: &Vec3, lin: &Vec3, ang: &Vec3) -> (Vec3, Vec3) {
+    let domega = ic_inv * (ang - com.cross(lin));
+    let a = (lin + ic0.h.cross(&domega)) / ic0.m;
+    (a, domega)
+}
+
+impl Crba {
+    /// `M_u x = r` by the Schur complement of the 2x2 joint block; `None` unless `M_u` is
+    /// positive definite. `r` and `x` in `u` order (lin, ang, joint 1, joint 2).
+    #[inline]
+    fn solve(&self, r: &[f64; 8]) -> Option<[f64; 8]> {
+        let ic0 = &self.ic0;
+        if !(ic0.m > 0.0) {
+            return None;
+        }
+        let com = ic0.h / ic0.m;
+        // I_c = ibar + m [c]x[c]x = ibar - m (|c|^2 1 - c c^T).
+        let i_c =
+            ic0.ibar - (Mat3::identity() * com.norm_squared() - com * com.transpose()) * ic0.m;
+        let ic_inv = i_c.try_inverse()?;
+        let r_lin = Vec3::new(r[0], r[1], r[2]);
+        let r_ang = Vec3::new(r[3], r[4], r[5]);
+        let (x0_lin, x0_ang) = rbi_solve(ic0, &ic_inv, &com, &r_lin, &r_ang);
+        let (y1_lin, y1_ang) = rbi_solve(ic0, &ic_inv, &com, &self.b1.lin, &self.b1.ang);
+        let (y2_lin, y2_ang) = rbi_solve(ic0, &ic_inv, &com, &self.b2.lin, &self.b2.ang);
+        let b_dot = |b: &Force, lin: &Vec3, ang: &Vec3| b.lin.dot(lin) + b.ang.dot(ang);
+        // S = D - B^T A^-1 B.
+        let s11 = self.d11 - b_dot(&self.b1, &y1_lin, &y1_ang);
+        let s12 = self.d12 - b_dot(&self.b1, &y2_lin, &y2_ang);
+        let s22 = self.d22 - b_dot(&self.b2, &y2_lin, &y2_ang);
+        let det = s11 * s22 - s12 * s12;
+        if !(s11 > 0.0 && det > 0.0 && det.is_finite()) {
+            return None;
+        }
+        // y = S^-1 (r_joints - B^T A^-1 r).
+        let g1 = r[6] - b_dot(&self.b1, &x0_lin, &x0_ang);
+        let g2 = r[7] - b_dot(&self.b2, &x0_lin, &x0_ang);
+        let j1 = (s22 * g1 - s12 * g2) / det;
+        let j2 = (s11 * g2 - s12 * g1) / det;
+        // x = A^-1 r - (A^-1 B) y.
+        let lin = x0_lin - y1_lin * j1 - y2_lin * j2;
+        let ang = x0_ang - y1_ang * j1 - y2_ang * j2;
+        Some([lin.x, lin.y, lin.z, ang.x, ang.y, ang.z, j1, j2])
+    }
+
+    /// The full `M_u` (for the generalized mass matrix).
+    fn assemble(&self) -> Mat8 {
+        let ic0 = &self.ic0;
+        let hx = crate::frames::skew(&ic0.h);
+        let mut m = Mat8::zeros();
+        for i in 0..3 {
+            m[(i, i)] = ic0.m;
+            for j in 0..3 {
+                m[(3 + i, 3 + j)] = ic0.ibar[(i, j)];
+                // In (ang, lin) order the block is [[ibar, [h]x], [-[h]x, m 1]].
+                m[(3 + i, j)] = hx[(i, j)];
+                m[(i, 3 + j)] = -hx[(i, j)];
+            }
+        }
+        for i in 0..3 {
+            m[(i, 6)] = self.b1.lin[i];
+            m[(3 + i, 6)] = self.b1.ang[i];
+            m[(i, 7)] = self.b2.lin[i];
+            m[(3 + i, 7)] = self.b2.ang[i];
+        }
+        m[(6, 6)] = self.d11;
+        m[(6, 7)] = self.d12;
+        m[(7, 7)] = self.d22;
+        for i in 0..6 {
+            m[(6, i)] = m[(i, 6)];
+            m[(7, i)] = m[(i, 7)];
+        }
+        m[(7, 6)] = m[(6, 7)];
+        m
+    }
+}
+
+/// `Rz(theta)^T * t`, touching only the two rows the rotation mixes.
+#[inline]
+fn rot_z_transpose_mul(theta_rad: f64, t: &Mat3) -> Mat3 {
+    let (s, c) = theta_rad.sin_cos();
+    let mut out = *t;
+    for j in 0..3 {
+        let (a, b) = (t[(0, j)], t[(1, j)]);
+        out[(0, j)] = c * a + s * b;
+        out[(1, j)] = -s * a + c * b;
+    }
+    out
 }
 
 fn rod_along(m: f64, axis: Vec3, length: f64) -> Inertia {
@@ -134,6 +245,7 @@ fn rod_along(m: f64, axis: Vec3, length: f64) -> Inertia {
 
 /// Everything the recursions compute once per state.
 struct Kin {
+    trig: EulerTrig,
     r: Mat3,
     x1: Xform,
     x2: Xform,
@@ -163,9 +275,9 @@ impl Multibody {
             base_inertia: quad + link0,
             link1_inertia: rod_along(a.link1_mass_kg, Vec3::x(), a.link1_length_m),
             link2_inertia: rod_along(a.link2_mass_kg, Vec3::x(), a.link2_length_m),
-            tree1_rotation: body_from_frame0_rotation(),
+            tree1_rotation_t: body_from_frame0_rotation().transpose(),
             tree1_origin: Vec3::new(0.0, 0.0, -a.link0_length_m),
-            tree2_rotation: rot_x(FRAC_PI_2),
+            tree2_rotation_t: rot_x(FRAC_PI_2).transpose(),
             tree2_origin: Vec3::new(a.link1_length_m, 0.0, 0.0),
             gravity_m_s2: params.environment.gravity_m_s2,
         }
@@ -185,8 +297,15 @@ impl Multibody {
     #[inline]
     fn link2_with_payload(&self, payload_kg: f64) -> Inertia {
         if payload_kg > 0.0 {
+            // A point mass at (L2, 0, 0): h = m (L2, 0, 0), ibar = m diag(0, L2^2, L2^2).
+            let l2 = self.geometry.l2_m;
+            let ml2sq = payload_kg * l2 * l2;
             self.link2_inertia
-                + Inertia::point(payload_kg, &Vec3::new(self.geometry.l2_m, 0.0, 0.0))
+                + Inertia {
+                    m: payload_kg,
+                    h: Vec3::new(payload_kg * l2, 0.0, 0.0),
+                    ibar: Mat3::from_diagonal(&Vec3::new(0.0, ml2sq, ml2sq)),
+                }
         } else {
             self.link2_inertia
         }
@@ -194,12 +313,18 @@ impl Multibody {
 
     #[inline]
     fn kin(&self, q: &Q, dq: &Q, payload_kg: f64) -> Kin {
-        let (phi, theta, psi) = (q[idx::PHI], q[idx::THETA], q[idx::PSI]);
-        let r = world_from_body_rotation(phi, theta, psi);
-        let omega_b = jv(phi, theta) * Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let r = trig.world_from_body();
+        let omega_b = trig.body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
         let v_b = r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z]));
-        let x1 = Xform::from_parent_pose(&(self.tree1_rotation * rot_z(q[idx::THETA1])), &self.tree1_origin);
-        let x2 = Xform::from_parent_pose(&(self.tree2_rotation * rot_z(q[idx::THETA2])), &self.tree2_origin);
+        let x1 = Xform {
+            e: rot_z_transpose_mul(q[idx::THETA1], &self.tree1_rotation_t),
+            r: self.tree1_origin,
+        };
+        let x2 = Xform {
+            e: rot_z_transpose_mul(q[idx::THETA2], &self.tree2_rotation_t),
+            r: self.tree2_origin,
+        };
         let v0 = Motion {
             ang: omega_b,
             lin: v_b,
@@ -207,6 +332,7 @@ impl Multibody {
         let v1 = x1.apply_motion(&v0) + Motion::about_z(dq[idx::THETA1]);
         let v2 = x2.apply_motion(&v1) + Motion::about_z(dq[idx::THETA2]);
         Kin {
+            trig,
             r,
             x1,
             x2,
@@ -217,50 +343,32 @@ impl Multibody {
         }
     }
 
-    /// `M_u` (composite-rigid-body algorithm) in the internal velocity `u`.
-    fn mass_matrix_u(&self, k: &Kin) -> Mat8 {
+    /// The composite-rigid-body algorithm: `M_u` in block form.
+    #[inline(always)]
+    fn crba(&self, k: &Kin) -> Crba {
         let ic2 = k.i2;
         let ic1 = self.link1_inertia + k.x2.transpose_inertia(&ic2);
         let ic0 = self.base_inertia + k.x1.transpose_inertia(&ic1);
-        let mut m = Mat8::zeros();
-        // Base block, u order (lin, ang): [[m 1, -[h]x^T...]] from the 6x6 [[ibar, [h]x], [-[h]x, m 1]]
-        // in (ang, lin) order.
-        let hx = crate::frames::skew(&ic0.h);
-        for i in 0..3 {
-            m[(i, i)] = ic0.m;
-            for j in 0..3 {
-                m[(3 + i, 3 + j)] = ic0.ibar[(i, j)];
-                // (ang row i, lin col j) = [h]x(i, j); (lin row i, ang col j) = -[h]x(i, j).
-                m[(3 + i, j)] = hx[(i, j)];
-                m[(i, 3 + j)] = -hx[(i, j)];
-            }
-        }
-        // Joint 2 column.
+        // Joint 2's column: I^c_2 S_2, carried to link 1 and to the body.
         let f2 = ic2.mul_about_z();
-        m[(7, 7)] = f2.ang.z;
         let f2_1 = k.x2.transpose_force(&f2);
-        m[(6, 7)] = f2_1.ang.z;
-        let f2_0 = k.x1.transpose_force(&f2_1);
-        // Joint 1 column.
+        let b2 = k.x1.transpose_force(&f2_1);
+        // Joint 1's column.
         let f1 = ic1.mul_about_z();
-        m[(6, 6)] = f1.ang.z;
-        let f1_0 = k.x1.transpose_force(&f1);
-        for i in 0..3 {
-            m[(i, 7)] = f2_0.lin[i];
-            m[(3 + i, 7)] = f2_0.ang[i];
-            m[(i, 6)] = f1_0.lin[i];
-            m[(3 + i, 6)] = f1_0.ang[i];
+        let b1 = k.x1.transpose_force(&f1);
+        Crba {
+            ic0,
+            b1,
+            b2,
+            d11: f1.ang.z,
+            d12: f2_1.ang.z,
+            d22: f2.ang.z,
         }
-        for i in 0..6 {
-            m[(6, i)] = m[(i, 6)];
-            m[(7, i)] = m[(i, 7)];
-        }
-        m[(7, 6)] = m[(6, 7)];
-        m
     }
 
     /// `C_u` (recursive Newton-Euler with zero acceleration, gravity as base acceleration).
-    fn bias_u(&self, k: &Kin, dq: &Q) -> Vec8 {
+    #[inline(always)]
+    fn bias_u(&self, k: &Kin, dq: &Q) -> [f64; 8] {
         let g0 = k.r.tr_mul(&Vec3::new(0.0, 0.0, -self.gravity_m_s2));
         let a0 = Motion {
             ang: Vec3::zeros(),
@@ -275,18 +383,9 @@ impl Multibody {
         let f2 = k.i2.mul_motion(&a2) + k.v2.cross_force(&k.i2.mul_motion(&k.v2));
         let f1 = f1 + k.x2.transpose_force(&f2);
         let f0 = f0 + k.x1.transpose_force(&f1);
-        Vec8::from([
+        [
             f0.lin.x, f0.lin.y, f0.lin.z, f0.ang.x, f0.ang.y, f0.ang.z, f1.ang.z, f2.ang.z,
-        ])
-    }
-
-    fn check_pitch(q: &Q) -> Result<(), DynamicsError> {
-        if q[idx::THETA].cos().abs() < EULER_SINGULARITY_COS {
-            return Err(DynamicsError::EulerSingularity {
-                theta_rad: q[idx::THETA],
-            });
-        }
-        Ok(())
+        ]
     }
 
     /// Forward dynamics: `ddq` from `q`, `dq`, the inputs and the payload mass on the gripper.
@@ -297,30 +396,51 @@ impl Multibody {
         inputs: &GeneralizedInputs,
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
-        Self::check_pitch(q)?;
+        self.forward_dynamics_with(
+            q,
+            dq,
+            |_| inputs.body_wrench,
+            inputs.joint_torques_nm,
+            payload_kg,
+        )
+    }
+
+    /// Forward dynamics with the body wrench computed from the body angular velocity (for
+    /// the rotors' gyroscopic term) by `body_wrench`, so that nothing is computed twice.
+    #[inline]
+    pub fn forward_dynamics_with(
+        &self,
+        q: &Q,
+        dq: &Q,
+        body_wrench: impl FnOnce(&Vec3) -> Force,
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+    ) -> Result<Q, DynamicsError> {
         let k = self.kin(q, dq, payload_kg);
-        let m = self.mass_matrix_u(&k);
+        if k.trig.ct.abs() < EULER_SINGULARITY_COS {
+            return Err(DynamicsError::EulerSingularity {
+                theta_rad: q[idx::THETA],
+            });
+        }
+        let m = self.crba(&k);
         let c = self.bias_u(&k, dq);
-        let w = &inputs.body_wrench;
-        let tau = Vec8::from([
-            w.lin.x,
-            w.lin.y,
-            w.lin.z,
-            w.ang.x,
-            w.ang.y,
-            w.ang.z,
-            inputs.joint_torques_nm[0],
-            inputs.joint_torques_nm[1],
-        ]);
-        let chol = m.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
-        let du = chol.solve(&(tau - c));
+        let w = body_wrench(&k.v0.ang);
+        let rhs = [
+            w.lin.x - c[0],
+            w.lin.y - c[1],
+            w.lin.z - c[2],
+            w.ang.x - c[3],
+            w.ang.y - c[4],
+            w.ang.z - c[5],
+            joint_torques_nm[0] - c[6],
+            joint_torques_nm[1] - c[7],
+        ];
+        let du = m.solve(&rhs).ok_or(DynamicsError::NotPositiveDefinite)?;
         let dv = Vec3::new(du[0], du[1], du[2]);
         let domega = Vec3::new(du[3], du[4], du[5]);
         let dd_pos = k.r * (dv + k.v0.ang.cross(&k.v0.lin));
-        let (phi, theta) = (q[idx::PHI], q[idx::THETA]);
         let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
-        let dd_eta = jv_inverse(phi, theta)
-            * (domega - jv_dot(phi, theta, dq[idx::PHI], dq[idx::THETA]) * deta);
+        let dd_eta = k.trig.euler_acceleration(&deta, &domega);
         Ok([
             dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
         ])
@@ -328,8 +448,9 @@ impl Multibody {
 
     /// `S(q) = blockdiag(R^T, Jv, I_2)`, so that `u = S dq`.
     fn velocity_map(q: &Q) -> Mat8 {
-        let r = world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
-        let j = jv(q[idx::PHI], q[idx::THETA]);
+        let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let r = trig.world_from_body();
+        let j = trig.jv();
         let mut s = Mat8::zeros();
         for i in 0..3 {
             for c in 0..3 {
@@ -346,7 +467,7 @@ impl Multibody {
     pub fn mass_matrix(&self, q: &Q, payload_kg: f64) -> Mat8 {
         let k = self.kin(q, &[0.0; 8], payload_kg);
         let s = Self::velocity_map(q);
-        s.transpose() * self.mass_matrix_u(&k) * s
+        s.transpose() * self.crba(&k).assemble() * s
     }
 
     /// Generalized momentum `M(q) dq`.
@@ -431,6 +552,10 @@ mod tests {
         let v = Vec8::from(dq);
         let ke = 0.5 * (v.transpose() * m * v)[0];
         let inv = mb.invariants(&q, &dq, 0.15);
-        assert!((ke - inv.kinetic_j).abs() < 1e-13 * ke.max(1.0), "{ke} vs {}", inv.kinetic_j);
+        assert!(
+            (ke - inv.kinetic_j).abs() < 1e-13 * ke.max(1.0),
+            "{ke} vs {}",
+            inv.kinetic_j
+        );
     }
 }

@@ -37,20 +37,7 @@ pub fn rot_z(angle_rad: f64) -> Mat3 {
 /// `R_world_from_body = Rz(psi) Ry(theta) Rx(phi)` (eq. 8, corrected: see the module docs).
 #[inline]
 pub fn world_from_body_rotation(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Mat3 {
-    let (sf, cf) = phi_rad.sin_cos();
-    let (st, ct) = theta_rad.sin_cos();
-    let (sp, cp) = psi_rad.sin_cos();
-    Mat3::new(
-        cp * ct,
-        cp * st * sf - sp * cf,
-        cp * st * cf + sp * sf,
-        sp * ct,
-        sp * st * sf + cp * cf,
-        sp * st * cf - cp * sf,
-        -st,
-        ct * sf,
-        ct * cf,
-    )
+    EulerTrig::new(phi_rad, theta_rad, psi_rad).world_from_body()
 }
 
 /// Z-Y-X Euler angles `(phi, theta, psi)` of a rotation matrix, with `theta` in
@@ -74,47 +61,155 @@ pub fn euler_zyx_from_rotation(r: &Mat3) -> Vec3 {
 /// (eq. 7, with entry (3,2) corrected to `-sin(phi)`).
 #[inline]
 pub fn jv(phi_rad: f64, theta_rad: f64) -> Mat3 {
-    let (sf, cf) = phi_rad.sin_cos();
-    let (st, ct) = theta_rad.sin_cos();
-    Mat3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct)
+    EulerTrig::new(phi_rad, theta_rad, 0.0).jv()
 }
 
 /// `Jv^-1`: Euler-angle rates from the body angular velocity. Singular at `cos(theta) = 0`
 /// (the caller checks; see [`EULER_SINGULARITY_COS`]).
 #[inline]
 pub fn jv_inverse(phi_rad: f64, theta_rad: f64) -> Mat3 {
-    let (sf, cf) = phi_rad.sin_cos();
-    let (st, ct) = theta_rad.sin_cos();
-    let tt = st / ct;
-    Mat3::new(
-        1.0,
-        sf * tt,
-        cf * tt,
-        0.0,
-        cf,
-        -sf,
-        0.0,
-        sf / ct,
-        cf / ct,
-    )
+    EulerTrig::new(phi_rad, theta_rad, 0.0).jv_inverse()
 }
 
 /// `d(Jv)/dt` for the given angles and their rates.
 #[inline]
 pub fn jv_dot(phi_rad: f64, theta_rad: f64, dphi_rad_s: f64, dtheta_rad_s: f64) -> Mat3 {
-    let (sf, cf) = phi_rad.sin_cos();
-    let (st, ct) = theta_rad.sin_cos();
-    Mat3::new(
-        0.0,
-        0.0,
-        -ct * dtheta_rad_s,
-        0.0,
-        -sf * dphi_rad_s,
-        cf * ct * dphi_rad_s - sf * st * dtheta_rad_s,
-        0.0,
-        -cf * dphi_rad_s,
-        -sf * ct * dphi_rad_s - cf * st * dtheta_rad_s,
-    )
+    EulerTrig::new(phi_rad, theta_rad, 0.0).jv_dot(dphi_rad_s, dtheta_rad_s)
+}
+
+/// Sines and cosines of the Z-Y-X Euler angles, computed once and shared by the rotation,
+/// `Jv`, `Jv^-1` and `dJv/dt` (the dynamics needs all four at every evaluation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerTrig {
+    /// sin(phi), cos(phi).
+    pub sf: f64,
+    /// cos(phi).
+    pub cf: f64,
+    /// sin(theta).
+    pub st: f64,
+    /// cos(theta).
+    pub ct: f64,
+    /// sin(psi).
+    pub sp: f64,
+    /// cos(psi).
+    pub cp: f64,
+}
+
+impl EulerTrig {
+    /// The sines and cosines of (phi, theta, psi).
+    #[inline]
+    pub fn new(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Self {
+        let (sf, cf) = phi_rad.sin_cos();
+        let (st, ct) = theta_rad.sin_cos();
+        let (sp, cp) = psi_rad.sin_cos();
+        Self {
+            sf,
+            cf,
+            st,
+            ct,
+            sp,
+            cp,
+        }
+    }
+
+    /// `R_world_from_body = Rz(psi) Ry(theta) Rx(phi)`.
+    #[inline]
+    pub fn world_from_body(&self) -> Mat3 {
+        let Self {
+            sf,
+            cf,
+            st,
+            ct,
+            sp,
+            cp,
+        } = *self;
+        Mat3::new(
+            cp * ct,
+            cp * st * sf - sp * cf,
+            cp * st * cf + sp * sf,
+            sp * ct,
+            sp * st * sf + cp * cf,
+            sp * st * cf - cp * sf,
+            -st,
+            ct * sf,
+            ct * cf,
+        )
+    }
+
+    /// `Jv` (eq. 7, corrected).
+    #[inline]
+    pub fn jv(&self) -> Mat3 {
+        let Self { sf, cf, st, ct, .. } = *self;
+        Mat3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct)
+    }
+
+    /// `Jv^-1`.
+    #[inline]
+    pub fn jv_inverse(&self) -> Mat3 {
+        let Self { sf, cf, st, ct, .. } = *self;
+        let inv_ct = 1.0 / ct;
+        let tt = st * inv_ct;
+        Mat3::new(
+            1.0,
+            sf * tt,
+            cf * tt,
+            0.0,
+            cf,
+            -sf,
+            0.0,
+            sf * inv_ct,
+            cf * inv_ct,
+        )
+    }
+
+    /// `omega_body = Jv * d(eta2)/dt` without forming `Jv`.
+    #[inline(always)]
+    pub fn body_rate(&self, deta: &Vec3) -> Vec3 {
+        let Self { sf, cf, st, ct, .. } = *self;
+        Vec3::new(
+            deta.x - st * deta.z,
+            cf * deta.y + sf * ct * deta.z,
+            -sf * deta.y + cf * ct * deta.z,
+        )
+    }
+
+    /// `d2(eta2)/dt2 = Jv^-1 (domega_body - dJv/dt * d(eta2)/dt)` without forming either matrix.
+    #[inline(always)]
+    pub fn euler_acceleration(&self, deta: &Vec3, domega: &Vec3) -> Vec3 {
+        let Self { sf, cf, st, ct, .. } = *self;
+        let (dphi, dtheta, dpsi) = (deta.x, deta.y, deta.z);
+        // dJv/dt * deta.
+        let jd = Vec3::new(
+            -ct * dtheta * dpsi,
+            -sf * dphi * dtheta + (cf * ct * dphi - sf * st * dtheta) * dpsi,
+            -cf * dphi * dtheta + (-sf * ct * dphi - cf * st * dtheta) * dpsi,
+        );
+        let w = domega - jd;
+        let inv_ct = 1.0 / ct;
+        let tt = st * inv_ct;
+        Vec3::new(
+            w.x + sf * tt * w.y + cf * tt * w.z,
+            cf * w.y - sf * w.z,
+            (sf * w.y + cf * w.z) * inv_ct,
+        )
+    }
+
+    /// `dJv/dt` for the rates of phi and theta.
+    #[inline]
+    pub fn jv_dot(&self, dphi_rad_s: f64, dtheta_rad_s: f64) -> Mat3 {
+        let Self { sf, cf, st, ct, .. } = *self;
+        Mat3::new(
+            0.0,
+            0.0,
+            -ct * dtheta_rad_s,
+            0.0,
+            -sf * dphi_rad_s,
+            cf * ct * dphi_rad_s - sf * st * dtheta_rad_s,
+            0.0,
+            -cf * dphi_rad_s,
+            -sf * ct * dphi_rad_s - cf * st * dtheta_rad_s,
+        )
+    }
 }
 
 /// Below this `|cos(theta)|` the Z-Y-X Euler angles are treated as singular (gimbal lock).
@@ -229,7 +324,10 @@ mod tests {
         for &(phi, theta, psi) in &[(0.3, -0.7, 2.1), (-2.9, 1.2, -0.4), (0.0, 0.0, 3.0)] {
             let r = world_from_body_rotation(phi, theta, psi);
             let e = euler_zyx_from_rotation(&r);
-            assert!((e - Vec3::new(phi, theta, psi)).abs().max() < 1e-12, "{e:?}");
+            assert!(
+                (e - Vec3::new(phi, theta, psi)).abs().max() < 1e-12,
+                "{e:?}"
+            );
         }
     }
 
@@ -244,14 +342,30 @@ mod tests {
         let r = world_from_body_rotation(phi, theta, psi);
         let omega_body = r.transpose() * omega_world;
         assert!((jv(phi, theta) * rates - omega_body).abs().max() < 1e-14);
-        assert!((jv_inverse(phi, theta) * jv(phi, theta) - Mat3::identity()).abs().max() < 1e-14);
+        assert!(
+            (jv_inverse(phi, theta) * jv(phi, theta) - Mat3::identity())
+                .abs()
+                .max()
+                < 1e-14
+        );
+    }
+
+    #[test]
+    fn scalar_forms_match_the_matrices() {
+        let t = EulerTrig::new(0.4, -0.3, 1.1);
+        let deta = Vec3::new(0.7, -1.3, 0.2);
+        let domega = Vec3::new(-0.5, 2.0, 0.9);
+        assert!((t.body_rate(&deta) - t.jv() * deta).abs().max() < 1e-15);
+        let want = t.jv_inverse() * (domega - t.jv_dot(deta.x, deta.y) * deta);
+        assert!((t.euler_acceleration(&deta, &domega) - want).abs().max() < 1e-14);
     }
 
     #[test]
     fn jv_dot_is_the_time_derivative() {
         let (phi, theta, dphi, dtheta) = (0.4, -0.3, 0.9, -0.5);
         let h = 1e-6;
-        let numeric = (jv(phi + dphi * h, theta + dtheta * h) - jv(phi - dphi * h, theta - dtheta * h))
+        let numeric = (jv(phi + dphi * h, theta + dtheta * h)
+            - jv(phi - dphi * h, theta - dtheta * h))
             / (2.0 * h);
         assert!((numeric - jv_dot(phi, theta, dphi, dtheta)).abs().max() < 1e-8);
     }

@@ -54,7 +54,11 @@ mod tests {
         let mut calls = 0;
         let r = rk4_step(&mut y, 0.1, |s| {
             calls += 1;
-            if calls == 3 { Err("boom") } else { Ok([s[1], s[0]]) }
+            if calls == 3 {
+                Err("boom")
+            } else {
+                Ok([s[1], s[0]])
+            }
         });
         assert_eq!(r, Err("boom"));
         assert_eq!(y, [1.0, 2.0]);

@@ -49,8 +49,7 @@ pub fn serve(
 
 /// The answer to one request line, or what is wrong with it.
 pub fn answer_line(service: Service, plant: &Plant, line: &str) -> Result<Value, String> {
-    let value: Value =
-        serde_json::from_str(line).map_err(|e| format!("not a JSON object: {e}"))?;
+    let value: Value = serde_json::from_str(line).map_err(|e| format!("not a JSON object: {e}"))?;
     let obj = value
         .as_object()
         .ok_or_else(|| "expected a JSON object".to_owned())?;
@@ -104,17 +103,18 @@ fn array<const N: usize>(obj: &Map<String, Value>, field: &str) -> Result<[f64; 
 }
 
 fn rows(obj: &Map<String, Value>, field: &str) -> Result<[[f64; 3]; 3], String> {
-    let v = obj.get(field).ok_or_else(|| format!("missing field `{field}`"))?;
+    let v = obj
+        .get(field)
+        .ok_or_else(|| format!("missing field `{field}`"))?;
     let a = v
         .as_array()
         .filter(|a| a.len() == 3)
         .ok_or_else(|| format!("field `{field}`: expected 3 rows of 3 numbers, got {v}"))?;
     let mut out = [[0.0; 3]; 3];
     for (i, row) in a.iter().enumerate() {
-        let r = row
-            .as_array()
-            .filter(|r| r.len() == 3)
-            .ok_or_else(|| format!("field `{field}[{i}]`: expected a row of 3 numbers, got {row}"))?;
+        let r = row.as_array().filter(|r| r.len() == 3).ok_or_else(|| {
+            format!("field `{field}[{i}]`: expected a row of 3 numbers, got {row}")
+        })?;
         for (j, x) in r.iter().enumerate() {
             out[i][j] = number(x, &format!("{field}[{i}][{j}]"))?;
         }
@@ -137,16 +137,25 @@ fn ik(plant: &Plant, obj: &Map<String, Value>) -> Result<Value, String> {
         Some(v) => Some(number(v, "psi_hint")?),
     };
     let g = &plant.multibody.geometry;
-    let result = match (obj.contains_key("rotation"), obj.contains_key("gripper_rpy")) {
+    let result = match (
+        obj.contains_key("rotation"),
+        obj.contains_key("gripper_rpy"),
+    ) {
         (true, false) => g.inverse(&p, &mat_from_rows(&rows(obj, "rotation")?), psi_hint),
         (false, true) => g.inverse_gripper(&p, array::<3>(obj, "gripper_rpy")?, psi_hint),
         (true, true) => return Err("give either `rotation` or `gripper_rpy`, not both".into()),
         (false, false) => {
-            return Err("missing field: give `rotation` (3x3 rows) or `gripper_rpy` (3 numbers)".into());
+            return Err(
+                "missing field: give `rotation` (3x3 rows) or `gripper_rpy` (3 numbers)".into(),
+            );
         }
     }
     .map_err(|e| {
-        let field = if obj.contains_key("rotation") { "rotation" } else { "gripper_rpy" };
+        let field = if obj.contains_key("rotation") {
+            "rotation"
+        } else {
+            "gripper_rpy"
+        };
         match e {
             crate::kinematics::IkError::NonFinite(f) => format!("field `{f}`: not finite"),
             other => format!("field `{field}`: {other}"),
@@ -165,7 +174,13 @@ fn ik(plant: &Plant, obj: &Map<String, Value>) -> Result<Value, String> {
 fn dynamics(plant: &Plant, obj: &Map<String, Value>) -> Result<Value, String> {
     check_fields(
         obj,
-        &["q", "dq", "rotor_speeds_rad_s", "joint_torques_nm", "payload_kg"],
+        &[
+            "q",
+            "dq",
+            "rotor_speeds_rad_s",
+            "joint_torques_nm",
+            "payload_kg",
+        ],
     )?;
     let q: Q = array(obj, "q")?;
     let dq: Q = array(obj, "dq")?;
@@ -186,7 +201,9 @@ fn dynamics(plant: &Plant, obj: &Map<String, Value>) -> Result<Value, String> {
         Some(v) => number(v, "payload_kg")?,
     };
     if payload < 0.0 {
-        return Err(format!("field `payload_kg`: must be >= 0 kg, got {payload}"));
+        return Err(format!(
+            "field `payload_kg`: must be >= 0 kg, got {payload}"
+        ));
     }
     let ddq = plant
         .accelerations(&q, &dq, &w, tm, payload)

@@ -137,6 +137,20 @@ impl ArmGeometry {
         }
     }
 
+    /// Joint 1, joint 2 and the end effector in body coordinates (eqs. 25-27 before the yaw
+    /// rotation): a cheap subset of [`ArmGeometry::link_poses`] for contact checks.
+    #[inline]
+    pub fn body_points(&self, theta1_rad: f64, theta2_rad: f64) -> [Vec3; 3] {
+        let (s1, c1) = theta1_rad.sin_cos();
+        let (s2, c2) = theta2_rad.sin_cos();
+        let reach = self.l1_m + self.l2_m * c2;
+        [
+            Vec3::new(0.0, 0.0, -self.l0_m),
+            Vec3::new(0.0, -self.l1_m * c1, -self.l0_m - self.l1_m * s1),
+            Vec3::new(self.l2_m * s2, -c1 * reach, -self.l0_m - s1 * reach),
+        ]
+    }
+
     /// Forward kinematics (eqs. 11-13), full (phi, theta included).
     pub fn forward(&self, q: &Q) -> EePose {
         EePose::from_rotation(self.link_poses(q).world_from_ee)
@@ -311,10 +325,8 @@ impl ArmGeometry {
         if !world_from_ee.iter().all(|x| x.is_finite()) {
             return Err(IkError::NonFinite("rotation"));
         }
-        if let Some(h) = psi_hint_rad {
-            if !h.is_finite() {
-                return Err(IkError::NonFinite("psi_hint"));
-            }
+        if psi_hint_rad.is_some_and(|h| !h.is_finite()) {
+            return Err(IkError::NonFinite("psi_hint"));
         }
         if !is_rotation(world_from_ee, 1e-6) {
             return Err(IkError::NotARotation {
@@ -386,7 +398,11 @@ impl ArmGeometry {
             return Err(IkError::NonFinite("gripper_rpy"));
         }
         let [roll, pitch, yaw] = gripper_rpy_rad;
-        self.inverse(position, &rotation_from_gripper_rpy(roll, pitch, yaw), psi_hint_rad)
+        self.inverse(
+            position,
+            &rotation_from_gripper_rpy(roll, pitch, yaw),
+            psi_hint_rad,
+        )
     }
 
     /// Eqs. (25)-(27): the body position that puts the end effector at `p` (phi = theta = 0).
@@ -434,7 +450,10 @@ impl ArmGeometry {
             }
             parts.push(format!("solution {i}: {}", why.join("; ")));
         }
-        format!("no solution keeps the arm below the body within the joint limits: {}", parts.join(" | "))
+        format!(
+            "no solution keeps the arm below the body within the joint limits: {}",
+            parts.join(" | ")
+        )
     }
 }
 
@@ -451,6 +470,17 @@ mod tests {
         assert!((ee.position[1]).abs() < 1e-15);
         assert!((ee.position[2] - (1.0 - 0.185)).abs() < 1e-15);
         assert!(ee.gripper_rpy.iter().all(|a| a.abs() < 1e-12));
+    }
+
+    #[test]
+    fn body_points_match_the_frame_product() {
+        let g = ArmGeometry::default();
+        let q = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.7, -1.1];
+        let poses = g.link_poses(&q);
+        let pts = g.body_points(0.7, -1.1);
+        assert!((pts[0] - poses.world_from_frame0.translation).norm() < 1e-15);
+        assert!((pts[1] - poses.world_from_frame1.translation).norm() < 1e-15);
+        assert!((pts[2] - poses.world_from_ee.translation).norm() < 1e-15);
     }
 
     #[test]

@@ -8,7 +8,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser, Debug)]
-#[command(name = "qms", version, about = "QMS: quadrotor manipulation system simulator (headless)")]
+#[command(
+    name = "qms",
+    version,
+    about = "QMS: quadrotor manipulation system simulator (headless)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

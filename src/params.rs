@@ -253,7 +253,11 @@ impl Params {
         require_non_negative(&mut e, "rotors.rotor_inertia_kg_m2", r.rotor_inertia_kg_m2);
         require_positive(&mut e, "rotors.max_speed_rad_s", r.max_speed_rad_s);
         require_positive(&mut e, "rotors.time_constant_up_s", r.time_constant_up_s);
-        require_positive(&mut e, "rotors.time_constant_down_s", r.time_constant_down_s);
+        require_positive(
+            &mut e,
+            "rotors.time_constant_down_s",
+            r.time_constant_down_s,
+        );
         let a = &self.arm;
         require_positive(&mut e, "arm.link0_length_m", a.link0_length_m);
         require_positive(&mut e, "arm.link1_length_m", a.link1_length_m);
@@ -262,8 +266,18 @@ impl Params {
         require_positive(&mut e, "arm.link1_mass_kg", a.link1_mass_kg);
         require_positive(&mut e, "arm.link2_mass_kg", a.link2_mass_kg);
         for (lo_name, lo, hi_name, hi) in [
-            ("arm.joint1_min_rad", a.joint1_min_rad, "arm.joint1_max_rad", a.joint1_max_rad),
-            ("arm.joint2_min_rad", a.joint2_min_rad, "arm.joint2_max_rad", a.joint2_max_rad),
+            (
+                "arm.joint1_min_rad",
+                a.joint1_min_rad,
+                "arm.joint1_max_rad",
+                a.joint1_max_rad,
+            ),
+            (
+                "arm.joint2_min_rad",
+                a.joint2_min_rad,
+                "arm.joint2_max_rad",
+                a.joint2_max_rad,
+            ),
         ] {
             require_finite(&mut e, lo_name, lo);
             require_finite(&mut e, hi_name, hi);
@@ -276,7 +290,11 @@ impl Params {
         }
         require_positive(&mut e, "arm.joint1_max_torque_n_m", a.joint1_max_torque_n_m);
         require_positive(&mut e, "arm.joint2_max_torque_n_m", a.joint2_max_torque_n_m);
-        require_non_negative(&mut e, "environment.gravity_m_s2", self.environment.gravity_m_s2);
+        require_non_negative(
+            &mut e,
+            "environment.gravity_m_s2",
+            self.environment.gravity_m_s2,
+        );
         e
     }
 
@@ -375,12 +393,12 @@ fn classify_line(line: &str) -> LineKind {
         if let Some(end) = rest.find(']') {
             return LineKind::Header(rest[..end].trim().to_owned());
         }
-    } else if !t.starts_with('#') {
-        if let Some(eq) = t.find('=') {
-            let key = t[..eq].trim().trim_matches('"').to_owned();
-            if !key.is_empty() {
-                return LineKind::Key(key);
-            }
+    } else if !t.starts_with('#')
+        && let Some(eq) = t.find('=')
+    {
+        let key = t[..eq].trim().trim_matches('"').to_owned();
+        if !key.is_empty() {
+            return LineKind::Key(key);
         }
     }
     LineKind::Other
@@ -471,11 +489,17 @@ mod tests {
     #[test]
     fn key_paths_and_lines() {
         let text = "a = 1\n[quadrotor]\nmass_kg = 2\n\n[[w]]\nt = 1\n[[w]]\nt = 2\n";
-        assert_eq!(key_path_at_line(text, 3).as_deref(), Some("quadrotor.mass_kg"));
+        assert_eq!(
+            key_path_at_line(text, 3).as_deref(),
+            Some("quadrotor.mass_kg")
+        );
         assert_eq!(key_path_at_line(text, 1).as_deref(), Some("a"));
         assert_eq!(line_of_key_path(text, "quadrotor.mass_kg"), Some(3));
         assert_eq!(line_of_key_path(text, "w[1].t"), Some(8));
         assert_eq!(line_of_key_path(text, "w[0].t"), Some(6));
-        assert_eq!(line_of_key_path(text, "quadrotor.inertia_xx_kg_m2"), Some(2));
+        assert_eq!(
+            line_of_key_path(text, "quadrotor.inertia_xx_kg_m2"),
+            Some(2)
+        );
     }
 }

@@ -6,8 +6,8 @@
 //! [`SimStatus::Diverged`]; the vehicle or the arm touching the ground plane Z = 0 stops it in
 //! [`SimStatus::Crashed`]. A stopped state is never advanced again until it is reset.
 
-use crate::dynamics::{DynamicsError, GeneralizedInputs, Multibody};
-use crate::frames::Vec3;
+use crate::dynamics::{DynamicsError, Multibody};
+use crate::frames::{Pose, Vec3};
 use crate::integrator::rk4_step;
 use crate::kinematics::{Q, idx};
 use crate::params::{FieldError, Params};
@@ -175,19 +175,23 @@ impl Plant {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
-        let omega_b = crate::frames::jv(q[idx::PHI], q[idx::THETA])
-            * Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
-        let inputs = GeneralizedInputs {
-            body_wrench: self.rotors.body_wrench(rotor_speeds_rad_s, &omega_b),
+        self.multibody.forward_dynamics_with(
+            q,
+            dq,
+            |omega_b| self.rotors.body_wrench(rotor_speeds_rad_s, omega_b),
             joint_torques_nm,
-        };
-        self.multibody
-            .forward_dynamics(q, dq, &inputs, payload_kg)
+            payload_kg,
+        )
     }
 
     /// Advance `state` by `dt_s` with `input` held. Does nothing to a stopped state. Returns
     /// which actuators were clamped.
-    pub fn step(&self, state: &mut PlantState, input: &PlantInput, dt_s: f64) -> ActuatorSaturation {
+    pub fn step(
+        &self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        dt_s: f64,
+    ) -> ActuatorSaturation {
         if !state.status.is_running() {
             return ActuatorSaturation::default();
         }
@@ -263,18 +267,22 @@ impl Plant {
     /// The points that can touch the ground, in world coordinates: body centre, four rotor
     /// hubs, joint 1, joint 2 and the gripper.
     pub fn contact_points(&self, q: &Q) -> [(&'static str, Vec3); 8] {
-        let poses = self.multibody.geometry.link_poses(q);
-        let b = &poses.world_from_body;
+        let r = crate::frames::world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let b = Pose::new(r, Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]));
         let d = self.rotors.arm_length_m;
+        let [j1, j2, ee] = self
+            .multibody
+            .geometry
+            .body_points(q[idx::THETA1], q[idx::THETA2]);
         [
             ("the body", b.translation),
             ("rotor 1", b.transform_point(&Vec3::new(d, 0.0, 0.0))),
             ("rotor 2", b.transform_point(&Vec3::new(0.0, -d, 0.0))),
             ("rotor 3", b.transform_point(&Vec3::new(-d, 0.0, 0.0))),
             ("rotor 4", b.transform_point(&Vec3::new(0.0, d, 0.0))),
-            ("joint 1", poses.world_from_frame0.translation),
-            ("joint 2", poses.world_from_frame1.translation),
-            ("the gripper", poses.world_from_ee.translation),
+            ("joint 1", b.transform_point(&j1)),
+            ("joint 2", b.transform_point(&j2)),
+            ("the gripper", b.transform_point(&ee)),
         ]
     }
 
@@ -299,7 +307,10 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             return Some(format!("{} became non-finite ({})", NAMES[i], state.q[i]));
         }
         if !state.dq[i].is_finite() {
-            return Some(format!("the rate of {} became non-finite ({})", NAMES[i], state.dq[i]));
+            return Some(format!(
+                "the rate of {} became non-finite ({})",
+                NAMES[i], state.dq[i]
+            ));
         }
     }
     for i in 0..3 {
@@ -320,7 +331,8 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             ));
         }
     }
-    let near_gimbal_lock = state.q[idx::THETA].cos().abs() < 0.1;
+    let cos_theta = state.q[idx::THETA].cos().abs();
+    let near_gimbal_lock = cos_theta < 0.1;
     for i in 3..8 {
         if state.dq[i].abs() > runaway::RATE_RAD_S {
             if near_gimbal_lock && (i == idx::PHI || i == idx::PSI) {
@@ -340,7 +352,7 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             ));
         }
     }
-    if state.q[idx::THETA].cos().abs() < 1e-3 {
+    if cos_theta < 1e-3 {
         return Some(format!(
             "pitch theta = {:.4} rad reached the Z-Y-X Euler singularity at +-pi/2 (the vehicle flipped over)",
             state.q[idx::THETA]

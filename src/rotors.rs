@@ -65,7 +65,11 @@ impl RotorModel {
         let d = self.arm_length_m;
         ThrustMoments {
             thrust_n: f[0] + f[1] + f[2] + f[3],
-            moments_nm: [d * (f[3] - f[1]), d * (f[2] - f[0]), -m[0] + m[1] - m[2] + m[3]],
+            moments_nm: [
+                d * (f[3] - f[1]),
+                d * (f[2] - f[0]),
+                -m[0] + m[1] - m[2] + m[3],
+            ],
         }
     }
 
@@ -87,10 +91,22 @@ impl RotorModel {
     pub fn g_tilde(&self) -> Matrix4<f64> {
         let (kf, km, d) = (&self.kf, &self.km, self.arm_length_m);
         Matrix4::new(
-            kf[0], kf[1], kf[2], kf[3], //
-            0.0, -d * kf[1], 0.0, d * kf[3], //
-            -d * kf[0], 0.0, d * kf[2], 0.0, //
-            -km[0], km[1], -km[2], km[3],
+            kf[0],
+            kf[1],
+            kf[2],
+            kf[3], //
+            0.0,
+            -d * kf[1],
+            0.0,
+            d * kf[3], //
+            -d * kf[0],
+            0.0,
+            d * kf[2],
+            0.0, //
+            -km[0],
+            km[1],
+            -km[2],
+            km[3],
         )
     }
 }

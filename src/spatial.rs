@@ -32,7 +32,7 @@ impl Motion {
         }
     }
     /// A pure rotation rate about z (a revolute joint's motion subspace times its rate).
-    #[inline]
+    #[inline(always)]
     pub fn about_z(rate: f64) -> Self {
         Self {
             ang: Vec3::new(0.0, 0.0, rate),
@@ -40,7 +40,7 @@ impl Motion {
         }
     }
     /// `self x m` (motion cross motion).
-    #[inline]
+    #[inline(always)]
     pub fn cross_motion(&self, m: &Motion) -> Motion {
         Motion {
             ang: self.ang.cross(&m.ang),
@@ -48,7 +48,7 @@ impl Motion {
         }
     }
     /// `self x* f` (motion cross force).
-    #[inline]
+    #[inline(always)]
     pub fn cross_force(&self, f: &Force) -> Force {
         Force {
             ang: self.ang.cross(&f.ang) + self.lin.cross(&f.lin),
@@ -56,7 +56,7 @@ impl Motion {
         }
     }
     /// The power pairing `m . f`.
-    #[inline]
+    #[inline(always)]
     pub fn dot(&self, f: &Force) -> f64 {
         self.ang.dot(&f.ang) + self.lin.dot(&f.lin)
     }
@@ -64,7 +64,7 @@ impl Motion {
 
 impl std::ops::Add for Motion {
     type Output = Motion;
-    #[inline]
+    #[inline(always)]
     fn add(self, o: Motion) -> Motion {
         Motion {
             ang: self.ang + o.ang,
@@ -85,7 +85,7 @@ impl Force {
 
 impl std::ops::Add for Force {
     type Output = Force;
-    #[inline]
+    #[inline(always)]
     fn add(self, o: Force) -> Force {
         Force {
             ang: self.ang + o.ang,
@@ -96,7 +96,7 @@ impl std::ops::Add for Force {
 
 impl std::ops::Sub for Force {
     type Output = Force;
-    #[inline]
+    #[inline(always)]
     fn sub(self, o: Force) -> Force {
         Force {
             ang: self.ang - o.ang,
@@ -117,15 +117,18 @@ pub struct Xform {
 
 impl Xform {
     /// From the child's pose in its parent.
-    #[inline]
-    pub fn from_parent_pose(parent_from_child_rotation: &Mat3, child_origin_in_parent: &Vec3) -> Self {
+    #[inline(always)]
+    pub fn from_parent_pose(
+        parent_from_child_rotation: &Mat3,
+        child_origin_in_parent: &Vec3,
+    ) -> Self {
         Self {
             e: parent_from_child_rotation.transpose(),
             r: *child_origin_in_parent,
         }
     }
     /// Parent motion into child coordinates.
-    #[inline]
+    #[inline(always)]
     pub fn apply_motion(&self, m: &Motion) -> Motion {
         Motion {
             ang: self.e * m.ang,
@@ -133,7 +136,7 @@ impl Xform {
         }
     }
     /// Child force into parent coordinates (`X^T f`).
-    #[inline]
+    #[inline(always)]
     pub fn transpose_force(&self, f: &Force) -> Force {
         let lin = self.e.tr_mul(&f.lin);
         Force {
@@ -142,18 +145,35 @@ impl Xform {
         }
     }
     /// A child rigid-body inertia in parent coordinates (`X^T I X`).
-    #[inline]
+    #[inline(always)]
     pub fn transpose_inertia(&self, i: &Inertia) -> Inertia {
-        let h = self.e.tr_mul(&i.h);
-        let ibar_rot = self.e.tr_mul(&(i.ibar * self.e));
+        let e = &self.e;
+        let h = e.tr_mul(&i.h);
+        // E^T ibar E, symmetric: form ibar E once, then the six distinct entries.
+        let ie = i.ibar * e;
+        let mut rot = [[0.0f64; 3]; 3];
+        for a in 0..3 {
+            for b in a..3 {
+                let v = e[(0, a)] * ie[(0, b)] + e[(1, a)] * ie[(1, b)] + e[(2, a)] * ie[(2, b)];
+                rot[a][b] = v;
+                rot[b][a] = v;
+            }
+        }
+        // ibar_p = ibar - [r]x[h]x - [h + m r]x[r]x, with [a]x[b]x = b a^T - (a.b) 1:
+        // ibar_p = ibar - h r^T - r (h + m r)^T + (r.h + (h + m r).r) 1.
         let r = &self.r;
-        // ibar_p = ibar - [r]x[h]x - [h + m r]x[r]x, with [a]x[b]x = b a^T - (a.b) 1.
         let hm = h + r * i.m;
-        let ibar = ibar_rot - (h * r.transpose() - Mat3::identity() * r.dot(&h))
-            - (r * hm.transpose() - Mat3::identity() * hm.dot(r));
+        let diag = r.dot(&h) + hm.dot(r);
+        let mut ibar = Mat3::zeros();
+        for a in 0..3 {
+            for b in 0..3 {
+                ibar[(a, b)] = rot[a][b] - h[a] * r[b] - r[a] * hm[b];
+            }
+            ibar[(a, a)] += diag;
+        }
         Inertia {
             m: i.m,
-            h: h + r * i.m,
+            h: hm,
             ibar,
         }
     }
@@ -175,8 +195,8 @@ impl Inertia {
     /// From mass, centre of mass and rotational inertia about the centre of mass.
     pub fn from_com(m: f64, com: &Vec3, inertia_about_com: &Mat3) -> Self {
         // ibar_o = I_c - m [c]x[c]x = I_c + m (|c|^2 1 - c c^T).
-        let ibar = inertia_about_com
-            + (Mat3::identity() * com.norm_squared() - com * com.transpose()) * m;
+        let ibar =
+            inertia_about_com + (Mat3::identity() * com.norm_squared() - com * com.transpose()) * m;
         Self {
             m,
             h: com * m,
@@ -196,7 +216,7 @@ impl Inertia {
         }
     }
     /// `I v`.
-    #[inline]
+    #[inline(always)]
     pub fn mul_motion(&self, v: &Motion) -> Force {
         Force {
             ang: self.ibar * v.ang + self.h.cross(&v.lin),
@@ -204,7 +224,7 @@ impl Inertia {
         }
     }
     /// `I` times a unit rotation rate about z: column 3 of the 6x6 matrix.
-    #[inline]
+    #[inline(always)]
     pub fn mul_about_z(&self) -> Force {
         let ez = Vec3::z();
         Force {
@@ -220,7 +240,7 @@ impl Inertia {
 
 impl std::ops::Add for Inertia {
     type Output = Inertia;
-    #[inline]
+    #[inline(always)]
     fn add(self, o: Inertia) -> Inertia {
         Inertia {
             m: self.m + o.m,

@@ -12,18 +12,31 @@ fn run(args: &[&str], stdin: &str) -> (Vec<Value>, bool, String) {
         .stderr(Stdio::piped())
         .spawn()
         .expect("qms runs");
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
     let out = child.wait_with_output().unwrap();
     let lines = String::from_utf8(out.stdout)
         .unwrap()
         .lines()
         .map(|l| serde_json::from_str(l).expect("each answer is JSON"))
         .collect();
-    (lines, out.status.success(), String::from_utf8(out.stderr).unwrap())
+    (
+        lines,
+        out.status.success(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
 }
 
 fn nums(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
 
 #[test]
@@ -39,8 +52,14 @@ fn fk_answers_each_line_and_reports_a_bad_one() {
     assert_eq!(nums(&lines[0]["gripper_rpy"]).len(), 3);
     assert_eq!(nums(&lines[0]["euler_zyx"]).len(), 3);
     let err = lines[1]["error"].as_str().unwrap();
-    assert!(err.contains("line 2") && err.contains("`q`") && err.contains("expected 8 numbers"), "{err}");
-    assert!(lines[2]["position"].is_array(), "the line after a bad one is still served");
+    assert!(
+        err.contains("line 2") && err.contains("`q`") && err.contains("expected 8 numbers"),
+        "{err}"
+    );
+    assert!(
+        lines[2]["position"].is_array(),
+        "the line after a bad one is still served"
+    );
 }
 
 #[test]
@@ -66,10 +85,18 @@ fn ik_gripper_and_rotation_forms() {
     assert!((nums(&lines[1]["solutions"][0]["q"])[3] - 0.25).abs() < 1e-15);
     // Not a rotation.
     let e = lines[2]["error"].as_str().unwrap();
-    assert!(e.contains("line 3") && e.contains("`rotation`") && e.contains("proper rotation"), "{e}");
+    assert!(
+        e.contains("line 3") && e.contains("`rotation`") && e.contains("proper rotation"),
+        "{e}"
+    );
     // Pitch 2.5 rad needs theta2 = -2.5, outside the limits: no choice, and why.
     assert!(lines[3]["chosen"].is_null());
-    assert!(lines[3]["reason"].as_str().unwrap().contains("joint 2 limits"));
+    assert!(
+        lines[3]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("joint 2 limits")
+    );
 }
 
 #[test]
@@ -88,9 +115,16 @@ fn dynamics_hover_and_free_fall() {
     let ddq = nums(&lines[0]["ddq"]);
     assert_eq!(ddq.len(), 8);
     assert!((ddq[2] + 9.81).abs() < 1e-12, "{ddq:?}");
-    assert!(ddq.iter().enumerate().all(|(i, a)| i == 2 || a.abs() < 1e-12));
+    assert!(
+        ddq.iter()
+            .enumerate()
+            .all(|(i, a)| i == 2 || a.abs() < 1e-12)
+    );
     let e = lines[1]["error"].as_str().unwrap();
-    assert!(e.contains("`rotor_speeds_rad_s[1]`") && e.contains(">= 0"), "{e}");
+    assert!(
+        e.contains("`rotor_speeds_rad_s[1]`") && e.contains(">= 0"),
+        "{e}"
+    );
     let e = lines[2]["error"].as_str().unwrap();
     assert!(e.contains("unknown field `payload`"), "{e}");
 }
@@ -111,7 +145,10 @@ fn params_option_changes_the_model_and_bad_files_fail_clearly() {
     std::fs::write(&bad, "[arm]\nlink2_length_m = -0.2\n").unwrap();
     let (lines, ok, stderr) = run(&["fk", "--params", bad.to_str().unwrap()], "");
     assert!(!ok && lines.is_empty());
-    assert!(stderr.contains("bad.toml:2: field `arm.link2_length_m`"), "{stderr}");
+    assert!(
+        stderr.contains("bad.toml:2: field `arm.link2_length_m`"),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

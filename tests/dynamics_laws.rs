@@ -2,13 +2,13 @@
 //! matrix, hover trim, payload momentum.
 
 use proptest::prelude::*;
+use qms::Q;
 use qms::dynamics::{GeneralizedInputs, Vec8};
 use qms::frames::Vec3;
 use qms::params::Params;
 use qms::payload;
 use qms::plant::{Plant, PlantInput, PlantState};
 use qms::rotors::Mixer;
-use qms::Q;
 use std::f64::consts::FRAC_PI_2;
 
 fn plant_with(f: impl FnOnce(&mut Params)) -> Plant {
@@ -56,8 +56,9 @@ fn forward_dynamics_satisfies_lagranges_equations() {
         let mut qm = q;
         qp[i] += h;
         qm[i] -= h;
-        let dl_dqi =
-            (lagrangian(&plant, &qp, &dq, payload) - lagrangian(&plant, &qm, &dq, payload)) / (2.0 * h);
+        let dl_dqi = (lagrangian(&plant, &qp, &dq, payload)
+            - lagrangian(&plant, &qm, &dq, payload))
+            / (2.0 * h);
         residual[i] = dp_dt[i] - dl_dqi;
     }
     let generalized_force = Vec8::from([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, tm[0], tm[1]]);
@@ -91,7 +92,10 @@ fn power_balance_with_thrust_and_torques() {
     let v = bodies[0].velocity;
     let wrench = plant.rotors.body_wrench(&speeds, &v.ang);
     let power = v.dot(&wrench) + tm[0] * dq[6] + tm[1] * dq[7];
-    assert!((de_dt - power).abs() < 1e-6 * power.abs().max(1.0), "{de_dt} vs {power}");
+    assert!(
+        (de_dt - power).abs() < 1e-6 * power.abs().max(1.0),
+        "{de_dt} vs {power}"
+    );
 }
 
 proptest! {
@@ -143,7 +147,10 @@ fn energy_is_conserved_in_free_flight() {
     for _ in 0..10_000 {
         plant.step(&mut state, &input, 1e-3);
         assert!(state.status.is_running(), "{:?}", state.status);
-        let e = plant.multibody.invariants(&state.q, &state.dq, 0.0).total_energy_j();
+        let e = plant
+            .multibody
+            .invariants(&state.q, &state.dq, 0.0)
+            .total_energy_j();
         max_drift = max_drift.max((e - e0).abs());
         max_pitch = max_pitch.max(state.q[4].abs());
     }
@@ -153,9 +160,14 @@ fn energy_is_conserved_in_free_flight() {
     assert!(max_pitch < 1.4);
     let rel_total = max_drift / e0.abs();
     let rel_internal = max_drift / internal_ke0;
-    eprintln!("energy drift: {max_drift:.3e} J, {rel_total:.3e} of |E0|, {rel_internal:.3e} of the internal kinetic energy");
+    eprintln!(
+        "energy drift: {max_drift:.3e} J, {rel_total:.3e} of |E0|, {rel_internal:.3e} of the internal kinetic energy"
+    );
     assert!(rel_total < 1e-8, "relative drift {rel_total:e}");
-    assert!(rel_internal < 1e-6, "drift relative to internal KE {rel_internal:e}");
+    assert!(
+        rel_internal < 1e-6,
+        "drift relative to internal KE {rel_internal:e}"
+    );
 }
 
 /// Zero gravity, no thrust, joint torques only: internal forces leave the total linear
@@ -193,7 +205,9 @@ fn momentum_and_centre_of_mass_are_conserved_under_joint_torques() {
     assert!(max_dl < 1e-10, "angular momentum drifted by {max_dl:e}");
     // The joints really moved, and the body moved in reaction.
     assert!((state.q[6] - 1.4).abs() > 0.05 || (state.q[7] - 0.3).abs() > 0.05);
-    assert!((Vec3::new(state.q[0], state.q[1], state.q[2]) - Vec3::new(0.0, 0.0, 5.0)).norm() > 1e-5);
+    assert!(
+        (Vec3::new(state.q[0], state.q[1], state.q[2]) - Vec3::new(0.0, 0.0, 5.0)).norm() > 1e-5
+    );
 }
 
 #[test]
@@ -227,7 +241,10 @@ fn pick_needs_the_gripper_near_the_payload() {
     let mut state = PlantState::hovering_at(0.0, 0.0, 1.0, 0.0);
     let mut far = payload::Payload::resting(0.15, Vec3::new(1.0, 0.0, 0.815));
     let err = far.pick(mb, &mut state, 0.05).unwrap_err();
-    assert!(err.to_string().contains("1.000 m from the payload"), "{err}");
+    assert!(
+        err.to_string().contains("1.000 m from the payload"),
+        "{err}"
+    );
     assert_eq!(state.payload_kg, 0.0);
     let mut near = payload::Payload::resting(0.15, Vec3::new(0.0, 0.01, 0.815));
     near.pick(mb, &mut state, 0.05).unwrap();

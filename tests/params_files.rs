@@ -43,25 +43,37 @@ fn err_of(text: &str) -> String {
 #[test]
 fn negative_mass_names_file_line_field_and_range() {
     let e = err_of("[quadrotor]\narm_length_m = 0.2\nmass_kg = -1.0\n");
-    assert_eq!(e, "p.toml:3: field `quadrotor.mass_kg`: must be a finite number > 0, got -1");
+    assert_eq!(
+        e,
+        "p.toml:3: field `quadrotor.mass_kg`: must be a finite number > 0, got -1"
+    );
 }
 
 #[test]
 fn nan_is_refused() {
     let e = err_of("[arm]\nlink2_length_m = nan\n");
-    assert!(e.starts_with("p.toml:2: field `arm.link2_length_m`: must be a finite number > 0"), "{e}");
+    assert!(
+        e.starts_with("p.toml:2: field `arm.link2_length_m`: must be a finite number > 0"),
+        "{e}"
+    );
 }
 
 #[test]
 fn infinite_value_is_refused() {
     let e = err_of("[environment]\ngravity_m_s2 = inf\n");
-    assert!(e.starts_with("p.toml:2: field `environment.gravity_m_s2`: must be a finite number >= 0"), "{e}");
+    assert!(
+        e.starts_with("p.toml:2: field `environment.gravity_m_s2`: must be a finite number >= 0"),
+        "{e}"
+    );
 }
 
 #[test]
 fn wrong_type_names_the_field() {
     let e = err_of("[rotors]\nmax_speed_rad_s = \"fast\"\n");
-    assert!(e.starts_with("p.toml:2: field `rotors.max_speed_rad_s`:"), "{e}");
+    assert!(
+        e.starts_with("p.toml:2: field `rotors.max_speed_rad_s`:"),
+        "{e}"
+    );
     assert!(e.contains("expected"), "{e}");
 }
 
@@ -75,25 +87,41 @@ fn unknown_field_is_refused() {
 #[test]
 fn wrong_array_length_is_refused() {
     let e = err_of("[rotors]\nthrust_coefficients_n_s2 = [1e-5, 1e-5, 1e-5]\n");
-    assert!(e.starts_with("p.toml:2: field `rotors.thrust_coefficients_n_s2`:"), "{e}");
+    assert!(
+        e.starts_with("p.toml:2: field `rotors.thrust_coefficients_n_s2`:"),
+        "{e}"
+    );
 }
 
 #[test]
 fn one_bad_coefficient_is_named_by_index() {
     let e = err_of("[rotors]\ndrag_coefficients_n_m_s2 = [1e-7, 0.0, 1e-7, 1e-7]\n");
-    assert!(e.starts_with("p.toml:2: field `rotors.drag_coefficients_n_m_s2[1]`: must be a finite number > 0"), "{e}");
+    assert!(
+        e.starts_with(
+            "p.toml:2: field `rotors.drag_coefficients_n_m_s2[1]`: must be a finite number > 0"
+        ),
+        "{e}"
+    );
 }
 
 #[test]
 fn inverted_joint_range_is_refused() {
     let e = err_of("[arm]\njoint1_min_rad = 1.0\njoint1_max_rad = 0.5\n");
-    assert!(e.starts_with("p.toml:3: field `arm.joint1_max_rad`: must be greater than arm.joint1_min_rad"), "{e}");
+    assert!(
+        e.starts_with(
+            "p.toml:3: field `arm.joint1_max_rad`: must be greater than arm.joint1_min_rad"
+        ),
+        "{e}"
+    );
 }
 
 #[test]
 fn impossible_inertia_is_refused() {
     let e = err_of("[quadrotor]\ninertia_zz_kg_m2 = 1.0\n");
-    assert!(e.contains("field `quadrotor.inertia_zz_kg_m2`") && e.contains("triangle inequality"), "{e}");
+    assert!(
+        e.contains("field `quadrotor.inertia_zz_kg_m2`") && e.contains("triangle inequality"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -104,8 +132,13 @@ fn syntax_error_gives_the_line() {
 
 #[test]
 fn missing_file_is_a_clear_error() {
-    let e = Params::load(Path::new("/nonexistent/qms.toml")).unwrap_err().to_string();
-    assert!(e.starts_with("/nonexistent/qms.toml: cannot read the file"), "{e}");
+    let e = Params::load(Path::new("/nonexistent/qms.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("/nonexistent/qms.toml: cannot read the file"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -24,7 +24,11 @@ fn hover_holds_still() {
     }
     assert!(s.status.is_running());
     assert!((s.time_s - 2.0).abs() < 1e-9);
-    assert!(s.q.iter().zip(PlantState::hovering_at(0.0, 0.0, 1.0, 0.0).q).all(|(a, b)| (a - b).abs() < 1e-9));
+    assert!(
+        s.q.iter()
+            .zip(PlantState::hovering_at(0.0, 0.0, 1.0, 0.0).q)
+            .all(|(a, b)| (a - b).abs() < 1e-9)
+    );
 }
 
 #[test]
@@ -49,7 +53,9 @@ fn bad_time_step_stops_with_a_reason() {
     let plant = Plant::new(Params::default()).unwrap();
     let mut s = PlantState::hovering_at(0.0, 0.0, 1.0, 0.0);
     plant.step(&mut s, &hover_input(&plant, 0.0), -1e-3);
-    assert!(matches!(&s.status, SimStatus::Diverged { reason, .. } if reason.contains("time step")));
+    assert!(
+        matches!(&s.status, SimStatus::Diverged { reason, .. } if reason.contains("time step"))
+    );
 }
 
 #[test]
@@ -120,7 +126,11 @@ fn motor_lag_follows_its_time_constant() {
         plant.step(&mut s, &input, 1e-4);
     }
     let want = 500.0 * (1.0 - (-1.0f64).exp());
-    assert!((s.rotor_speeds_rad_s[0] - want).abs() < 1e-6, "{} vs {want}", s.rotor_speeds_rad_s[0]);
+    assert!(
+        (s.rotor_speeds_rad_s[0] - want).abs() < 1e-6,
+        "{} vs {want}",
+        s.rotor_speeds_rad_s[0]
+    );
     // Slowing down uses the down constant (0.025 s).
     let w0 = s.rotor_speeds_rad_s[0];
     for _ in 0..250 {
