@@ -4,6 +4,30 @@
 //!
 //! This crate's core (every module here) has no GUI dependency. Conventions are those of
 //! `MODEL.md`: SI units, radians, Z up, `q = [X, Y, Z, phi, theta, psi, theta1, theta2]`.
+//!
+//! ```
+//! use qms::{Params, Plant, PlantInput, PlantState};
+//! use qms::rotors::Mixer;
+//!
+//! let plant = Plant::new(Params::default()).expect("Table 1 is valid");
+//! // Hovering at Z = 1 m with the arm hanging: the gripper is 0.185 m below the body.
+//! let mut state = PlantState::hovering_at(0.0, 0.0, 1.0, 0.0);
+//! let ee = plant.multibody.geometry.forward(&state.q);
+//! assert!((ee.position[2] - 0.815).abs() < 1e-12);
+//!
+//! // The mixer (eq. 43) gives the rotor speeds that hold the total weight.
+//! let mixer = Mixer::new(&plant.rotors).unwrap();
+//! let weight_n = plant.multibody.total_mass_kg(0.0) * 9.81;
+//! let input = PlantInput {
+//!     rotor_speed_commands_rad_s: mixer.mix(weight_n, [0.0; 3]).speeds_rad_s,
+//!     joint_torques_nm: [0.0; 2],
+//! };
+//! for _ in 0..1000 {
+//!     plant.step(&mut state, &input, 1e-3); // RK4, 1 ms
+//! }
+//! assert!(state.status.is_running());
+//! assert!((state.q[2] - 1.0).abs() < 1e-9);
+//! ```
 
 pub mod dynamics;
 pub mod frames;

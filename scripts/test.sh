@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# QMS: the whole test suite. Installs what it needs that is missing, then runs every check
+# CI runs. Usage: bash scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "toolchain: rustfmt and clippy components"
+if ! command -v cargo >/dev/null 2>&1; then
+  echo "cargo is not on PATH: install Rust (rustup) first" >&2
+  exit 1
+fi
+for component in rustfmt clippy; do
+  if ! rustup component list --installed 2>/dev/null | grep -q "^${component}"; then
+    echo "installing the ${component} component"
+    rustup component add "${component}"
+  fi
+done
+
+step "rustfmt check"
+cargo fmt --all -- --check
+
+step "clippy, default features (-D warnings)"
+cargo clippy --all-targets --locked -- -D warnings
+
+step "clippy, core only (--no-default-features, -D warnings)"
+cargo clippy --all-targets --locked --no-default-features -- -D warnings
+
+step "the core depends on no GUI crate"
+gui=$(cargo tree --locked --no-default-features -e normal --prefix none | grep -E '^(egui|eframe|wgpu|winit)[ -]' || true)
+if [ -n "$gui" ]; then
+  echo "the core (--no-default-features) pulls in GUI crates:" >&2
+  echo "$gui" >&2
+  exit 1
+fi
+echo "none"
+
+step "tests, default features"
+cargo test --locked
+
+step "tests, core only (--no-default-features)"
+cargo test --locked --no-default-features
+
+step "all checks passed"
