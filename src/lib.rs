@@ -29,6 +29,7 @@
 //! assert!((state.q[2] - 1.0).abs() < 1e-9);
 //! ```
 
+pub mod control;
 pub mod dynamics;
 pub mod frames;
 pub mod integrator;
@@ -38,7 +39,11 @@ pub mod params;
 pub mod payload;
 pub mod plant;
 pub mod rotors;
+pub mod run;
+pub mod scenario;
+pub mod simulation;
 pub mod spatial;
+pub mod trajectory;
 
 pub use dynamics::Multibody;
 pub use kinematics::{ArmGeometry, Q};

@@ -1,0 +1,593 @@
+//! Scenario files (TOML): start state, timed end-effector waypoints, payload events,
+//! controller and gain overrides, parameter overrides, plant and control rates, duration.
+//!
+//! A scenario is checked completely before a run: every field's range, the order of times,
+//! and every waypoint through the inverse kinematics (reachable with the arm below the body,
+//! within the joint limits, the vehicle above the ground). Errors name the file, the line and
+//! the field, and say what is allowed.
+
+use crate::control::{
+    CHANNELS, CascadeSettings, Controller, ControllerKind, FmrlcConfig, FmrlcGains, RicConfig,
+    RicGains,
+};
+use crate::frames::Vec3;
+use crate::kinematics::idx;
+use crate::params::{FieldError, Params, ParamsError, locate_field_error, parse_toml};
+use crate::plant::{Plant, PlantState};
+use crate::rotors::{Mixer, RotorModel};
+use crate::simulation::{MixerModel, PayloadAction, PayloadEvent, ReferencePlan, Simulation};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Plant, controller and logging rates.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Rates {
+    /// Plant (RK4) step, s.
+    pub plant_dt_s: f64,
+    /// RIC period, s (a whole multiple of the plant step).
+    pub ric_dt_s: f64,
+    /// FMRLC and direct fuzzy period T_f, s.
+    pub fmrlc_dt_s: f64,
+    /// Recording period of the CSV and the figures, s.
+    pub log_dt_s: f64,
+}
+
+impl Default for Rates {
+    fn default() -> Self {
+        Self {
+            plant_dt_s: 0.001,
+            ric_dt_s: 0.001,
+            fmrlc_dt_s: 0.01,
+            log_dt_s: 0.01,
+        }
+    }
+}
+
+/// The start state: hovering at rest.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Start {
+    /// Body position (X, Y, Z), m.
+    pub position_m: [f64; 3],
+    /// Yaw psi, rad.
+    pub yaw_rad: f64,
+    /// Joint 1, rad.
+    pub theta1_rad: f64,
+    /// Joint 2, rad.
+    pub theta2_rad: f64,
+}
+
+impl Default for Start {
+    fn default() -> Self {
+        Self {
+            position_m: [0.0, 0.0, 1.0],
+            yaw_rad: 0.0,
+            theta1_rad: std::f64::consts::FRAC_PI_2,
+            theta2_rad: 0.0,
+        }
+    }
+}
+
+/// A move of the end effector to a pose, from `start_s` to `end_s`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Waypoint {
+    /// When the move starts, s.
+    pub start_s: f64,
+    /// When the end effector arrives, s.
+    pub end_s: f64,
+    /// End-effector position, m.
+    pub ee_position_m: [f64; 3],
+    /// Gripper roll, pitch, yaw relative to the hanging home pose, rad.
+    pub gripper_rpy_rad: [f64; 3],
+}
+
+/// A payload event as written in a file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventSpec {
+    /// When, s.
+    pub time_s: f64,
+    /// `pick` or `place`.
+    pub action: String,
+    /// The payload's mass for `pick`, kg.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+}
+
+/// Optional overrides of one RIC channel's gains.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RicOverride {
+    /// kp.
+    pub kp: Option<f64>,
+    /// kd.
+    pub kd: Option<f64>,
+    /// kp_i.
+    pub kp_i: Option<f64>,
+    /// kd_i.
+    pub kd_i: Option<f64>,
+    /// ki_i.
+    pub ki_i: Option<f64>,
+    /// tau_c.
+    pub tau_c: Option<f64>,
+}
+
+/// Optional overrides of one FMRLC channel's gains.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FmrlcOverride {
+    /// g_e.
+    pub g_e: Option<f64>,
+    /// g_c.
+    pub g_c: Option<f64>,
+    /// g_u.
+    pub g_u: Option<f64>,
+    /// g_ye.
+    pub g_ye: Option<f64>,
+    /// g_yc.
+    pub g_yc: Option<f64>,
+    /// g_p.
+    pub g_p: Option<f64>,
+    /// w_m, rad/s.
+    pub omega_m_rad_s: Option<f64>,
+    /// zeta_m.
+    pub zeta_m: Option<f64>,
+}
+
+/// Optional overrides of the cascade settings.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CascadeOverride {
+    /// Desired tilt limit, rad.
+    pub max_tilt_rad: Option<f64>,
+}
+
+/// The controller's mixer model, when it differs from the plant's rotors.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MixerOverride {
+    /// KF1..KF4 the mixer assumes, N s^2.
+    pub thrust_coefficients_n_s2: [f64; 4],
+    /// KM1..KM4 the mixer assumes, N m s^2.
+    pub drag_coefficients_n_m_s2: [f64; 4],
+}
+
+/// A scenario file as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// A title.
+    #[serde(default)]
+    pub name: String,
+    /// How long the run lasts, s.
+    pub duration_s: f64,
+    /// The controller `qms run` uses without `--controller`: `ric`, `fmrlc` or `dflc`.
+    #[serde(default = "default_controller")]
+    pub controller: String,
+    /// Rates.
+    #[serde(default)]
+    pub rates: Rates,
+    /// Start state.
+    #[serde(default)]
+    pub start: Start,
+    /// End-effector moves, in time order.
+    #[serde(default)]
+    pub waypoints: Vec<Waypoint>,
+    /// Payload events, in time order.
+    #[serde(default)]
+    pub events: Vec<EventSpec>,
+    /// Plant parameter overrides (the fields of a parameter file).
+    #[serde(default)]
+    pub params: Params,
+    /// RIC gain overrides per channel (`x`, `y`, `z`, `phi`, `theta`, `psi`, `theta1`,
+    /// `theta2`).
+    #[serde(default)]
+    pub ric: BTreeMap<String, RicOverride>,
+    /// FMRLC gain overrides per channel.
+    #[serde(default)]
+    pub fmrlc: BTreeMap<String, FmrlcOverride>,
+    /// Cascade overrides.
+    #[serde(default)]
+    pub cascade: CascadeOverride,
+    /// The mixer's rotor model, when it is not the plant's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mixer: Option<MixerOverride>,
+}
+
+fn default_controller() -> String {
+    "ric".to_owned()
+}
+
+/// A checked scenario, ready to build simulations from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// The file's contents.
+    pub file: ScenarioFile,
+    /// The default controller.
+    pub controller: ControllerKind,
+    /// The desired trajectory (waypoints through the inverse kinematics).
+    pub plan: ReferencePlan,
+    /// Payload events.
+    pub events: Vec<PayloadEvent>,
+    /// RIC gains with overrides applied.
+    pub ric: RicConfig,
+    /// FMRLC gains with overrides applied.
+    pub fmrlc: FmrlcConfig,
+    /// Cascade settings.
+    pub cascade: CascadeSettings,
+}
+
+fn channel_index(name: &str) -> Option<usize> {
+    CHANNELS.iter().position(|c| c.eq_ignore_ascii_case(name))
+}
+
+fn field(errors: &mut Vec<FieldError>, field: String, message: String) {
+    errors.push(FieldError { field, message });
+}
+
+fn check_positive(errors: &mut Vec<FieldError>, name: &str, v: f64) {
+    if !(v.is_finite() && v > 0.0) {
+        field(errors, name.to_owned(), format!("must be a finite number > 0, got {v}"));
+    }
+}
+
+fn check_finite_all(errors: &mut Vec<FieldError>, name: &str, v: &[f64]) {
+    for (i, x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            field(errors, format!("{name}[{i}]"), format!("must be a finite number, got {x}"));
+        }
+    }
+}
+
+/// Joint inertias about each joint at home (fixed base), kg m^2: the scale of the default
+/// joint gains (see [`RicConfig::table2`]).
+pub fn joint_inertias_at_home(params: &Params) -> [f64; 2] {
+    let a = &params.arm;
+    let (l1, l2) = (a.link1_length_m, a.link2_length_m);
+    let j2 = a.link2_mass_kg * l2 * l2 / 3.0;
+    let j1 = a.link1_mass_kg * l1 * l1 / 3.0
+        + a.link2_mass_kg * (l1 * l1 + l1 * l2 + l2 * l2 / 3.0);
+    [j1, j2]
+}
+
+impl Scenario {
+    /// Parse and check scenario text. `file` labels errors.
+    pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Scenario, ParamsError> {
+        let parsed: ScenarioFile = parse_toml(text, file)?;
+        Self::check(parsed).map_err(|e| locate_field_error(text, file, e))
+    }
+
+    /// Read and check a scenario file.
+    pub fn load(path: &Path) -> Result<Scenario, ParamsError> {
+        let text = std::fs::read_to_string(path).map_err(|err| ParamsError {
+            file: Some(path.to_owned()),
+            line: None,
+            field: None,
+            message: format!("cannot read the file: {err}"),
+        })?;
+        Self::from_toml_str(&text, Some(path))
+    }
+
+    /// The built-in paper scenario (the text of `assets/scenarios/paper.toml`).
+    pub fn paper() -> Scenario {
+        Self::from_toml_str(PAPER_SCENARIO, None).expect("the built-in scenario is valid")
+    }
+
+    /// Check a parsed file; the first problem found is returned.
+    pub fn check(file: ScenarioFile) -> Result<Scenario, FieldError> {
+        let mut e = Vec::new();
+        // Parameters.
+        for pe in file.params.validate() {
+            field(&mut e, format!("params.{}", pe.field), pe.message);
+        }
+        if let Some(first) = e.into_iter().next() {
+            return Err(first);
+        }
+        let mut e = Vec::new();
+        let controller = match ControllerKind::parse(&file.controller) {
+            Some(k) => k,
+            None => {
+                return Err(FieldError {
+                    field: "controller".into(),
+                    message: format!(
+                        "unknown controller `{}` (allowed: ric, fmrlc, dflc)",
+                        file.controller
+                    ),
+                });
+            }
+        };
+        check_positive(&mut e, "duration_s", file.duration_s);
+        let r = &file.rates;
+        check_positive(&mut e, "rates.plant_dt_s", r.plant_dt_s);
+        check_positive(&mut e, "rates.ric_dt_s", r.ric_dt_s);
+        check_positive(&mut e, "rates.fmrlc_dt_s", r.fmrlc_dt_s);
+        check_positive(&mut e, "rates.log_dt_s", r.log_dt_s);
+        if e.is_empty() {
+            if r.plant_dt_s > 0.01 {
+                field(&mut e, "rates.plant_dt_s".into(), format!("must be at most 0.01 s for RK4 on this plant, got {}", r.plant_dt_s));
+            }
+            for (name, dt) in [
+                ("rates.ric_dt_s", r.ric_dt_s),
+                ("rates.fmrlc_dt_s", r.fmrlc_dt_s),
+                ("rates.log_dt_s", r.log_dt_s),
+            ] {
+                let n = dt / r.plant_dt_s;
+                if n < 1.0 - 1e-9 || (n - n.round()).abs() > 1e-6 {
+                    field(&mut e, name.into(), format!(
+                        "must be a whole multiple (>= 1) of rates.plant_dt_s = {} s, got {dt}",
+                        r.plant_dt_s
+                    ));
+                }
+            }
+            if file.duration_s / r.plant_dt_s > 1e8 {
+                field(&mut e, "duration_s".into(), "needs more than 1e8 plant steps: shorten it or enlarge rates.plant_dt_s".into());
+            }
+        }
+        let s = &file.start;
+        check_finite_all(&mut e, "start.position_m", &s.position_m);
+        check_finite_all(&mut e, "start.yaw_rad", &[s.yaw_rad]);
+        check_finite_all(&mut e, "start.theta1_rad", &[s.theta1_rad]);
+        check_finite_all(&mut e, "start.theta2_rad", &[s.theta2_rad]);
+        if let Some(first) = e.into_iter().next() {
+            return Err(first);
+        }
+        let plant = Plant::new(file.params.clone()).map_err(|mut v| v.remove(0))?;
+        let geometry = plant.multibody.geometry;
+        let start_q = [
+            s.position_m[0],
+            s.position_m[1],
+            s.position_m[2],
+            0.0,
+            0.0,
+            s.yaw_rad,
+            s.theta1_rad,
+            s.theta2_rad,
+        ];
+        if !geometry.within_limits(s.theta1_rad, s.theta2_rad) {
+            return Err(FieldError {
+                field: "start.theta1_rad".into(),
+                message: format!(
+                    "the start joints ({}, {}) rad are outside the joint limits theta1 in [{}, {}], theta2 in [{}, {}]",
+                    s.theta1_rad, s.theta2_rad, geometry.joint1_limits_rad.0, geometry.joint1_limits_rad.1,
+                    geometry.joint2_limits_rad.0, geometry.joint2_limits_rad.1
+                ),
+            });
+        }
+        if let Some(why) = plant.ground_contact(&start_q) {
+            return Err(FieldError {
+                field: "start.position_m".into(),
+                message: format!("the start pose is on or below the ground: {why}"),
+            });
+        }
+        let mut plan = ReferencePlan::hold([
+            start_q[idx::X],
+            start_q[idx::Y],
+            start_q[idx::Z],
+            start_q[idx::PSI],
+            start_q[idx::THETA1],
+            start_q[idx::THETA2],
+        ]);
+        let mut prev_end = 0.0;
+        for (i, w) in file.waypoints.iter().enumerate() {
+            let f = |name: &str| format!("waypoints[{i}].{name}");
+            let mut e = Vec::new();
+            check_finite_all(&mut e, &f("ee_position_m"), &w.ee_position_m);
+            check_finite_all(&mut e, &f("gripper_rpy_rad"), &w.gripper_rpy_rad);
+            if !(w.start_s.is_finite() && w.start_s >= prev_end) {
+                field(&mut e, f("start_s"), format!(
+                    "must be a finite time at or after the previous move's end ({prev_end} s), got {}",
+                    w.start_s
+                ));
+            } else if !(w.end_s.is_finite() && w.end_s > w.start_s) {
+                field(&mut e, f("end_s"), format!("must be later than start_s ({} s), got {}", w.start_s, w.end_s));
+            } else if w.end_s > file.duration_s {
+                field(&mut e, f("end_s"), format!("must be within the run (duration_s = {} s), got {}", file.duration_s, w.end_s));
+            }
+            if let Some(first) = e.into_iter().next() {
+                return Err(first);
+            }
+            let ik = geometry
+                .inverse_gripper(&Vec3::from(w.ee_position_m), w.gripper_rpy_rad, Some(plan.last_target()[3]))
+                .map_err(|err| FieldError { field: f("gripper_rpy_rad"), message: err.to_string() })?;
+            let sol = ik.chosen_solution().ok_or_else(|| FieldError {
+                field: f("gripper_rpy_rad"),
+                message: format!(
+                    "the pose is not reachable: {}",
+                    ik.reason.clone().unwrap_or_default()
+                ),
+            })?;
+            let q = sol.full_q();
+            if let Some(why) = plant.ground_contact(&q) {
+                return Err(FieldError {
+                    field: f("ee_position_m"),
+                    message: format!("reaching this pose puts the vehicle into the ground: {why}"),
+                });
+            }
+            plan.push_move(w.start_s, w.end_s, sol.q);
+            prev_end = w.end_s;
+        }
+        let mut events = Vec::new();
+        let mut holding = false;
+        let mut prev_t = 0.0;
+        for (i, ev) in file.events.iter().enumerate() {
+            let f = |name: &str| format!("events[{i}].{name}");
+            if !(ev.time_s.is_finite() && ev.time_s >= prev_t && ev.time_s <= file.duration_s) {
+                return Err(FieldError {
+                    field: f("time_s"),
+                    message: format!(
+                        "must be a time in [{prev_t}, {}] s (events in time order, within the run), got {}",
+                        file.duration_s, ev.time_s
+                    ),
+                });
+            }
+            let action = match (ev.action.as_str(), ev.mass_kg) {
+                ("pick", Some(m)) if m.is_finite() && m > 0.0 => {
+                    if holding {
+                        return Err(FieldError { field: f("action"), message: "a pick while the gripper already holds a payload".into() });
+                    }
+                    holding = true;
+                    PayloadAction::Pick { mass_kg: m }
+                }
+                ("pick", Some(m)) => {
+                    return Err(FieldError { field: f("mass_kg"), message: format!("must be a finite number > 0 kg, got {m}") });
+                }
+                ("pick", None) => {
+                    return Err(FieldError { field: f("mass_kg"), message: "a pick needs the payload's mass_kg (> 0)".into() });
+                }
+                ("place", None) => {
+                    if !holding {
+                        return Err(FieldError { field: f("action"), message: "a place while the gripper holds nothing".into() });
+                    }
+                    holding = false;
+                    PayloadAction::Place
+                }
+                ("place", Some(_)) => {
+                    return Err(FieldError { field: f("mass_kg"), message: "a place takes no mass_kg".into() });
+                }
+                (other, _) => {
+                    return Err(FieldError { field: f("action"), message: format!("unknown action `{other}` (allowed: pick, place)") });
+                }
+            };
+            events.push(PayloadEvent { time_s: ev.time_s, action });
+            prev_t = ev.time_s;
+        }
+        // Gains.
+        let mut ric = RicConfig::table2(joint_inertias_at_home(&file.params));
+        for (name, o) in &file.ric {
+            let c = channel_index(name).ok_or_else(|| FieldError {
+                field: format!("ric.{name}"),
+                message: format!("unknown channel (allowed: {})", CHANNELS.join(", ")),
+            })?;
+            let g: &mut RicGains = &mut ric.gains[c];
+            for (key, slot, value, positive) in [
+                ("kp", &mut g.kp, o.kp, false),
+                ("kd", &mut g.kd, o.kd, false),
+                ("kp_i", &mut g.kp_i, o.kp_i, false),
+                ("kd_i", &mut g.kd_i, o.kd_i, false),
+                ("ki_i", &mut g.ki_i, o.ki_i, false),
+                ("tau_c", &mut g.tau_c, o.tau_c, true),
+            ] {
+                if let Some(v) = value {
+                    let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+                    if !ok {
+                        return Err(FieldError {
+                            field: format!("ric.{name}.{key}"),
+                            message: format!("must be a finite number {} 0, got {v}", if positive { ">" } else { ">=" }),
+                        });
+                    }
+                    *slot = v;
+                }
+            }
+        }
+        let mut fmrlc = FmrlcConfig::tuned();
+        for (name, o) in &file.fmrlc {
+            let c = channel_index(name).ok_or_else(|| FieldError {
+                field: format!("fmrlc.{name}"),
+                message: format!("unknown channel (allowed: {})", CHANNELS.join(", ")),
+            })?;
+            let g: &mut FmrlcGains = &mut fmrlc.gains[c];
+            for (key, slot, value, positive) in [
+                ("g_e", &mut g.g_e, o.g_e, true),
+                ("g_c", &mut g.g_c, o.g_c, true),
+                ("g_u", &mut g.g_u, o.g_u, true),
+                ("g_ye", &mut g.g_ye, o.g_ye, true),
+                ("g_yc", &mut g.g_yc, o.g_yc, true),
+                ("g_p", &mut g.g_p, o.g_p, false),
+                ("omega_m_rad_s", &mut g.omega_m_rad_s, o.omega_m_rad_s, true),
+                ("zeta_m", &mut g.zeta_m, o.zeta_m, true),
+            ] {
+                if let Some(v) = value {
+                    let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+                    if !ok {
+                        return Err(FieldError {
+                            field: format!("fmrlc.{name}.{key}"),
+                            message: format!("must be a finite number {} 0, got {v}", if positive { ">" } else { ">=" }),
+                        });
+                    }
+                    *slot = v;
+                }
+            }
+        }
+        let mut cascade = CascadeSettings {
+            nominal_mass_kg: plant.multibody.total_mass_kg(0.0),
+            gravity_m_s2: file.params.environment.gravity_m_s2,
+            ..CascadeSettings::default()
+        };
+        if let Some(t) = file.cascade.max_tilt_rad {
+            if !(t.is_finite() && t > 0.0 && t < 1.5) {
+                return Err(FieldError { field: "cascade.max_tilt_rad".into(), message: format!("must be in (0, 1.5) rad, got {t}") });
+            }
+            cascade.max_tilt_rad = t;
+        }
+        if let Some(m) = &file.mixer {
+            let mut e = Vec::new();
+            for i in 0..4 {
+                check_positive(&mut e, &format!("mixer.thrust_coefficients_n_s2[{i}]"), m.thrust_coefficients_n_s2[i]);
+                check_positive(&mut e, &format!("mixer.drag_coefficients_n_m_s2[{i}]"), m.drag_coefficients_n_m_s2[i]);
+            }
+            if let Some(first) = e.into_iter().next() {
+                return Err(first);
+            }
+        }
+        Ok(Scenario { file, controller, plan, events, ric, fmrlc, cascade })
+    }
+
+    /// The start state of the plant.
+    pub fn start_state(&self) -> PlantState {
+        let s = &self.file.start;
+        let mut st = PlantState::hovering_at(s.position_m[0], s.position_m[1], s.position_m[2], s.yaw_rad);
+        st.q[idx::THETA1] = s.theta1_rad;
+        st.q[idx::THETA2] = s.theta2_rad;
+        st
+    }
+
+    /// The closed-loop system with `kind` (and, if given, a mixer model overriding the
+    /// scenario's: identified coefficients).
+    pub fn simulation(&self, kind: ControllerKind, mixer_override: Option<&MixerOverride>) -> Simulation {
+        let plant = Plant::new(self.file.params.clone()).expect("checked");
+        let rates = &self.file.rates;
+        let period = match kind {
+            ControllerKind::Ric => rates.ric_dt_s,
+            ControllerKind::Fmrlc | ControllerKind::Dflc => rates.fmrlc_dt_s,
+        };
+        let controller = Controller::new(kind, self.ric, self.fmrlc, self.cascade, period);
+        let mut model = plant.rotors.clone();
+        let mixer_model = match mixer_override.or(self.file.mixer.as_ref()) {
+            Some(m) => {
+                model = RotorModel { kf: m.thrust_coefficients_n_s2, km: m.drag_coefficients_n_m_s2, ..model };
+                MixerModel::Given {
+                    thrust_coefficients_n_s2: m.thrust_coefficients_n_s2,
+                    drag_coefficients_n_m_s2: m.drag_coefficients_n_m_s2,
+                }
+            }
+            None => MixerModel::Plant,
+        };
+        let mixer = Mixer::new(&model).expect("positive coefficients give an invertible G~");
+        Simulation {
+            plant,
+            controller,
+            mixer,
+            mixer_model,
+            plan: self.plan.clone(),
+            events: self.events.clone(),
+            plant_dt_s: rates.plant_dt_s,
+            control_every: (period / rates.plant_dt_s).round() as u64,
+        }
+    }
+
+    /// Plant steps in the run.
+    pub fn total_steps(&self) -> u64 {
+        (self.file.duration_s / self.file.rates.plant_dt_s).round() as u64
+    }
+
+    /// Plant steps per log sample.
+    pub fn log_every(&self) -> u64 {
+        (self.file.rates.log_dt_s / self.file.rates.plant_dt_s).round() as u64
+    }
+}
+
+/// The paper scenario, built in (identical to `assets/scenarios/paper.toml`).
+pub const PAPER_SCENARIO: &str = include_str!("../assets/scenarios/paper.toml");

@@ -1,0 +1,292 @@
+//! The closed loop of the paper's Fig. 5 as one system: reference plan (waypoints through the
+//! inverse kinematics, quintic trajectories) -> controller (zero-order hold at its own period)
+//! -> mixer (eq. 43) -> plant (RK4 at the plant step), with timed payload events.
+//!
+//! [`Simulation`] holds no state; [`SimState`] holds everything that evolves, so several runs
+//! can go side by side and a run can be replayed from a copied state.
+
+use crate::control::{ControlOutput, Controller, ControllerState, SaturationFeedback, Setpoint};
+use crate::frames::wrap_angle;
+use crate::kinematics::{EePose, Q};
+use crate::payload;
+use crate::plant::{ActuatorSaturation, Plant, PlantInput, PlantState};
+use crate::rotors::{Mixer, MixerOutput};
+use crate::trajectory::Quintic;
+
+/// One move of the commanded coordinates `(X, Y, Z, psi, theta1, theta2)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segment {
+    /// When the move starts, s.
+    pub start_s: f64,
+    /// When it arrives, s.
+    pub end_s: f64,
+    /// From (psi continuous, not wrapped).
+    pub from: [f64; 6],
+    /// To (psi continuous: `from` plus the shorter way round).
+    pub to: [f64; 6],
+    quintics: [Quintic; 6],
+}
+
+/// The desired trajectory: a start pose and moves; holds between them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReferencePlan {
+    /// Where it starts.
+    pub start: [f64; 6],
+    /// The moves, ordered and not overlapping.
+    pub segments: Vec<Segment>,
+}
+
+impl ReferencePlan {
+    /// A plan that holds `start`.
+    pub fn hold(start: [f64; 6]) -> Self {
+        Self {
+            start,
+            segments: Vec::new(),
+        }
+    }
+
+    /// Where the plan ends up after its last move (psi continuous).
+    pub fn last_target(&self) -> [f64; 6] {
+        self.segments.last().map_or(self.start, |s| s.to)
+    }
+
+    /// Append a rest-to-rest move to `target` (psi wrapped or not: the shorter way is taken)
+    /// over `[start_s, end_s]`. The caller keeps moves ordered.
+    pub fn push_move(&mut self, start_s: f64, end_s: f64, target: [f64; 6]) {
+        let from = self.last_target();
+        let mut to = target;
+        to[3] = from[3] + wrap_angle(target[3] - from[3]);
+        let duration = end_s - start_s;
+        let quintics = std::array::from_fn(|i| Quintic::rest_to_rest(from[i], to[i], duration));
+        self.segments.push(Segment {
+            start_s,
+            end_s,
+            from,
+            to,
+            quintics,
+        });
+    }
+
+    /// Replace the rest of the plan from `t_s` on by one move from the desired position at
+    /// `t_s` to `target` over `duration_s` (used when a user retargets). The plan is valid
+    /// from `t_s` on.
+    pub fn retarget(&mut self, t_s: f64, duration_s: f64, target: [f64; 6]) {
+        self.start = self.sample(t_s).q6.map(|s| s.pos);
+        self.segments.clear();
+        self.push_move(t_s, t_s + duration_s, target);
+    }
+
+    /// The desired sample at `t_s`.
+    pub fn sample(&self, t_s: f64) -> Setpoint {
+        let mut current = Setpoint::rest(self.start);
+        for seg in &self.segments {
+            if t_s < seg.start_s {
+                break;
+            }
+            if t_s < seg.end_s {
+                let tau = t_s - seg.start_s;
+                current.q6 = std::array::from_fn(|i| seg.quintics[i].sample(tau));
+                return current;
+            }
+            current = Setpoint::rest(seg.to);
+        }
+        current
+    }
+}
+
+/// A timed payload action.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "action", rename_all = "lowercase")]
+pub enum PayloadAction {
+    /// Attach a payload of this mass at the gripper.
+    Pick {
+        /// kg.
+        mass_kg: f64,
+    },
+    /// Release the payload where the gripper is.
+    Place,
+}
+
+/// A payload action at a time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PayloadEvent {
+    /// When, s.
+    pub time_s: f64,
+    /// What.
+    pub action: PayloadAction,
+}
+
+/// What happened when an event fired.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct EventRecord {
+    /// Simulation time, s.
+    pub time_s: f64,
+    /// The action.
+    pub action: PayloadAction,
+    /// Where the gripper was, m.
+    pub gripper_position_m: [f64; 3],
+    /// `None` when it worked; why not otherwise.
+    pub error: Option<String>,
+}
+
+/// Which rotor model the controller's mixer uses.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "model", rename_all = "snake_case")]
+pub enum MixerModel {
+    /// The plant's own coefficients.
+    Plant,
+    /// Coefficients given separately (for example identified ones): the plant keeps its own.
+    Given {
+        /// KF1..KF4, N s^2.
+        thrust_coefficients_n_s2: [f64; 4],
+        /// KM1..KM4, N m s^2.
+        drag_coefficients_n_m_s2: [f64; 4],
+    },
+}
+
+/// The closed-loop system. Holds no state.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    /// The plant.
+    pub plant: Plant,
+    /// The controller.
+    pub controller: Controller,
+    /// The mixer (built from `mixer_model`).
+    pub mixer: Mixer,
+    /// Which rotor model the mixer was built from.
+    pub mixer_model: MixerModel,
+    /// The desired trajectory.
+    pub plan: ReferencePlan,
+    /// Timed payload events, in time order.
+    pub events: Vec<PayloadEvent>,
+    /// The plant step, s.
+    pub plant_dt_s: f64,
+    /// Plant steps per controller period.
+    pub control_every: u64,
+}
+
+/// Everything that evolves in a closed-loop run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimState {
+    /// The plant.
+    pub plant: PlantState,
+    /// The controller.
+    pub controller: ControllerState,
+    /// The last controller output (held between controller steps).
+    pub output: ControlOutput,
+    /// The last mixer output.
+    pub mixer_output: MixerOutput,
+    /// The last plant step's actuator clamps.
+    pub saturation: ActuatorSaturation,
+    /// The desired trajectory at the last controller step.
+    pub setpoint: Setpoint,
+    /// Plant steps taken.
+    pub steps: u64,
+    /// Index of the next payload event.
+    pub next_event: usize,
+    /// What the payload events did.
+    pub event_log: Vec<EventRecord>,
+}
+
+impl Simulation {
+    /// A fresh closed-loop state around a plant state.
+    pub fn initial_state(&self, plant: PlantState) -> SimState {
+        SimState {
+            plant,
+            controller: self.controller.initial_state(),
+            output: ControlOutput::default(),
+            mixer_output: MixerOutput::default(),
+            saturation: ActuatorSaturation::default(),
+            setpoint: self.plan.sample(0.0),
+            steps: 0,
+            next_event: 0,
+            event_log: Vec::new(),
+        }
+    }
+
+    /// Whether the controller runs before the next plant step.
+    pub fn control_due(&self, s: &SimState) -> bool {
+        s.steps % self.control_every == 0
+    }
+
+    /// Fire the payload events that are due.
+    pub fn fire_events(&self, s: &mut SimState) {
+        let eps = 0.5 * self.plant_dt_s;
+        while let Some(ev) = self.events.get(s.next_event) {
+            if ev.time_s > s.plant.time_s + eps {
+                break;
+            }
+            let mb = &self.plant.multibody;
+            let at = mb.geometry.link_poses(&s.plant.q).world_from_ee.translation;
+            let result = match ev.action {
+                PayloadAction::Pick { mass_kg } => payload::attach(mb, &mut s.plant, mass_kg),
+                PayloadAction::Place => payload::detach(mb, &mut s.plant).map(|_| ()),
+            };
+            s.event_log.push(EventRecord {
+                time_s: s.plant.time_s,
+                action: ev.action,
+                gripper_position_m: [at.x, at.y, at.z],
+                error: result.err().map(|e| e.to_string()),
+            });
+            s.next_event += 1;
+        }
+    }
+
+    /// The controller step (call when [`Simulation::control_due`]).
+    pub fn control(&self, s: &mut SimState) {
+        s.setpoint = self.plan.sample(s.plant.time_s);
+        let feedback = SaturationFeedback {
+            rotors: s.mixer_output.any_saturated() || s.saturation.rotors.iter().any(|&x| x),
+            joints: s.saturation.joints,
+            tilt: s.output.tilt_limited,
+        };
+        s.output = self.controller.step(
+            &mut s.controller,
+            &s.setpoint,
+            &s.plant.q,
+            &s.plant.dq,
+            feedback,
+        );
+        s.mixer_output = self.mixer.mix(s.output.thrust_n, s.output.moments_nm);
+    }
+
+    /// One plant step with the held commands.
+    pub fn advance(&self, s: &mut SimState) {
+        let input = PlantInput {
+            rotor_speed_commands_rad_s: s.mixer_output.speeds_rad_s,
+            joint_torques_nm: s.output.joint_torques_nm,
+        };
+        s.saturation = self.plant.step(&mut s.plant, &input, self.plant_dt_s);
+        s.steps += 1;
+    }
+
+    /// Events, the controller when due, one plant step. Does nothing once the plant stopped.
+    pub fn step(&self, s: &mut SimState) {
+        if !s.plant.status.is_running() {
+            return;
+        }
+        self.fire_events(s);
+        if self.control_due(s) {
+            self.control(s);
+        }
+        self.advance(s);
+    }
+
+    /// The actual end-effector pose.
+    pub fn ee_actual(&self, s: &SimState) -> EePose {
+        self.plant.multibody.geometry.forward(&s.plant.q)
+    }
+
+    /// The desired end-effector pose (forward kinematics of the desired coordinates in the
+    /// reset configuration, phi = theta = 0).
+    pub fn ee_desired(&self, s: &SimState) -> EePose {
+        let q: Q = s.setpoint.full_q(0.0, 0.0);
+        self.plant.multibody.geometry.forward(&q)
+    }
+
+    /// The desired full `q` (with the desired roll and pitch of the X/Y laws).
+    pub fn q_desired(&self, s: &SimState) -> Q {
+        let [phi_d, theta_d] = s.output.attitude_desired_rad;
+        s.setpoint.full_q(phi_d, theta_d)
+    }
+}
