@@ -315,11 +315,11 @@ impl FmrlcConfig {
                 g(1.0, 2.0, 0.4, 2.0, 2.0, 0.004, 4.0),
                 g(1.0, 2.0, 0.4, 2.0, 2.0, 0.004, 4.0),
                 g(2.0, 1.0, 6.0, 5.0, 2.0, 0.1, 5.0),
-                g(2.0, 0.6, 0.8, 10.0, 1.0, 0.002, 8.0),
-                g(2.0, 0.6, 0.8, 10.0, 1.0, 0.002, 8.0),
+                g(2.0, 0.6, 0.8, 10.0, 0.3, 0.002, 8.0),
+                g(2.0, 0.6, 0.8, 10.0, 0.3, 0.002, 8.0),
                 g(1.0, 1.0, 0.3, 5.0, 1.0, 0.003, 3.0),
                 g(2.0, 0.2, 0.3, 5.0, 1.0, 0.003, 8.0),
-                g(2.0, 0.15, 0.1, 5.0, 1.0, 0.001, 8.0),
+                g(2.0, 0.15, 0.05, 5.0, 1.0, 0.002, 8.0),
             ],
         }
     }
@@ -339,7 +339,11 @@ impl FmrlcConfig {
 /// degrees.
 #[inline]
 fn fuzzify(x: f64) -> [(usize, f64); 2] {
-    let x = if x.is_finite() { x.clamp(-1.0, 1.0) } else { 0.0 };
+    let x = if x.is_finite() {
+        x.clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
     let f = (x + 1.0) / 0.2;
     let i = (f.floor() as usize).min(FUZZY_SETS - 2);
     let frac = (f - i as f64).clamp(0.0, 1.0);
@@ -401,17 +405,9 @@ impl ReferenceModel {
     /// Exact discretization through the exponential of the augmented matrix.
     pub fn new(omega_rad_s: f64, zeta: f64, dt: f64) -> Self {
         let w = omega_rad_s;
-        let m = nalgebra::Matrix3::new(
-            0.0,
-            1.0,
-            0.0,
-            -w * w,
-            -2.0 * zeta * w,
-            w * w,
-            0.0,
-            0.0,
-            0.0,
-        ) * dt;
+        let m =
+            nalgebra::Matrix3::new(0.0, 1.0, 0.0, -w * w, -2.0 * zeta * w, w * w, 0.0, 0.0, 0.0)
+                * dt;
         let e = m.exp();
         Self {
             phi: [[e[(0, 0)], e[(0, 1)]], [e[(1, 0)], e[(1, 1)]]],
@@ -495,11 +491,12 @@ impl FmrlcChannelState {
             if p.abs() < 0.01 * g.g_p.abs() {
                 p = 0.0;
             }
-            // Knowledge-base modifier: shift the rules that fired at the previous step.
+            // Knowledge-base modifier: shift the rules that fired at the previous step, keeping
+            // each centre inside the output universe [-g_u, g_u].
             if p != 0.0 {
                 for &(a, b, mu) in &self.fired_prev {
                     if mu > 0.0 {
-                        self.rules[a][b] += p;
+                        self.rules[a][b] = (self.rules[a][b] + p).clamp(-g.g_u, g.g_u);
                     }
                 }
             }
@@ -540,7 +537,11 @@ pub enum ControllerKind {
 
 impl ControllerKind {
     /// All three.
-    pub const ALL: [ControllerKind; 3] = [ControllerKind::Ric, ControllerKind::Fmrlc, ControllerKind::Dflc];
+    pub const ALL: [ControllerKind; 3] = [
+        ControllerKind::Ric,
+        ControllerKind::Fmrlc,
+        ControllerKind::Dflc,
+    ];
 
     /// Lower-case name.
     pub fn name(&self) -> &'static str {
@@ -608,9 +609,11 @@ impl Controller {
     pub fn initial_state(&self) -> ControllerState {
         match self.kind {
             ControllerKind::Ric => ControllerState::Ric([RicChannelState::default(); 8]),
-            ControllerKind::Fmrlc | ControllerKind::Dflc => ControllerState::Fuzzy(Box::new(
-                std::array::from_fn(|c| FmrlcChannelState::new(&self.fmrlc.gains[c])),
-            )),
+            ControllerKind::Fmrlc | ControllerKind::Dflc => {
+                ControllerState::Fuzzy(Box::new(std::array::from_fn(|c| {
+                    FmrlcChannelState::new(&self.fmrlc.gains[c])
+                })))
+            }
         }
     }
 
@@ -662,8 +665,20 @@ impl Controller {
         let u_theta = law(state, idx::THETA, theta_d, 0.0, saturation.rotors);
         let u_psi = law(state, idx::PSI, sp[3].pos, sp[3].vel, saturation.rotors);
         let u_z = law(state, idx::Z, sp[2].pos, sp[2].vel, saturation.rotors);
-        let tm1 = law(state, idx::THETA1, sp[4].pos, sp[4].vel, saturation.joints[0]);
-        let tm2 = law(state, idx::THETA2, sp[5].pos, sp[5].vel, saturation.joints[1]);
+        let tm1 = law(
+            state,
+            idx::THETA1,
+            sp[4].pos,
+            sp[4].vel,
+            saturation.joints[0],
+        );
+        let tm2 = law(
+            state,
+            idx::THETA2,
+            sp[5].pos,
+            sp[5].vel,
+            saturation.joints[1],
+        );
         out.channel_u = [u_x, u_y, u_z, u_phi, u_theta, u_psi, tm1, tm2];
         out.compensation = compensation;
         let weight = self.cascade.nominal_mass_kg * self.cascade.gravity_m_s2;

@@ -31,6 +31,8 @@
 
 pub mod control;
 pub mod dynamics;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod figures;
 pub mod frames;
 pub mod integrator;
 pub mod jsonl;

@@ -4,9 +4,9 @@
 use crate::control::ControllerKind;
 use crate::frames::wrap_angle;
 use crate::kinematics::idx;
+use crate::plant::SimStatus;
 use crate::scenario::Scenario;
 use crate::simulation::{EventRecord, MixerModel, PayloadAction, SimState, Simulation};
-use crate::plant::SimStatus;
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -96,7 +96,12 @@ fn sample_of(sim: &Simulation, s: &SimState) -> Sample {
 
 /// Run a scenario with one controller. `time_control` measures each controller step's
 /// wall-clock time (native only).
-pub fn run(scenario: &Scenario, kind: ControllerKind, sim: &Simulation, time_control: bool) -> RunRecord {
+pub fn run(
+    scenario: &Scenario,
+    kind: ControllerKind,
+    sim: &Simulation,
+    time_control: bool,
+) -> RunRecord {
     let mut s = sim.initial_state(scenario.start_state());
     let total = scenario.total_steps();
     let log_every = scenario.log_every();
@@ -140,7 +145,14 @@ pub fn csv_header() -> String {
         cols.push(format!("{}_desired_{u}", c.to_lowercase()));
         cols.push(format!("{}_{u}", c.to_lowercase()));
     }
-    for (n, u) in [("ee_x", "m"), ("ee_y", "m"), ("ee_z", "m"), ("gripper_roll", "rad"), ("gripper_pitch", "rad"), ("gripper_yaw", "rad")] {
+    for (n, u) in [
+        ("ee_x", "m"),
+        ("ee_y", "m"),
+        ("ee_z", "m"),
+        ("gripper_roll", "rad"),
+        ("gripper_pitch", "rad"),
+        ("gripper_yaw", "rad"),
+    ] {
         cols.push(format!("{n}_desired_{u}"));
         cols.push(format!("{n}_{u}"));
     }
@@ -273,8 +285,16 @@ fn peak_and_recovery(t: &[f64], err: &[f64], t0: f64, tol: f64) -> (Option<f64>,
 pub fn metrics(scenario: &Scenario, record: &RunRecord) -> RunMetrics {
     let s = &record.samples;
     let t: Vec<f64> = s.iter().map(|x| x.time_s).collect();
-    let pick = record.events.iter().find(|e| matches!(e.action, PayloadAction::Pick { .. })).map(|e| e.time_s);
-    let place = record.events.iter().find(|e| matches!(e.action, PayloadAction::Place)).map(|e| e.time_s);
+    let pick = record
+        .events
+        .iter()
+        .find(|e| matches!(e.action, PayloadAction::Pick { .. }))
+        .map(|e| e.time_s);
+    let place = record
+        .events
+        .iter()
+        .find(|e| matches!(e.action, PayloadAction::Place))
+        .map(|e| e.time_s);
     let mut channels = Vec::new();
     let mut push = |name: &str, unit: &'static str, tol: f64, err: Vec<f64>| {
         let n = err.len().max(1) as f64;
@@ -296,15 +316,59 @@ pub fn metrics(scenario: &Scenario, record: &RunRecord) -> RunMetrics {
     let deg = 1f64.to_radians();
     for (c, name) in crate::control::CHANNELS.iter().enumerate() {
         let angle = c >= idx::PHI;
-        let err: Vec<f64> = s.iter().map(|x| if angle { wrap_angle(x.q_desired[c] - x.q[c]) } else { x.q_desired[c] - x.q[c] }).collect();
-        push(name, if angle { "rad" } else { "m" }, if angle { deg } else { 0.01 }, err);
+        let err: Vec<f64> = s
+            .iter()
+            .map(|x| {
+                if angle {
+                    wrap_angle(x.q_desired[c] - x.q[c])
+                } else {
+                    x.q_desired[c] - x.q[c]
+                }
+            })
+            .collect();
+        push(
+            name,
+            if angle { "rad" } else { "m" },
+            if angle { deg } else { 0.01 },
+            err,
+        );
     }
-    for (c, name) in ["ee_x", "ee_y", "ee_z", "gripper_roll", "gripper_pitch", "gripper_yaw"].iter().enumerate() {
+    for (c, name) in [
+        "ee_x",
+        "ee_y",
+        "ee_z",
+        "gripper_roll",
+        "gripper_pitch",
+        "gripper_yaw",
+    ]
+    .iter()
+    .enumerate()
+    {
         let angle = c >= 3;
-        let err: Vec<f64> = s.iter().map(|x| if angle { wrap_angle(x.ee_desired[c] - x.ee[c]) } else { x.ee_desired[c] - x.ee[c] }).collect();
-        push(name, if angle { "rad" } else { "m" }, if angle { deg } else { 0.01 }, err);
+        let err: Vec<f64> = s
+            .iter()
+            .map(|x| {
+                if angle {
+                    wrap_angle(x.ee_desired[c] - x.ee[c])
+                } else {
+                    x.ee_desired[c] - x.ee[c]
+                }
+            })
+            .collect();
+        push(
+            name,
+            if angle { "rad" } else { "m" },
+            if angle { deg } else { 0.01 },
+            err,
+        );
     }
-    let max_tilt_rad = s.iter().fold(0.0f64, |m, x| m.max((x.q[idx::PHI].cos() * x.q[idx::THETA].cos()).clamp(-1.0, 1.0).acos()));
+    let max_tilt_rad = s.iter().fold(0.0f64, |m, x| {
+        m.max(
+            (x.q[idx::PHI].cos() * x.q[idx::THETA].cos())
+                .clamp(-1.0, 1.0)
+                .acos(),
+        )
+    });
     let n = s.len().max(1) as f64;
     let mean_t = s.iter().map(|x| x.thrust_n).sum::<f64>() / n;
     let rms = |f: &dyn Fn(&Sample) -> f64| (s.iter().map(|x| f(x).powi(2)).sum::<f64>() / n).sqrt();
@@ -316,14 +380,34 @@ pub fn metrics(scenario: &Scenario, record: &RunRecord) -> RunMetrics {
         rms(&|x| x.joint_torques_nm[0]),
         rms(&|x| x.joint_torques_nm[1]),
     ];
-    let tv = |c: usize| s.windows(2).map(|w| (w[1].q[c] - w[0].q[c]).abs()).sum::<f64>();
+    let tv = |c: usize| {
+        s.windows(2)
+            .map(|w| (w[1].q[c] - w[0].q[c]).abs())
+            .sum::<f64>()
+    };
     // Hold phases.
-    let moving = |ti: f64| scenario.plan.segments.iter().any(|g| ti >= g.start_s && ti < g.end_s + 2.0);
-    let near_event = |ti: f64| record.events.iter().any(|e| ti >= e.time_s && ti < e.time_s + 5.0);
+    let moving = |ti: f64| {
+        scenario
+            .plan
+            .segments
+            .iter()
+            .any(|g| ti >= g.start_s && ti < g.end_s + 2.0)
+    };
+    let near_event = |ti: f64| {
+        record
+            .events
+            .iter()
+            .any(|e| ti >= e.time_s && ti < e.time_s + 5.0)
+    };
     let hold_ee_position_error_max_m = s
         .iter()
         .filter(|x| x.time_s >= 2.0 && !moving(x.time_s) && !near_event(x.time_s))
-        .map(|x| ((x.ee_desired[0] - x.ee[0]).powi(2) + (x.ee_desired[1] - x.ee[1]).powi(2) + (x.ee_desired[2] - x.ee[2]).powi(2)).sqrt())
+        .map(|x| {
+            ((x.ee_desired[0] - x.ee[0]).powi(2)
+                + (x.ee_desired[1] - x.ee[1]).powi(2)
+                + (x.ee_desired[2] - x.ee[2]).powi(2))
+            .sqrt()
+        })
         .fold(0.0, f64::max);
     let mut times = record.control_times_ns.clone();
     times.sort_by(f64::total_cmp);
@@ -346,4 +430,80 @@ pub fn metrics(scenario: &Scenario, record: &RunRecord) -> RunMetrics {
         compute_ns_mean_p99: compute,
         rotor_saturation_fraction: s.iter().filter(|x| x.saturated[0]).count() as f64 / n,
     }
+}
+
+fn opt(v: Option<f64>, scale: f64, digits: usize) -> String {
+    v.map_or("-".to_owned(), |x| format!("{:.*}", digits, x * scale))
+}
+
+/// The metrics as Markdown: a comparison table, then one table per controller.
+pub fn metrics_markdown(scenario_name: &str, all: &[RunMetrics]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# QMS run metrics: {scenario_name}\n");
+    let _ = writeln!(
+        s,
+        "Errors are desired minus actual. Positions in mm, angles in degrees. Peaks and recoveries are over the 5 s after the event; recovery is the time until the error stays within 1 cm / 1 degree (`-`: not within 5 s).\n"
+    );
+    let _ = writeln!(s, "## Comparison\n");
+    let _ = writeln!(
+        s,
+        "| controller | status | mixer model | hold EE error max (mm) | max tilt (deg) | TV phi (rad) | TV theta (rad) | thrust RMS dev (N) | tau_a1 RMS (N m) | tau_a2 RMS (N m) | compute mean (ns) | compute p99 (ns) |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for m in all {
+        let status = match &m.status {
+            SimStatus::Running => "completed".to_owned(),
+            SimStatus::Diverged { time_s, .. } => format!("diverged at {time_s:.2} s"),
+            SimStatus::Crashed { time_s, .. } => format!("crashed at {time_s:.2} s"),
+        };
+        let mixer = match m.mixer_model {
+            MixerModel::Plant => "plant",
+            MixerModel::Given { .. } => "given (identified)",
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.4} | {:.4} | {:.4} | {:.0} | {:.0} |",
+            m.controller.to_uppercase(),
+            status,
+            mixer,
+            m.hold_ee_position_error_max_m * 1e3,
+            m.max_tilt_rad.to_degrees(),
+            m.total_variation_phi_theta_rad[0],
+            m.total_variation_phi_theta_rad[1],
+            m.effort_rms[0],
+            m.effort_rms[1],
+            m.effort_rms[2],
+            m.compute_ns_mean_p99[0],
+            m.compute_ns_mean_p99[1],
+        );
+    }
+    for m in all {
+        let _ = writeln!(s, "\n## {}\n", m.controller.to_uppercase());
+        let _ = writeln!(
+            s,
+            "| variable | RMSE | max error | peak after pick | recovery after pick (s) | peak after place | recovery after place (s) |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+        for c in &m.channels {
+            let (scale, unit, d) = if c.unit == "m" {
+                (1e3, "mm", 2)
+            } else {
+                (180.0 / std::f64::consts::PI, "deg", 3)
+            };
+            let _ = writeln!(
+                s,
+                "| {} ({unit}) | {:.*} | {:.*} | {} | {} | {} | {} |",
+                c.channel,
+                d,
+                c.rmse * scale,
+                d,
+                c.max_error * scale,
+                opt(c.peak_after_pick, scale, d),
+                opt(c.recovery_after_pick_s, 1.0, 2),
+                opt(c.peak_after_place, scale, d),
+                opt(c.recovery_after_place_s, 1.0, 2),
+            );
+        }
+    }
+    s
 }

@@ -230,14 +230,22 @@ fn field(errors: &mut Vec<FieldError>, field: String, message: String) {
 
 fn check_positive(errors: &mut Vec<FieldError>, name: &str, v: f64) {
     if !(v.is_finite() && v > 0.0) {
-        field(errors, name.to_owned(), format!("must be a finite number > 0, got {v}"));
+        field(
+            errors,
+            name.to_owned(),
+            format!("must be a finite number > 0, got {v}"),
+        );
     }
 }
 
 fn check_finite_all(errors: &mut Vec<FieldError>, name: &str, v: &[f64]) {
     for (i, x) in v.iter().enumerate() {
         if !x.is_finite() {
-            field(errors, format!("{name}[{i}]"), format!("must be a finite number, got {x}"));
+            field(
+                errors,
+                format!("{name}[{i}]"),
+                format!("must be a finite number, got {x}"),
+            );
         }
     }
 }
@@ -248,8 +256,8 @@ pub fn joint_inertias_at_home(params: &Params) -> [f64; 2] {
     let a = &params.arm;
     let (l1, l2) = (a.link1_length_m, a.link2_length_m);
     let j2 = a.link2_mass_kg * l2 * l2 / 3.0;
-    let j1 = a.link1_mass_kg * l1 * l1 / 3.0
-        + a.link2_mass_kg * (l1 * l1 + l1 * l2 + l2 * l2 / 3.0);
+    let j1 =
+        a.link1_mass_kg * l1 * l1 / 3.0 + a.link2_mass_kg * (l1 * l1 + l1 * l2 + l2 * l2 / 3.0);
     [j1, j2]
 }
 
@@ -307,7 +315,14 @@ impl Scenario {
         check_positive(&mut e, "rates.log_dt_s", r.log_dt_s);
         if e.is_empty() {
             if r.plant_dt_s > 0.01 {
-                field(&mut e, "rates.plant_dt_s".into(), format!("must be at most 0.01 s for RK4 on this plant, got {}", r.plant_dt_s));
+                field(
+                    &mut e,
+                    "rates.plant_dt_s".into(),
+                    format!(
+                        "must be at most 0.01 s for RK4 on this plant, got {}",
+                        r.plant_dt_s
+                    ),
+                );
             }
             for (name, dt) in [
                 ("rates.ric_dt_s", r.ric_dt_s),
@@ -316,14 +331,23 @@ impl Scenario {
             ] {
                 let n = dt / r.plant_dt_s;
                 if n < 1.0 - 1e-9 || (n - n.round()).abs() > 1e-6 {
-                    field(&mut e, name.into(), format!(
-                        "must be a whole multiple (>= 1) of rates.plant_dt_s = {} s, got {dt}",
-                        r.plant_dt_s
-                    ));
+                    field(
+                        &mut e,
+                        name.into(),
+                        format!(
+                            "must be a whole multiple (>= 1) of rates.plant_dt_s = {} s, got {dt}",
+                            r.plant_dt_s
+                        ),
+                    );
                 }
             }
             if file.duration_s / r.plant_dt_s > 1e8 {
-                field(&mut e, "duration_s".into(), "needs more than 1e8 plant steps: shorten it or enlarge rates.plant_dt_s".into());
+                field(
+                    &mut e,
+                    "duration_s".into(),
+                    "needs more than 1e8 plant steps: shorten it or enlarge rates.plant_dt_s"
+                        .into(),
+                );
             }
         }
         let s = &file.start;
@@ -351,8 +375,12 @@ impl Scenario {
                 field: "start.theta1_rad".into(),
                 message: format!(
                     "the start joints ({}, {}) rad are outside the joint limits theta1 in [{}, {}], theta2 in [{}, {}]",
-                    s.theta1_rad, s.theta2_rad, geometry.joint1_limits_rad.0, geometry.joint1_limits_rad.1,
-                    geometry.joint2_limits_rad.0, geometry.joint2_limits_rad.1
+                    s.theta1_rad,
+                    s.theta2_rad,
+                    geometry.joint1_limits_rad.0,
+                    geometry.joint1_limits_rad.1,
+                    geometry.joint2_limits_rad.0,
+                    geometry.joint2_limits_rad.1
                 ),
             });
         }
@@ -377,21 +405,46 @@ impl Scenario {
             check_finite_all(&mut e, &f("ee_position_m"), &w.ee_position_m);
             check_finite_all(&mut e, &f("gripper_rpy_rad"), &w.gripper_rpy_rad);
             if !(w.start_s.is_finite() && w.start_s >= prev_end) {
-                field(&mut e, f("start_s"), format!(
-                    "must be a finite time at or after the previous move's end ({prev_end} s), got {}",
-                    w.start_s
-                ));
+                field(
+                    &mut e,
+                    f("start_s"),
+                    format!(
+                        "must be a finite time at or after the previous move's end ({prev_end} s), got {}",
+                        w.start_s
+                    ),
+                );
             } else if !(w.end_s.is_finite() && w.end_s > w.start_s) {
-                field(&mut e, f("end_s"), format!("must be later than start_s ({} s), got {}", w.start_s, w.end_s));
+                field(
+                    &mut e,
+                    f("end_s"),
+                    format!(
+                        "must be later than start_s ({} s), got {}",
+                        w.start_s, w.end_s
+                    ),
+                );
             } else if w.end_s > file.duration_s {
-                field(&mut e, f("end_s"), format!("must be within the run (duration_s = {} s), got {}", file.duration_s, w.end_s));
+                field(
+                    &mut e,
+                    f("end_s"),
+                    format!(
+                        "must be within the run (duration_s = {} s), got {}",
+                        file.duration_s, w.end_s
+                    ),
+                );
             }
             if let Some(first) = e.into_iter().next() {
                 return Err(first);
             }
             let ik = geometry
-                .inverse_gripper(&Vec3::from(w.ee_position_m), w.gripper_rpy_rad, Some(plan.last_target()[3]))
-                .map_err(|err| FieldError { field: f("gripper_rpy_rad"), message: err.to_string() })?;
+                .inverse_gripper(
+                    &Vec3::from(w.ee_position_m),
+                    w.gripper_rpy_rad,
+                    Some(plan.last_target()[3]),
+                )
+                .map_err(|err| FieldError {
+                    field: f("gripper_rpy_rad"),
+                    message: err.to_string(),
+                })?;
             let sol = ik.chosen_solution().ok_or_else(|| FieldError {
                 field: f("gripper_rpy_rad"),
                 message: format!(
@@ -426,32 +479,53 @@ impl Scenario {
             let action = match (ev.action.as_str(), ev.mass_kg) {
                 ("pick", Some(m)) if m.is_finite() && m > 0.0 => {
                     if holding {
-                        return Err(FieldError { field: f("action"), message: "a pick while the gripper already holds a payload".into() });
+                        return Err(FieldError {
+                            field: f("action"),
+                            message: "a pick while the gripper already holds a payload".into(),
+                        });
                     }
                     holding = true;
                     PayloadAction::Pick { mass_kg: m }
                 }
                 ("pick", Some(m)) => {
-                    return Err(FieldError { field: f("mass_kg"), message: format!("must be a finite number > 0 kg, got {m}") });
+                    return Err(FieldError {
+                        field: f("mass_kg"),
+                        message: format!("must be a finite number > 0 kg, got {m}"),
+                    });
                 }
                 ("pick", None) => {
-                    return Err(FieldError { field: f("mass_kg"), message: "a pick needs the payload's mass_kg (> 0)".into() });
+                    return Err(FieldError {
+                        field: f("mass_kg"),
+                        message: "a pick needs the payload's mass_kg (> 0)".into(),
+                    });
                 }
                 ("place", None) => {
                     if !holding {
-                        return Err(FieldError { field: f("action"), message: "a place while the gripper holds nothing".into() });
+                        return Err(FieldError {
+                            field: f("action"),
+                            message: "a place while the gripper holds nothing".into(),
+                        });
                     }
                     holding = false;
                     PayloadAction::Place
                 }
                 ("place", Some(_)) => {
-                    return Err(FieldError { field: f("mass_kg"), message: "a place takes no mass_kg".into() });
+                    return Err(FieldError {
+                        field: f("mass_kg"),
+                        message: "a place takes no mass_kg".into(),
+                    });
                 }
                 (other, _) => {
-                    return Err(FieldError { field: f("action"), message: format!("unknown action `{other}` (allowed: pick, place)") });
+                    return Err(FieldError {
+                        field: f("action"),
+                        message: format!("unknown action `{other}` (allowed: pick, place)"),
+                    });
                 }
             };
-            events.push(PayloadEvent { time_s: ev.time_s, action });
+            events.push(PayloadEvent {
+                time_s: ev.time_s,
+                action,
+            });
             prev_t = ev.time_s;
         }
         // Gains.
@@ -475,7 +549,10 @@ impl Scenario {
                     if !ok {
                         return Err(FieldError {
                             field: format!("ric.{name}.{key}"),
-                            message: format!("must be a finite number {} 0, got {v}", if positive { ">" } else { ">=" }),
+                            message: format!(
+                                "must be a finite number {} 0, got {v}",
+                                if positive { ">" } else { ">=" }
+                            ),
                         });
                     }
                     *slot = v;
@@ -504,7 +581,10 @@ impl Scenario {
                     if !ok {
                         return Err(FieldError {
                             field: format!("fmrlc.{name}.{key}"),
-                            message: format!("must be a finite number {} 0, got {v}", if positive { ">" } else { ">=" }),
+                            message: format!(
+                                "must be a finite number {} 0, got {v}",
+                                if positive { ">" } else { ">=" }
+                            ),
                         });
                     }
                     *slot = v;
@@ -518,27 +598,47 @@ impl Scenario {
         };
         if let Some(t) = file.cascade.max_tilt_rad {
             if !(t.is_finite() && t > 0.0 && t < 1.5) {
-                return Err(FieldError { field: "cascade.max_tilt_rad".into(), message: format!("must be in (0, 1.5) rad, got {t}") });
+                return Err(FieldError {
+                    field: "cascade.max_tilt_rad".into(),
+                    message: format!("must be in (0, 1.5) rad, got {t}"),
+                });
             }
             cascade.max_tilt_rad = t;
         }
         if let Some(m) = &file.mixer {
             let mut e = Vec::new();
             for i in 0..4 {
-                check_positive(&mut e, &format!("mixer.thrust_coefficients_n_s2[{i}]"), m.thrust_coefficients_n_s2[i]);
-                check_positive(&mut e, &format!("mixer.drag_coefficients_n_m_s2[{i}]"), m.drag_coefficients_n_m_s2[i]);
+                check_positive(
+                    &mut e,
+                    &format!("mixer.thrust_coefficients_n_s2[{i}]"),
+                    m.thrust_coefficients_n_s2[i],
+                );
+                check_positive(
+                    &mut e,
+                    &format!("mixer.drag_coefficients_n_m_s2[{i}]"),
+                    m.drag_coefficients_n_m_s2[i],
+                );
             }
             if let Some(first) = e.into_iter().next() {
                 return Err(first);
             }
         }
-        Ok(Scenario { file, controller, plan, events, ric, fmrlc, cascade })
+        Ok(Scenario {
+            file,
+            controller,
+            plan,
+            events,
+            ric,
+            fmrlc,
+            cascade,
+        })
     }
 
     /// The start state of the plant.
     pub fn start_state(&self) -> PlantState {
         let s = &self.file.start;
-        let mut st = PlantState::hovering_at(s.position_m[0], s.position_m[1], s.position_m[2], s.yaw_rad);
+        let mut st =
+            PlantState::hovering_at(s.position_m[0], s.position_m[1], s.position_m[2], s.yaw_rad);
         st.q[idx::THETA1] = s.theta1_rad;
         st.q[idx::THETA2] = s.theta2_rad;
         st
@@ -546,7 +646,11 @@ impl Scenario {
 
     /// The closed-loop system with `kind` (and, if given, a mixer model overriding the
     /// scenario's: identified coefficients).
-    pub fn simulation(&self, kind: ControllerKind, mixer_override: Option<&MixerOverride>) -> Simulation {
+    pub fn simulation(
+        &self,
+        kind: ControllerKind,
+        mixer_override: Option<&MixerOverride>,
+    ) -> Simulation {
         let plant = Plant::new(self.file.params.clone()).expect("checked");
         let rates = &self.file.rates;
         let period = match kind {
@@ -557,7 +661,11 @@ impl Scenario {
         let mut model = plant.rotors.clone();
         let mixer_model = match mixer_override.or(self.file.mixer.as_ref()) {
             Some(m) => {
-                model = RotorModel { kf: m.thrust_coefficients_n_s2, km: m.drag_coefficients_n_m_s2, ..model };
+                model = RotorModel {
+                    kf: m.thrust_coefficients_n_s2,
+                    km: m.drag_coefficients_n_m_s2,
+                    ..model
+                };
                 MixerModel::Given {
                     thrust_coefficients_n_s2: m.thrust_coefficients_n_s2,
                     drag_coefficients_n_m_s2: m.drag_coefficients_n_m_s2,

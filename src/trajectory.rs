@@ -57,7 +57,8 @@ impl Quintic {
         let t4 = t3 * t;
         let t5 = t4 * t;
         // Standard closed form of the 6x6 boundary-value system.
-        let c3 = (20.0 * (x1 - x0) - (8.0 * v1 + 12.0 * v0) * t - (3.0 * a0 - a1) * t2) / (2.0 * t3);
+        let c3 =
+            (20.0 * (x1 - x0) - (8.0 * v1 + 12.0 * v0) * t - (3.0 * a0 - a1) * t2) / (2.0 * t3);
         let c4 = (30.0 * (x0 - x1) + (14.0 * v1 + 16.0 * v0) * t + (3.0 * a0 - 2.0 * a1) * t2)
             / (2.0 * t4);
         let c5 = (12.0 * (x1 - x0) - (6.0 * v1 + 6.0 * v0) * t - (a0 - a1) * t2) / (2.0 * t5);
@@ -75,7 +76,11 @@ impl Quintic {
     /// Rest to rest for an angle, the shorter way round: the end is `from` plus the wrapped
     /// difference, so the result may leave (-pi, pi].
     pub fn rest_to_rest_angle(from_rad: f64, to_rad: f64, duration_s: f64) -> Self {
-        Self::rest_to_rest(from_rad, from_rad + wrap_angle(to_rad - from_rad), duration_s)
+        Self::rest_to_rest(
+            from_rad,
+            from_rad + wrap_angle(to_rad - from_rad),
+            duration_s,
+        )
     }
 
     /// The sample at `t_s` after the start; before the start and after the end the
