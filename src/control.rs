@@ -576,6 +576,7 @@ pub struct Controller {
 
 /// The controller's evolving quantities.
 #[derive(Clone, Debug, PartialEq)]
+#[allow(clippy::large_enum_variant)] // one per simulation; the 8 KB fuzzy rule bases are boxed
 pub enum ControllerState {
     /// Per-channel RIC states.
     Ric([RicChannelState; 8]),

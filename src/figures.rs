@@ -326,38 +326,42 @@ pub fn write_figures(
 ) -> Result<Vec<PathBuf>, String> {
     ensure_font()?;
     let mut written = Vec::new();
-    let jobs: [(&str, String, Vec<Panel>, usize, (u32, u32)); 2] = [
-        (
-            "fig3",
-            format!("Fig. 3: quadrotor and joint variables, {scenario_name}"),
-            fig3_panels(),
-            2,
-            (1400, 1800),
-        ),
-        (
-            "fig4",
-            format!("Fig. 4: end-effector position and gripper angles, {scenario_name}"),
-            fig4_panels(),
-            2,
-            (1400, 1400),
-        ),
+    struct Job {
+        stem: &'static str,
+        title: String,
+        panels: Vec<Panel>,
+        size: (u32, u32),
+    }
+    let jobs = [
+        Job {
+            stem: "fig3",
+            title: format!("Fig. 3: quadrotor and joint variables, {scenario_name}"),
+            panels: fig3_panels(),
+            size: (1400, 1800),
+        },
+        Job {
+            stem: "fig4",
+            title: format!("Fig. 4: end-effector position and gripper angles, {scenario_name}"),
+            panels: fig4_panels(),
+            size: (1400, 1400),
+        },
     ];
-    for (stem, title, panels, cols, size) in jobs {
-        let png = dir.join(format!("{stem}.png"));
-        let svg = dir.join(format!("{stem}.svg"));
+    for job in jobs {
+        let png = dir.join(format!("{}.png", job.stem));
+        let svg = dir.join(format!("{}.svg", job.stem));
         draw_figure(
-            BitMapBackend::new(&png, size).into_drawing_area(),
-            &title,
-            &panels,
-            cols,
+            BitMapBackend::new(&png, job.size).into_drawing_area(),
+            &job.title,
+            &job.panels,
+            2,
             runs,
         )
         .map_err(|e| format!("{}: {e}", png.display()))?;
         draw_figure(
-            SVGBackend::new(&svg, size).into_drawing_area(),
-            &title,
-            &panels,
-            cols,
+            SVGBackend::new(&svg, job.size).into_drawing_area(),
+            &job.title,
+            &job.panels,
+            2,
             runs,
         )
         .map_err(|e| format!("{}: {e}", svg.display()))?;

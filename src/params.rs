@@ -451,12 +451,21 @@ pub fn line_of_key_path(text: &str, path: &str) -> Option<usize> {
         .collect::<Vec<_>>()
         .join(".");
     let want_index = parts.last().and_then(|(_, i)| *i);
+    let full_path = if want_table.is_empty() {
+        key.clone()
+    } else {
+        format!("{want_table}.{key}")
+    };
     let mut table = String::new();
     let mut seen_of_table = 0usize;
     let mut header_line = None;
+    let mut full_header_line = None;
     for (i, l) in text.lines().enumerate() {
         match classify_line(l) {
             LineKind::Header(h) => {
+                if h == full_path && full_header_line.is_none() {
+                    full_header_line = Some(i + 1);
+                }
                 if h == want_table {
                     seen_of_table += 1;
                 }
@@ -474,7 +483,7 @@ pub fn line_of_key_path(text: &str, path: &str) -> Option<usize> {
             LineKind::Other => {}
         }
     }
-    header_line
+    full_header_line.or(header_line)
 }
 
 #[cfg(test)]

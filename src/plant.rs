@@ -290,7 +290,8 @@ impl Plant {
     pub fn ground_contact(&self, q: &Q) -> Option<String> {
         self.contact_points(q)
             .iter()
-            .find(|(_, p)| p.z <= 0.0)
+            .filter(|(_, p)| p.z <= 0.0)
+            .min_by(|a, b| a.1.z.total_cmp(&b.1.z))
             .map(|(name, p)| {
                 format!(
                     "{name} touched the ground (Z = {:.4} m) at X = {:.3} m, Y = {:.3} m",

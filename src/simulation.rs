@@ -206,7 +206,7 @@ impl Simulation {
 
     /// Whether the controller runs before the next plant step.
     pub fn control_due(&self, s: &SimState) -> bool {
-        s.steps % self.control_every == 0
+        s.steps.is_multiple_of(self.control_every)
     }
 
     /// Fire the payload events that are due.

@@ -1,0 +1,115 @@
+//! `qms run` as a user runs it.
+
+use std::path::Path;
+use std::process::Command;
+
+fn qms(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_qms"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn paper() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenarios/paper.toml")
+        .display()
+        .to_string()
+}
+
+#[test]
+fn no_files_json_prints_metrics_for_every_controller() {
+    let (ok, stdout, stderr) = qms(&[
+        "run",
+        &paper(),
+        "--controller",
+        "all",
+        "--no-files",
+        "--json",
+    ]);
+    assert!(ok, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let runs = v.as_array().unwrap();
+    let names: Vec<&str> = runs
+        .iter()
+        .map(|r| r["controller"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["ric", "fmrlc", "dflc"]);
+    for r in runs {
+        assert_eq!(r["status"]["status"], "running");
+        assert_eq!(r["mixer_model"]["model"], "plant");
+        assert_eq!(r["channels"].as_array().unwrap().len(), 14);
+        assert!(r["compute_ns_mean_p99"][0].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn a_run_writes_csv_figures_and_metrics() {
+    let dir = std::env::temp_dir().join(format!("qms-run-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (ok, stdout, stderr) = qms(&[
+        "run",
+        &paper(),
+        "--controller",
+        "ric",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("| RIC | completed | plant |"), "{stdout}");
+    let csv = std::fs::read_to_string(dir.join("ric.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with("time_s,x_desired_m,x_m,"));
+    assert!(
+        header.contains("rotor4_speed_rad_s")
+            && header.contains("sat_rotors")
+            && header.contains("payload_kg")
+    );
+    // The header, then t = 0, 0.01, ..., 100 s.
+    assert_eq!(csv.lines().count(), 1 + 10_001);
+    for f in ["fig3.png", "fig4.png"] {
+        let bytes = std::fs::read(dir.join(f)).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+        assert!(bytes.len() > 50_000);
+    }
+    for f in ["fig3.svg", "fig4.svg"] {
+        let text = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(text.contains("<svg") && text.contains("time (s)"));
+    }
+    assert!(
+        std::fs::read_to_string(dir.join("metrics.md"))
+            .unwrap()
+            .contains("## RIC")
+    );
+    assert!(
+        std::fs::read_to_string(dir.join("metrics.json"))
+            .unwrap()
+            .contains("\"hold_ee_position_error_max_m\"")
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_scenario_and_bad_controller_fail_clearly() {
+    let dir = std::env::temp_dir().join(format!("qms-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "duration_s = 10.0\n[[waypoints]]\nstart_s = 1.0\nend_s = 2.0\nee_position_m = [0.0, 0.0, 0.8]\ngripper_rpy_rad = [0.0, 2.5, 0.0]\n").unwrap();
+    let (ok, _, stderr) = qms(&["run", bad.to_str().unwrap(), "--no-files"]);
+    assert!(!ok);
+    assert!(
+        stderr.contains(
+            "bad.toml:6: field `waypoints[0].gripper_rpy_rad`: the pose is not reachable"
+        ),
+        "{stderr}"
+    );
+    let (ok, _, stderr) = qms(&["run", &paper(), "--controller", "pid", "--no-files"]);
+    assert!(!ok);
+    assert!(stderr.contains("unknown controller `pid`"), "{stderr}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
