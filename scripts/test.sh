@@ -18,6 +18,20 @@ for component in rustfmt clippy; do
   fi
 done
 
+step "system packages: a TrueType font for the figures (fonts-dejavu-core)"
+if [ ! -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] && [ -z "${QMS_FONT:-}" ]; then
+  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+    echo "installing fonts-dejavu-core"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends fonts-dejavu-core
+  else
+    echo "DejaVuSans.ttf is missing: install fonts-dejavu-core (as root: apt-get install fonts-dejavu-core) or set QMS_FONT to a .ttf file" >&2
+    exit 1
+  fi
+else
+  echo "present"
+fi
+
 step "rustfmt check"
 cargo fmt --all -- --check
 
