@@ -370,3 +370,158 @@ pub fn write_figures(
     }
     Ok(written)
 }
+
+/// The identification figure of one rotor: thrust and moment against speed (data points,
+/// the fits through the origin and with an offset), and the residuals of the fits through
+/// the origin. Writes `<stem>.png` and `<stem>.svg` into `dir`.
+pub fn write_identification_figure(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    points: &[crate::identification::DataPoint],
+    fit: &crate::identification::RotorFit,
+) -> Result<Vec<PathBuf>, String> {
+    ensure_font()?;
+    let png = dir.join(format!("{stem}.png"));
+    let svg = dir.join(format!("{stem}.svg"));
+    draw_identification(
+        BitMapBackend::new(&png, (1200, 900)).into_drawing_area(),
+        title,
+        points,
+        fit,
+    )
+    .map_err(|e| format!("{}: {e}", png.display()))?;
+    draw_identification(
+        SVGBackend::new(&svg, (1200, 900)).into_drawing_area(),
+        title,
+        points,
+        fit,
+    )
+    .map_err(|e| format!("{}: {e}", svg.display()))?;
+    Ok(vec![png, svg])
+}
+
+fn draw_identification<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    title: &str,
+    points: &[crate::identification::DataPoint],
+    fit: &crate::identification::RotorFit,
+) -> DrawResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let (head, body) = root.split_vertically(40);
+    head.draw(&Text::new(title, (20, 8), ("sans-serif", 22)))?;
+    let areas = body.split_evenly((2, 2));
+    let w_max = points.iter().map(|p| p.speed_rad_s).fold(1.0, f64::max) * 1.05;
+    let panels: [(
+        &str,
+        &str,
+        Vec<f64>,
+        &crate::identification::Fit,
+        &crate::identification::Fit,
+    ); 2] = [
+        (
+            "thrust F = KF W^2",
+            "N",
+            points.iter().map(|p| p.thrust_n).collect(),
+            &fit.thrust,
+            &fit.thrust_with_offset,
+        ),
+        (
+            "drag moment M = KM W^2",
+            "N m",
+            points.iter().map(|p| p.moment_nm).collect(),
+            &fit.moment,
+            &fit.moment_with_offset,
+        ),
+    ];
+    for (col, (name, unit, ys, origin, offset)) in panels.iter().enumerate() {
+        // Data and fits.
+        let y_max = ys.iter().cloned().fold(f64::MIN, f64::max).max(1e-9) * 1.1;
+        let y_min = ys.iter().cloned().fold(0.0, f64::min);
+        let mut chart = ChartBuilder::on(&areas[col])
+            .caption(*name, ("sans-serif", 18))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..w_max, y_min..y_max)?;
+        chart
+            .configure_mesh()
+            .x_desc("rotor speed (rad/s)")
+            .y_desc(*unit)
+            .label_style(("sans-serif", 13))
+            .draw()?;
+        let curve = |f: &crate::identification::Fit| {
+            (0..=200)
+                .map(|i| {
+                    let w = w_max * i as f64 / 200.0;
+                    (w, f.coefficient * w * w + f.offset.unwrap_or(0.0))
+                })
+                .collect::<Vec<_>>()
+        };
+        chart
+            .draw_series(LineSeries::new(curve(origin), COLOURS[0].stroke_width(2)))?
+            .label(format!("fit through 0: {:.4e}", origin.coefficient))
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], COLOURS[0].stroke_width(2))
+            });
+        chart
+            .draw_series(LineSeries::new(curve(offset), COLOURS[2].stroke_width(1)))?
+            .label(format!(
+                "with offset: {:.4e}, {:+.3e}",
+                offset.coefficient,
+                offset.offset.unwrap_or(0.0)
+            ))
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], COLOURS[2].stroke_width(1))
+            });
+        chart
+            .draw_series(
+                points
+                    .iter()
+                    .zip(ys)
+                    .map(|(p, y)| Circle::new((p.speed_rad_s, *y), 4, COLOURS[1].filled())),
+            )?
+            .label("measured (step means)")
+            .legend(|(x, y)| Circle::new((x + 9, y), 4, COLOURS[1].filled()));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(200, 200, 200))
+            .label_font(("sans-serif", 13))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()?;
+        // Residuals.
+        let r = &origin.residuals;
+        let r_max = r.iter().fold(1e-12, |m: f64, v| m.max(v.abs())) * 1.2;
+        let mut chart = ChartBuilder::on(&areas[2 + col])
+            .caption(
+                format!("residuals of the fit through 0 (R^2 = {:.6})", origin.r2),
+                ("sans-serif", 16),
+            )
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..w_max, -r_max..r_max)?;
+        chart
+            .configure_mesh()
+            .x_desc("rotor speed (rad/s)")
+            .y_desc(*unit)
+            .label_style(("sans-serif", 13))
+            .draw()?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (w_max, 0.0)],
+            BLACK.stroke_width(1),
+        )))?;
+        chart.draw_series(
+            points
+                .iter()
+                .zip(r)
+                .map(|(p, v)| Circle::new((p.speed_rad_s, *v), 4, COLOURS[1].filled())),
+        )?;
+    }
+    root.present()?;
+    Ok(())
+}

@@ -34,6 +34,7 @@ pub mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
 pub mod frames;
+pub mod identification;
 pub mod integrator;
 pub mod jsonl;
 pub mod kinematics;

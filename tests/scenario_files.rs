@@ -9,7 +9,6 @@ fn err_of(text: &str) -> String {
         .to_string()
 }
 
-
 #[test]
 fn the_paper_scenario_loads_and_matches_control_md() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/paper.toml");
