@@ -117,17 +117,9 @@ fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         },
     };
     if !args.no_files {
-        std::fs::create_dir_all(&args.out).map_err(|e| {
-            format!(
-                "{}: cannot create the output folder: {e}",
-                args.out.display()
-            )
-        })?;
+        create_out(&args.out)?;
     }
-    let write = |file: &str, bytes: &[u8]| {
-        let path = args.out.join(file);
-        qms::params::write_atomically(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
-    };
+    let write = |file: &str, bytes: &[u8]| write_out(&args.out, file, bytes);
     let mut report = IdentifyReport { rotors: Vec::new() };
     if let Some(csv) = &args.csv {
         if rotors.len() != 1 {
@@ -283,17 +275,8 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
     let markdown = qms::run::metrics_markdown(&name, &metrics);
     let json = serde_json::to_string_pretty(&metrics).map_err(|e| e.to_string())?;
     if !args.no_files {
-        std::fs::create_dir_all(&args.out).map_err(|e| {
-            format!(
-                "{}: cannot create the output folder: {e}",
-                args.out.display()
-            )
-        })?;
-        let write = |file: &str, bytes: &[u8]| {
-            let path = args.out.join(file);
-            qms::params::write_atomically(&path, bytes)
-                .map_err(|e| format!("{}: {e}", path.display()))
-        };
+        create_out(&args.out)?;
+        let write = |file: &str, bytes: &[u8]| write_out(&args.out, file, bytes);
         for r in &records {
             write(
                 &format!("{}.csv", r.kind.name()),
@@ -323,6 +306,18 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Create an output folder, with an error naming it.
+fn create_out(dir: &std::path::Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("{}: cannot create the output folder: {e}", dir.display()))
+}
+
+/// Write one output file whole (through a temporary), with an error naming it.
+fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), String> {
+    let path = dir.join(file);
+    qms::params::write_atomically(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {

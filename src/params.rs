@@ -309,13 +309,7 @@ impl Params {
 
     /// Read and validate a parameter file.
     pub fn load(path: &Path) -> Result<Params, ParamsError> {
-        let text = std::fs::read_to_string(path).map_err(|err| ParamsError {
-            file: Some(path.to_owned()),
-            line: None,
-            field: None,
-            message: format!("cannot read the file: {err}"),
-        })?;
-        Self::from_toml_str(&text, Some(path))
+        Self::from_toml_str(&read_text(path)?, Some(path))
     }
 
     /// The parameters as TOML, every field written, with a header comment.
@@ -332,6 +326,16 @@ impl Params {
     pub fn save(&self, path: &Path) -> std::io::Result<()> {
         write_atomically(path, self.to_toml_string().as_bytes())
     }
+}
+
+/// Read a text file, with an error that names it.
+pub fn read_text(path: &Path) -> Result<String, ParamsError> {
+    std::fs::read_to_string(path).map_err(|err| ParamsError {
+        file: Some(path.to_owned()),
+        line: None,
+        field: None,
+        message: format!("cannot read the file: {err}"),
+    })
 }
 
 /// Write `bytes` to `path` through a temporary file in the same folder and a rename.

@@ -314,53 +314,31 @@ pub fn metrics(scenario: &Scenario, record: &RunRecord) -> RunMetrics {
         });
     };
     let deg = 1f64.to_radians();
-    for (c, name) in crate::control::CHANNELS.iter().enumerate() {
-        let angle = c >= idx::PHI;
+    // Desired minus actual for each recorded variable; angles wrapped, 1 degree or 1 cm bands.
+    let mut channel = |name: &str, angle: bool, pick: &dyn Fn(&Sample) -> (f64, f64)| {
         let err: Vec<f64> = s
             .iter()
             .map(|x| {
-                if angle {
-                    wrap_angle(x.q_desired[c] - x.q[c])
-                } else {
-                    x.q_desired[c] - x.q[c]
-                }
+                let (d, a) = pick(x);
+                if angle { wrap_angle(d - a) } else { d - a }
             })
             .collect();
-        push(
-            name,
-            if angle { "rad" } else { "m" },
-            if angle { deg } else { 0.01 },
-            err,
-        );
+        let (unit, tol) = if angle { ("rad", deg) } else { ("m", 0.01) };
+        push(name, unit, tol, err);
+    };
+    for (c, name) in crate::control::CHANNELS.iter().enumerate() {
+        channel(name, c >= idx::PHI, &|x| (x.q_desired[c], x.q[c]));
     }
-    for (c, name) in [
+    const EE: [&str; 6] = [
         "ee_x",
         "ee_y",
         "ee_z",
         "gripper_roll",
         "gripper_pitch",
         "gripper_yaw",
-    ]
-    .iter()
-    .enumerate()
-    {
-        let angle = c >= 3;
-        let err: Vec<f64> = s
-            .iter()
-            .map(|x| {
-                if angle {
-                    wrap_angle(x.ee_desired[c] - x.ee[c])
-                } else {
-                    x.ee_desired[c] - x.ee[c]
-                }
-            })
-            .collect();
-        push(
-            name,
-            if angle { "rad" } else { "m" },
-            if angle { deg } else { 0.01 },
-            err,
-        );
+    ];
+    for (c, name) in EE.iter().enumerate() {
+        channel(name, c >= 3, &|x| (x.ee_desired[c], x.ee[c]));
     }
     let max_tilt_rad = s.iter().fold(0.0f64, |m, x| {
         m.max(

@@ -270,13 +270,7 @@ impl Scenario {
 
     /// Read and check a scenario file.
     pub fn load(path: &Path) -> Result<Scenario, ParamsError> {
-        let text = std::fs::read_to_string(path).map_err(|err| ParamsError {
-            file: Some(path.to_owned()),
-            line: None,
-            field: None,
-            message: format!("cannot read the file: {err}"),
-        })?;
-        Self::from_toml_str(&text, Some(path))
+        Self::from_toml_str(&crate::params::read_text(path)?, Some(path))
     }
 
     /// The built-in paper scenario (the text of `assets/scenarios/paper.toml`).
