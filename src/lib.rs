@@ -29,6 +29,8 @@
 //! assert!((state.q[2] - 1.0).abs() < 1e-9);
 //! ```
 
+#[cfg(feature = "app")]
+pub mod app;
 pub mod control;
 pub mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
@@ -36,6 +38,7 @@ pub mod figures;
 pub mod frames;
 pub mod identification;
 pub mod integrator;
+pub mod interactive;
 pub mod jsonl;
 pub mod kinematics;
 pub mod params;

@@ -14,8 +14,9 @@ use std::process::ExitCode;
     about = "QMS: quadrotor manipulation system simulator (headless)"
 )]
 struct Cli {
+    /// Without a subcommand, `qms` opens the interactive app on the paper scenario.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(clap::Args, Debug)]
@@ -320,6 +321,36 @@ fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), Stri
     qms::params::write_atomically(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// Open the native app (feature `app`).
+#[cfg(feature = "app")]
+fn run_app() -> ExitCode {
+    let options = eframe::NativeOptions {
+        depth_buffer: 24,
+        viewport: eframe::egui::ViewportBuilder::default()
+            .with_title("QMS: quadrotor manipulation system")
+            .with_inner_size([1400.0, 900.0]),
+        ..Default::default()
+    };
+    match eframe::run_native(
+        "QMS",
+        options,
+        Box::new(|cc| Ok(Box::new(qms::app::QmsApp::new(cc)))),
+    ) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("qms: the app could not start: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Without the app feature there is nothing to open.
+#[cfg(not(feature = "app"))]
+fn run_app() -> ExitCode {
+    eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
+    ExitCode::from(2)
+}
+
 fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
     let params = match &arg.params {
         Some(path) => Params::load(path).map_err(|e| e.to_string())?,
@@ -335,7 +366,10 @@ fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let special = match &cli.command {
+    let Some(command) = &cli.command else {
+        return run_app();
+    };
+    let special = match command {
         Command::Run(args) => Some(run_command(args)),
         Command::Identify(args) => Some(identify_command(args)),
         _ => None,
@@ -349,7 +383,7 @@ fn main() -> ExitCode {
             }
         };
     }
-    let (service, arg) = match &cli.command {
+    let (service, arg) = match command {
         Command::Fk(a) => (Service::Fk, a),
         Command::Ik(a) => (Service::Ik, a),
         Command::Dynamics(a) => (Service::Dynamics, a),

@@ -57,7 +57,8 @@ pub struct RunRecord {
     pub mixer_model: MixerModel,
 }
 
-fn sample_of(sim: &Simulation, s: &SimState) -> Sample {
+/// The sample of the current state.
+pub fn sample_of(sim: &Simulation, s: &SimState) -> Sample {
     let ee = sim.ee_actual(s);
     let ee_d = sim.ee_desired(s);
     let six = |e: &crate::kinematics::EePose| {

@@ -1,0 +1,162 @@
+//! The orbit camera of the 3D view: yaw and pitch about a target point, a distance; Z up.
+//! Projection to the screen and pointer rays for picking and dragging.
+
+use nalgebra::{Matrix4, Point3, Vector3, Vector4};
+
+/// An orbit camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrbitCamera {
+    /// The point looked at, world, m.
+    pub target: [f64; 3],
+    /// Azimuth of the camera around the target, rad (0: looking along +X).
+    pub yaw_rad: f64,
+    /// Elevation, rad (positive: looking down).
+    pub pitch_rad: f64,
+    /// Distance to the target, m.
+    pub distance_m: f64,
+    /// Vertical field of view, rad.
+    pub fov_y_rad: f64,
+}
+
+impl Default for OrbitCamera {
+    fn default() -> Self {
+        Self {
+            target: [0.0, 0.0, 0.8],
+            yaw_rad: -2.2,
+            pitch_rad: 0.45,
+            distance_m: 5.5,
+            fov_y_rad: 45f64.to_radians(),
+        }
+    }
+}
+
+/// A ray in the world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ray {
+    /// Origin, m.
+    pub origin: Vector3<f64>,
+    /// Unit direction.
+    pub dir: Vector3<f64>,
+}
+
+impl Ray {
+    /// Where the ray meets the horizontal plane Z = `z`, if in front of the camera.
+    pub fn hit_horizontal_plane(&self, z: f64) -> Option<Vector3<f64>> {
+        if self.dir.z.abs() < 1e-9 {
+            return None;
+        }
+        let t = (z - self.origin.z) / self.dir.z;
+        (t > 0.0).then(|| self.origin + self.dir * t)
+    }
+}
+
+impl OrbitCamera {
+    /// Camera position, world.
+    pub fn eye(&self) -> Vector3<f64> {
+        let (sy, cy) = self.yaw_rad.sin_cos();
+        let (sp, cp) = self.pitch_rad.sin_cos();
+        let back = Vector3::new(-cy * cp, -sy * cp, sp) * self.distance_m;
+        Vector3::from(self.target) + back
+    }
+
+    /// World to clip (wgpu depth range 0..1).
+    pub fn view_proj(&self, aspect: f64) -> Matrix4<f64> {
+        let eye = self.eye();
+        let view = Matrix4::look_at_rh(
+            &Point3::from(eye),
+            &Point3::from(Vector3::from(self.target)),
+            &Vector3::z(),
+        );
+        let near = (self.distance_m * 0.01).max(0.01);
+        let proj = nalgebra::Perspective3::new(aspect.max(1e-3), self.fov_y_rad, near, 500.0)
+            .to_homogeneous();
+        // OpenGL clip z in [-1, 1] to wgpu's [0, 1].
+        let gl_to_wgpu = Matrix4::new(
+            1.0, 0.0, 0.0, 0.0, //
+            0.0, 1.0, 0.0, 0.0, //
+            0.0, 0.0, 0.5, 0.5, //
+            0.0, 0.0, 0.0, 1.0,
+        );
+        gl_to_wgpu * proj * view
+    }
+
+    /// Project a world point into a viewport of `size` (pixels or points, origin top-left).
+    pub fn project(&self, p: [f64; 3], size: [f64; 2]) -> Option<[f64; 2]> {
+        let clip = self.view_proj(size[0] / size[1]) * Vector4::new(p[0], p[1], p[2], 1.0);
+        if clip.w <= 1e-9 {
+            return None;
+        }
+        let ndc = [clip.x / clip.w, clip.y / clip.w];
+        Some([
+            (ndc[0] + 1.0) * 0.5 * size[0],
+            (1.0 - ndc[1]) * 0.5 * size[1],
+        ])
+    }
+
+    /// The ray through a viewport position.
+    pub fn ray(&self, pos: [f64; 2], size: [f64; 2]) -> Ray {
+        let inv = self
+            .view_proj(size[0] / size[1])
+            .try_inverse()
+            .unwrap_or_else(Matrix4::identity);
+        let ndc_x = pos[0] / size[0] * 2.0 - 1.0;
+        let ndc_y = 1.0 - pos[1] / size[1] * 2.0;
+        let unproject = |z: f64| {
+            let v = inv * Vector4::new(ndc_x, ndc_y, z, 1.0);
+            Vector3::new(v.x / v.w, v.y / v.w, v.z / v.w)
+        };
+        let a = unproject(0.0);
+        let b = unproject(1.0);
+        Ray {
+            origin: a,
+            dir: (b - a).normalize(),
+        }
+    }
+
+    /// Orbit by pointer motion (pixels).
+    pub fn orbit(&mut self, dx: f64, dy: f64) {
+        self.yaw_rad -= dx * 0.008;
+        self.pitch_rad = (self.pitch_rad + dy * 0.008).clamp(-1.45, 1.45);
+    }
+
+    /// Pan the target in the view plane by pointer motion (pixels) in a viewport `height`.
+    pub fn pan(&mut self, dx: f64, dy: f64, height: f64) {
+        let scale = 2.0 * self.distance_m * (self.fov_y_rad / 2.0).tan() / height.max(1.0);
+        let (sy, cy) = self.yaw_rad.sin_cos();
+        let right = Vector3::new(sy, -cy, 0.0);
+        let forward = (Vector3::from(self.target) - self.eye()).normalize();
+        let up = right.cross(&forward);
+        let t = Vector3::from(self.target) - right * dx * scale + up * dy * scale;
+        self.target = [t.x, t.y, t.z];
+    }
+
+    /// Zoom by a factor (> 1: closer).
+    pub fn zoom(&mut self, factor: f64) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance_m = (self.distance_m / factor).clamp(0.3, 60.0);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_target_projects_to_the_centre_and_rays_go_back_through_points() {
+        let cam = OrbitCamera::default();
+        let size = [800.0, 600.0];
+        let c = cam.project(cam.target, size).unwrap();
+        assert!((c[0] - 400.0).abs() < 1e-9 && (c[1] - 300.0).abs() < 1e-9);
+        let p = [0.7, -0.4, 0.3];
+        let s = cam.project(p, size).unwrap();
+        let ray = cam.ray(s, size);
+        let hit = ray.hit_horizontal_plane(0.3).unwrap();
+        assert!((hit.x - 0.7).abs() < 1e-6 && (hit.y + 0.4).abs() < 1e-6);
+        // Z is up on the screen.
+        let up = cam
+            .project([cam.target[0], cam.target[1], cam.target[2] + 0.5], size)
+            .unwrap();
+        assert!(up[1] < c[1]);
+    }
+}

@@ -1,0 +1,849 @@
+//! The interactive app (eframe, native and web): a view and a pair of hands on an
+//! [`Session`](crate::interactive::Session). It holds no physics: every action goes through
+//! the session's API, and the 3D view draws a snapshot of its state.
+
+pub mod camera;
+pub mod render;
+pub mod scene;
+
+use crate::control::{CHANNELS, ControllerKind, ControllerState, FUZZY_SETS};
+use crate::interactive::Session;
+use crate::plant::SimStatus;
+use crate::scenario::Scenario;
+use camera::OrbitCamera;
+use eframe::egui::{self, Color32, RichText};
+use eframe::egui_wgpu;
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use scene::{Visuals, build_scene};
+
+/// A plottable variable: label and how to read (desired, actual) from a sample.
+struct PlotVar {
+    label: &'static str,
+    read: fn(&crate::run::Sample) -> (Option<f64>, f64),
+}
+
+const PLOT_VARS: [PlotVar; 22] = [
+    PlotVar {
+        label: "X (m)",
+        read: |s| (Some(s.q_desired[0]), s.q[0]),
+    },
+    PlotVar {
+        label: "Y (m)",
+        read: |s| (Some(s.q_desired[1]), s.q[1]),
+    },
+    PlotVar {
+        label: "Z (m)",
+        read: |s| (Some(s.q_desired[2]), s.q[2]),
+    },
+    PlotVar {
+        label: "phi (rad)",
+        read: |s| (Some(s.q_desired[3]), s.q[3]),
+    },
+    PlotVar {
+        label: "theta (rad)",
+        read: |s| (Some(s.q_desired[4]), s.q[4]),
+    },
+    PlotVar {
+        label: "psi (rad)",
+        read: |s| (Some(s.q_desired[5]), s.q[5]),
+    },
+    PlotVar {
+        label: "theta1 (rad)",
+        read: |s| (Some(s.q_desired[6]), s.q[6]),
+    },
+    PlotVar {
+        label: "theta2 (rad)",
+        read: |s| (Some(s.q_desired[7]), s.q[7]),
+    },
+    PlotVar {
+        label: "ee x (m)",
+        read: |s| (Some(s.ee_desired[0]), s.ee[0]),
+    },
+    PlotVar {
+        label: "ee y (m)",
+        read: |s| (Some(s.ee_desired[1]), s.ee[1]),
+    },
+    PlotVar {
+        label: "ee z (m)",
+        read: |s| (Some(s.ee_desired[2]), s.ee[2]),
+    },
+    PlotVar {
+        label: "gripper roll (rad)",
+        read: |s| (Some(s.ee_desired[3]), s.ee[3]),
+    },
+    PlotVar {
+        label: "gripper pitch (rad)",
+        read: |s| (Some(s.ee_desired[4]), s.ee[4]),
+    },
+    PlotVar {
+        label: "gripper yaw (rad)",
+        read: |s| (Some(s.ee_desired[5]), s.ee[5]),
+    },
+    PlotVar {
+        label: "rotor 1 (rad/s)",
+        read: |s| (None, s.rotor_speeds_rad_s[0]),
+    },
+    PlotVar {
+        label: "rotor 2 (rad/s)",
+        read: |s| (None, s.rotor_speeds_rad_s[1]),
+    },
+    PlotVar {
+        label: "rotor 3 (rad/s)",
+        read: |s| (None, s.rotor_speeds_rad_s[2]),
+    },
+    PlotVar {
+        label: "rotor 4 (rad/s)",
+        read: |s| (None, s.rotor_speeds_rad_s[3]),
+    },
+    PlotVar {
+        label: "thrust (N)",
+        read: |s| (None, s.thrust_n),
+    },
+    PlotVar {
+        label: "Tm1 (N m)",
+        read: |s| (None, s.joint_torques_nm[0]),
+    },
+    PlotVar {
+        label: "Tm2 (N m)",
+        read: |s| (None, s.joint_torques_nm[1]),
+    },
+    PlotVar {
+        label: "payload (kg)",
+        read: |s| (None, s.payload_kg),
+    },
+];
+
+const RIC_GAINS: [&str; 6] = ["kp", "kd", "kp_i", "kd_i", "ki_i", "tau_c"];
+const FMRLC_GAINS: [&str; 8] = [
+    "g_e",
+    "g_c",
+    "g_u",
+    "g_ye",
+    "g_yc",
+    "g_p",
+    "omega_m_rad_s",
+    "zeta_m",
+];
+
+/// The app.
+#[derive(Debug)]
+pub struct QmsApp {
+    /// The session it shows.
+    pub session: Session,
+    /// The 3D view's camera.
+    pub camera: OrbitCamera,
+    /// Whether the camera follows the vehicle.
+    pub follow: bool,
+    visuals: Visuals,
+    dragging_target: bool,
+    plot_vars: [bool; PLOT_VARS.len()],
+    plots_paused: bool,
+    frozen: Option<Vec<crate::run::Sample>>,
+    gain_channel: usize,
+    view_channel: usize,
+    has_renderer: bool,
+    /// CPU time of the last frame, s (from eframe).
+    pub frame_cpu_s: f32,
+    rtf: f64,
+    scenario_path: String,
+    export_path: String,
+    /// The 3D view's rectangle and the target marker's screen position last frame (for
+    /// tests and for the browser state hook).
+    pub view_rect: Option<egui::Rect>,
+    /// Where the target marker was drawn last frame.
+    pub target_screen: Option<egui::Pos2>,
+}
+
+impl QmsApp {
+    /// The app on eframe, with the renderer's GPU resources built once.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let has_renderer = if let Some(rs) = cc.wgpu_render_state.as_ref() {
+            let r = render::SceneRenderer::new(
+                &rs.device,
+                rs.target_format,
+                Some(render::DEPTH_FORMAT),
+            );
+            rs.renderer.write().callback_resources.insert(r);
+            true
+        } else {
+            false
+        };
+        Self::with_session(Session::new(Scenario::paper()), has_renderer)
+    }
+
+    /// The app on a session, with or without a GPU renderer (headless tests have none).
+    pub fn with_session(session: Session, has_renderer: bool) -> Self {
+        let mut plot_vars = [false; PLOT_VARS.len()];
+        plot_vars[2] = true;
+        plot_vars[10] = true;
+        Self {
+            session,
+            camera: OrbitCamera::default(),
+            follow: false,
+            visuals: Visuals::default(),
+            dragging_target: false,
+            plot_vars,
+            plots_paused: false,
+            frozen: None,
+            gain_channel: 2,
+            view_channel: 2,
+            has_renderer,
+            frame_cpu_s: 0.0,
+            rtf: 0.0,
+            scenario_path: "assets/scenarios/paper.toml".into(),
+            export_path: "qms-run.csv".into(),
+            view_rect: None,
+            target_screen: None,
+        }
+    }
+
+    /// Advance the simulation by a frame's real time and draw the whole UI.
+    pub fn frame(&mut self, ui: &mut egui::Ui) {
+        let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, 0.1);
+        let t0 = self.session.state.plant.time_s;
+        let steps = self.session.advance(dt);
+        if dt > 0.0 {
+            let rtf = (self.session.state.plant.time_s - t0) / dt;
+            self.rtf = 0.9 * self.rtf + 0.1 * rtf;
+        }
+        let sim_dt = steps as f64 * self.session.sim.plant_dt_s;
+        for (p, w) in self
+            .visuals
+            .rotor_phase_rad
+            .iter_mut()
+            .zip(self.session.state.plant.rotor_speeds_rad_s)
+        {
+            // The blades turn at a fraction of their speed, so they read as turning on screen.
+            *p = (*p + w * sim_dt * 0.05) % std::f64::consts::TAU;
+        }
+        self.keys(ui);
+        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(290.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+            });
+        egui::Panel::right("controller")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controller_panel(ui));
+            });
+        egui::Panel::bottom("plots")
+            .resizable(true)
+            .default_size(230.0)
+            .show(ui, |ui| self.plots(ui));
+        egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
+        if self.session.playing && self.session.state.plant.status.is_running() {
+            ui.ctx().request_repaint();
+        }
+    }
+
+    fn keys(&mut self, ui: &mut egui::Ui) {
+        if ui.ctx().memory(|m| m.focused().is_some()) {
+            return;
+        }
+        let (pick, place, space) = ui.input(|i| {
+            (
+                i.key_pressed(egui::Key::P),
+                i.key_pressed(egui::Key::L),
+                i.key_pressed(egui::Key::Space),
+            )
+        });
+        if pick {
+            let _ = self.session.pick();
+        }
+        if place {
+            let _ = self.session.place();
+        }
+        if space {
+            self.session.playing = !self.session.playing;
+        }
+    }
+
+    fn status_line(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let st = &self.session.state.plant;
+            ui.label(format!("t = {:.2} s", st.time_s));
+            ui.separator();
+            ui.label(format!("real-time factor {:.2}", self.rtf));
+            ui.separator();
+            ui.label(format!("frame {:.2} ms CPU", self.frame_cpu_s * 1000.0));
+            ui.separator();
+            ui.label(format!(
+                "controller {}",
+                self.session.kind.name().to_uppercase()
+            ));
+            ui.separator();
+            match &st.status {
+                SimStatus::Running => {
+                    ui.label(RichText::new("flying").color(Color32::from_rgb(20, 140, 60)));
+                }
+                SimStatus::Crashed { time_s, reason } => {
+                    ui.label(
+                        RichText::new(format!("CRASHED at {time_s:.2} s: {reason}"))
+                            .color(Color32::RED)
+                            .strong(),
+                    );
+                    if ui.button("reset").clicked() {
+                        self.session.reset();
+                    }
+                }
+                SimStatus::Diverged { time_s, reason } => {
+                    ui.label(
+                        RichText::new(format!("DIVERGED at {time_s:.2} s: {reason}"))
+                            .color(Color32::RED)
+                            .strong(),
+                    );
+                    if ui.button("reset").clicked() {
+                        self.session.reset();
+                    }
+                }
+            }
+            if !self.session.message.is_empty() {
+                ui.separator();
+                ui.label(&self.session.message);
+            }
+        });
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui) {
+        let s = &mut self.session;
+        ui.heading("Simulation");
+        ui.horizontal(|ui| {
+            if ui
+                .button(if s.playing { "pause" } else { "play" })
+                .clicked()
+            {
+                s.playing = !s.playing;
+            }
+            if ui.button("step").on_hover_text("one plant step").clicked() {
+                s.playing = false;
+                s.step_once();
+            }
+            if ui.button("reset").clicked() {
+                s.reset();
+            }
+        });
+        ui.add(
+            egui::Slider::new(&mut s.time_scale, 0.1..=10.0)
+                .logarithmic(true)
+                .text("time scale"),
+        );
+        if ui.button("run the paper scenario").clicked() {
+            let kind = s.kind;
+            *s = Session::new(Scenario::paper());
+            s.switch_controller(kind);
+        }
+        ui.separator();
+        ui.heading("Target (end effector)");
+        let mut pos = s.target.position_m;
+        let mut rpy = s.target.gripper_rpy_rad;
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            for (k, name) in ["x", "y", "z"].iter().enumerate() {
+                ui.label(*name);
+                changed |= ui
+                    .add(egui::DragValue::new(&mut pos[k]).speed(0.01).suffix(" m"))
+                    .changed();
+            }
+        });
+        for (k, name) in ["gripper roll", "gripper pitch", "gripper yaw"]
+            .iter()
+            .enumerate()
+        {
+            let range = if k == 2 {
+                -std::f64::consts::PI..=std::f64::consts::PI
+            } else {
+                -std::f64::consts::FRAC_PI_2..=std::f64::consts::FRAC_PI_2
+            };
+            changed |= ui
+                .add(egui::Slider::new(&mut rpy[k], range).text(format!("{name} (rad)")))
+                .changed();
+        }
+        if changed {
+            s.preview_target(pos, rpy);
+        }
+        ui.add(egui::Slider::new(&mut s.move_duration_s, 0.5..=30.0).text("move duration (s)"));
+        match &s.target.problem {
+            None => {
+                ui.label(RichText::new("reachable").color(Color32::from_rgb(20, 140, 60)));
+            }
+            Some(p) => {
+                ui.label(RichText::new(format!("unreachable: {p}")).color(Color32::RED));
+            }
+        }
+        if ui.button("fly there").clicked() {
+            let _ = s.commit_target();
+        }
+        ui.label("Drag the green marker in the view (hold Shift to move it vertically).");
+        ui.separator();
+        ui.heading("Payload");
+        ui.label(format!(
+            "{} ({:.3} kg), gripper {:.3} m away",
+            if s.payload.carried {
+                "carried"
+            } else {
+                "resting"
+            },
+            s.payload.mass_kg,
+            s.gripper_to_payload_m()
+        ));
+        if !s.payload.carried {
+            ui.add(egui::Slider::new(&mut s.payload.mass_kg, 0.01..=0.5).text("mass (kg)"));
+        }
+        ui.add(egui::Slider::new(&mut s.pick_tolerance_m, 0.01..=0.3).text("pick tolerance (m)"));
+        ui.horizontal(|ui| {
+            if ui.button("pick (P)").clicked() {
+                let _ = s.pick();
+            }
+            if ui.button("place (L)").clicked() {
+                let _ = s.place();
+            }
+        });
+        ui.separator();
+        ui.heading("Files");
+        ui.horizontal(|ui| {
+            ui.text_edit_singleline(&mut self.scenario_path);
+        });
+        ui.horizontal(|ui| {
+            if ui.button("load scenario").clicked() {
+                self.load_scenario();
+            }
+            if ui.button("save scenario").clicked() {
+                self.save_scenario();
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.text_edit_singleline(&mut self.export_path);
+        });
+        if ui.button("export recorded run (CSV)").clicked() {
+            self.export_csv();
+        }
+        ui.separator();
+        ui.heading("View");
+        ui.checkbox(&mut self.follow, "follow the vehicle");
+        if ui.button("reset view").clicked() {
+            self.camera = OrbitCamera::default();
+        }
+    }
+
+    fn load_scenario(&mut self) {
+        let path = std::path::PathBuf::from(self.scenario_path.trim());
+        match Scenario::load(&path) {
+            Ok(sc) => {
+                let kind = self.session.kind;
+                self.session = Session::new(sc);
+                self.session.switch_controller(kind);
+                self.session.message = format!("loaded {}", path.display());
+            }
+            Err(e) => self.session.message = e.to_string(),
+        }
+    }
+
+    fn save_scenario(&mut self) {
+        let mut file = self.session.scenario.file.clone();
+        // The gains in use become the file's overrides.
+        for (c, name) in CHANNELS.iter().enumerate() {
+            let g = self.session.sim.controller.ric.gains[c];
+            file.ric.insert(
+                name.to_lowercase(),
+                crate::scenario::RicOverride {
+                    kp: Some(g.kp),
+                    kd: Some(g.kd),
+                    kp_i: Some(g.kp_i),
+                    kd_i: Some(g.kd_i),
+                    ki_i: Some(g.ki_i),
+                    tau_c: Some(g.tau_c),
+                },
+            );
+            let f = self.session.sim.controller.fmrlc.gains[c];
+            file.fmrlc.insert(
+                name.to_lowercase(),
+                crate::scenario::FmrlcOverride {
+                    g_e: Some(f.g_e),
+                    g_c: Some(f.g_c),
+                    g_u: Some(f.g_u),
+                    g_ye: Some(f.g_ye),
+                    g_yc: Some(f.g_yc),
+                    g_p: Some(f.g_p),
+                    omega_m_rad_s: Some(f.omega_m_rad_s),
+                    zeta_m: Some(f.zeta_m),
+                },
+            );
+        }
+        file.controller = self.session.kind.name().to_owned();
+        let text = match toml::to_string(&file) {
+            Ok(t) => t,
+            Err(e) => {
+                self.session.message = format!("cannot write the scenario: {e}");
+                return;
+            }
+        };
+        self.session.message = save_text(&self.scenario_path, &text);
+    }
+
+    fn export_csv(&mut self) {
+        let record = crate::run::RunRecord {
+            kind: self.session.kind,
+            samples: self.session.history.samples.iter().copied().collect(),
+            events: self.session.state.event_log.clone(),
+            status: self.session.state.plant.status.clone(),
+            control_times_ns: Vec::new(),
+            mixer_model: self.session.sim.mixer_model.clone(),
+        };
+        self.session.message = save_text(&self.export_path, &crate::run::to_csv(&record));
+    }
+
+    fn controller_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Controller");
+        let mut kind = self.session.kind;
+        ui.horizontal(|ui| {
+            ui.radio_value(&mut kind, ControllerKind::Ric, "RIC");
+            ui.radio_value(&mut kind, ControllerKind::Fmrlc, "FMRLC");
+            ui.radio_value(&mut kind, ControllerKind::Dflc, "direct fuzzy");
+        });
+        if kind != self.session.kind {
+            self.session.switch_controller(kind);
+        }
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label("channel");
+            egui::ComboBox::from_id_salt("gain channel")
+                .selected_text(CHANNELS[self.gain_channel])
+                .show_ui(ui, |ui| {
+                    for (c, name) in CHANNELS.iter().enumerate() {
+                        ui.selectable_value(&mut self.gain_channel, c, *name);
+                    }
+                });
+        });
+        let c = self.gain_channel;
+        ui.label(RichText::new("RIC gains (Table 2)").strong());
+        egui::Grid::new("ric gains").num_columns(2).show(ui, |ui| {
+            for name in RIC_GAINS {
+                let g = self.session.sim.controller.ric.gains[c];
+                let mut v = match name {
+                    "kp" => g.kp,
+                    "kd" => g.kd,
+                    "kp_i" => g.kp_i,
+                    "kd_i" => g.kd_i,
+                    "ki_i" => g.ki_i,
+                    _ => g.tau_c,
+                };
+                let label = ui.label(name);
+                let speed = v.abs().max(1e-3) * 0.01;
+                let edited = ui
+                    .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
+                    .labelled_by(label.id)
+                    .changed();
+                if edited && let Err(e) = self.session.set_ric_gain(c, name, v) {
+                    self.session.message = e;
+                }
+                ui.end_row();
+            }
+        });
+        ui.label(RichText::new("FMRLC gains").strong());
+        egui::Grid::new("fmrlc gains")
+            .num_columns(2)
+            .show(ui, |ui| {
+                for name in FMRLC_GAINS {
+                    let g = self.session.sim.controller.fmrlc.gains[c];
+                    let mut v = match name {
+                        "g_e" => g.g_e,
+                        "g_c" => g.g_c,
+                        "g_u" => g.g_u,
+                        "g_ye" => g.g_ye,
+                        "g_yc" => g.g_yc,
+                        "g_p" => g.g_p,
+                        "omega_m_rad_s" => g.omega_m_rad_s,
+                        _ => g.zeta_m,
+                    };
+                    let label = ui.label(name);
+                    let speed = v.abs().max(1e-3) * 0.01;
+                    let edited = ui
+                        .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
+                        .labelled_by(label.id)
+                        .changed();
+                    if edited && let Err(e) = self.session.set_fmrlc_gain(c, name, v) {
+                        self.session.message = e;
+                    }
+                    ui.end_row();
+                }
+            });
+        if ui.button("reset gains to defaults").clicked() {
+            self.session.reset_gains();
+        }
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label("inspect");
+            egui::ComboBox::from_id_salt("view channel")
+                .selected_text(CHANNELS[self.view_channel])
+                .show_ui(ui, |ui| {
+                    for (c, name) in CHANNELS.iter().enumerate() {
+                        ui.selectable_value(&mut self.view_channel, c, *name);
+                    }
+                });
+        });
+        match &self.session.state.controller {
+            ControllerState::Ric(_) => {
+                ui.label("RIC internal-loop compensation u_k");
+                let c = self.view_channel;
+                let pts: PlotPoints = self
+                    .session
+                    .history
+                    .samples
+                    .iter()
+                    .map(|s| [s.time_s, s.compensation[c]])
+                    .collect();
+                Plot::new("compensation")
+                    .height(160.0)
+                    .show(ui, |p| p.line(Line::new("u_k", pts)));
+            }
+            ControllerState::Fuzzy(ch) => {
+                ui.label(format!(
+                    "rule base of {} (rows: error, columns: change of error)",
+                    CHANNELS[self.view_channel]
+                ));
+                heat_map(
+                    ui,
+                    &ch[self.view_channel].rules,
+                    self.session.sim.controller.fmrlc.gains[self.view_channel].g_u,
+                );
+            }
+        }
+    }
+
+    fn plots(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .button(if self.plots_paused {
+                    "resume plots"
+                } else {
+                    "pause plots"
+                })
+                .clicked()
+            {
+                self.plots_paused = !self.plots_paused;
+                self.frozen = self
+                    .plots_paused
+                    .then(|| self.session.history.samples.iter().copied().collect());
+            }
+            ui.add(
+                egui::Slider::new(&mut self.session.history.window_s, 5.0..=120.0)
+                    .text("window (s)"),
+            );
+            for (k, v) in PLOT_VARS.iter().enumerate() {
+                ui.checkbox(&mut self.plot_vars[k], v.label);
+            }
+        });
+        let live: Vec<crate::run::Sample>;
+        let samples: &[crate::run::Sample] = match &self.frozen {
+            Some(f) => f,
+            None => {
+                live = self.session.history.samples.iter().copied().collect();
+                &live
+            }
+        };
+        let events: Vec<f64> = self
+            .session
+            .state
+            .event_log
+            .iter()
+            .map(|e| e.time_s)
+            .collect();
+        Plot::new("live plots")
+            .legend(Legend::default())
+            .x_axis_label("time (s)")
+            .show(ui, |p| {
+                for (k, v) in PLOT_VARS.iter().enumerate() {
+                    if !self.plot_vars[k] {
+                        continue;
+                    }
+                    let actual: PlotPoints =
+                        samples.iter().map(|s| [s.time_s, (v.read)(s).1]).collect();
+                    p.line(Line::new(v.label, actual));
+                    if samples.first().is_some_and(|s| (v.read)(s).0.is_some()) {
+                        let desired: PlotPoints = samples
+                            .iter()
+                            .map(|s| [s.time_s, (v.read)(s).0.unwrap_or(f64::NAN)])
+                            .collect();
+                        p.line(
+                            Line::new(format!("{} desired", v.label), desired)
+                                .style(LineStyle::dashed_loose()),
+                        );
+                    }
+                }
+                for t in &events {
+                    p.vline(VLine::new("payload event", *t));
+                }
+            });
+    }
+
+    fn view_3d(&mut self, ui: &mut egui::Ui) {
+        let (rect, response) =
+            ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
+        self.view_rect = Some(rect);
+        let size = [
+            f64::from(rect.width()).max(1.0),
+            f64::from(rect.height()).max(1.0),
+        ];
+        if self.follow {
+            let q = self.session.state.plant.q;
+            self.camera.target = [q[0], q[1], q[2] - 0.1];
+        }
+        let to_local = |p: egui::Pos2| [f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y)];
+        self.target_screen = self
+            .camera
+            .project(self.session.target.position_m, size)
+            .map(|p| rect.min + egui::vec2(p[0] as f32, p[1] as f32));
+        // Start dragging the target when the press lands on its marker.
+        if response.drag_started_by(egui::PointerButton::Primary)
+            && let (Some(pos), Some(marker)) = (response.interact_pointer_pos(), self.target_screen)
+        {
+            self.dragging_target = pos.distance(marker) < 18.0;
+        }
+        let shift = ui.input(|i| i.modifiers.shift);
+        if self.dragging_target && response.dragged_by(egui::PointerButton::Primary) {
+            let mut p = self.session.target.position_m;
+            if shift {
+                p[2] -= f64::from(response.drag_delta().y) * self.camera.distance_m * 0.002;
+            } else if let Some(pos) = response.interact_pointer_pos()
+                && let Some(hit) = self
+                    .camera
+                    .ray(to_local(pos), size)
+                    .hit_horizontal_plane(p[2])
+            {
+                p[0] = hit.x;
+                p[1] = hit.y;
+            }
+            let rpy = self.session.target.gripper_rpy_rad;
+            self.session.preview_target(p, rpy);
+        } else if response.dragged_by(egui::PointerButton::Primary) {
+            let d = response.drag_delta();
+            self.camera.orbit(f64::from(d.x), f64::from(d.y));
+        }
+        if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+        {
+            let d = response.drag_delta();
+            self.camera.pan(f64::from(d.x), f64::from(d.y), size[1]);
+        }
+        if response.drag_stopped() && self.dragging_target {
+            self.dragging_target = false;
+            let _ = self.session.commit_target();
+        }
+        if response.hovered() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            self.camera
+                .zoom(f64::from(zoom) * (f64::from(scroll) * 0.002).exp());
+        }
+        let frame = build_scene(
+            &self.session,
+            &self.camera,
+            size[0] / size[1],
+            &self.visuals,
+        );
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, Color32::from_rgb(232, 236, 242));
+        if self.has_renderer {
+            painter.add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                render::SceneCallback { frame },
+            ));
+        } else {
+            painter.text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "3D view needs the wgpu renderer",
+                egui::FontId::proportional(16.0),
+                Color32::DARK_GRAY,
+            );
+        }
+        // Grid scale labels and the target's state, drawn by egui over the 3D view.
+        for v in [-4.0, -2.0, 2.0, 4.0] {
+            if let Some(p) = self.camera.project([v, 0.0, 0.0], size) {
+                painter.text(
+                    rect.min + egui::vec2(p[0] as f32, p[1] as f32),
+                    egui::Align2::CENTER_TOP,
+                    format!("{v} m"),
+                    egui::FontId::proportional(11.0),
+                    Color32::DARK_GRAY,
+                );
+            }
+        }
+        if let (Some(marker), Some(problem)) = (self.target_screen, &self.session.target.problem) {
+            painter.text(
+                marker + egui::vec2(14.0, -14.0),
+                egui::Align2::LEFT_BOTTOM,
+                format!("unreachable: {problem}"),
+                egui::FontId::proportional(12.0),
+                Color32::RED,
+            );
+        }
+        let hint = "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   P: pick   L: place   Space: pause";
+        painter.text(
+            rect.left_bottom() + egui::vec2(8.0, -8.0),
+            egui::Align2::LEFT_BOTTOM,
+            hint,
+            egui::FontId::proportional(11.0),
+            Color32::DARK_GRAY,
+        );
+    }
+}
+
+/// Save text to a path (native) or offer it as a download named after the path (web).
+fn save_text(path: &str, text: &str) -> String {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        match crate::params::write_atomically(std::path::Path::new(path.trim()), text.as_bytes()) {
+            Ok(()) => format!("wrote {}", path.trim()),
+            Err(e) => format!("{}: {e}", path.trim()),
+        }
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        match crate::web::download(path.trim(), text) {
+            Ok(()) => format!("downloaded {}", path.trim()),
+            Err(e) => format!("download failed: {e}"),
+        }
+    }
+}
+
+/// The FMRLC rule base as an 11 x 11 heat map (blue negative, red positive, scaled by g_u).
+fn heat_map(ui: &mut egui::Ui, rules: &[[f64; FUZZY_SETS]; FUZZY_SETS], g_u: f64) {
+    let cell = 18.0;
+    let (rect, _) = ui.allocate_exact_size(
+        egui::vec2(cell * FUZZY_SETS as f32, cell * FUZZY_SETS as f32),
+        egui::Sense::hover(),
+    );
+    let painter = ui.painter_at(rect);
+    for (a, row) in rules.iter().enumerate() {
+        for (b, v) in row.iter().enumerate() {
+            let x = (v / g_u.max(1e-12)).clamp(-1.0, 1.0) as f32;
+            let color = if x >= 0.0 {
+                Color32::from_rgb(255, (255.0 * (1.0 - x)) as u8, (255.0 * (1.0 - x)) as u8)
+            } else {
+                Color32::from_rgb((255.0 * (1.0 + x)) as u8, (255.0 * (1.0 + x)) as u8, 255)
+            };
+            let min = rect.min + egui::vec2(b as f32 * cell, a as f32 * cell);
+            painter.rect_filled(
+                egui::Rect::from_min_size(min, egui::vec2(cell - 1.0, cell - 1.0)),
+                0.0,
+                color,
+            );
+        }
+    }
+}
+
+impl eframe::App for QmsApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
+        self.frame(ui);
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}

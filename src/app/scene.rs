@@ -1,0 +1,346 @@
+//! What the 3D view draws, computed on the CPU from a snapshot of the session: mesh
+//! instances (box, cylinder, sphere with model matrices and colours) and coloured line
+//! segments. The renderer only uploads and draws this.
+
+use super::camera::OrbitCamera;
+use crate::frames::{Mat3, Pose, Vec3};
+use crate::interactive::Session;
+use crate::kinematics::Q;
+
+/// Uniforms of a frame.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Globals {
+    /// World to clip, column-major.
+    pub view_proj: [[f32; 4]; 4],
+    /// Towards the light (xyz), ambient (w).
+    pub light_dir: [f32; 4],
+    /// Camera position.
+    pub eye: [f32; 4],
+}
+
+/// One mesh instance.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Instance {
+    /// Model matrix, column-major.
+    pub model: [[f32; 4]; 4],
+    /// RGBA, linear 0..1.
+    pub color: [f32; 4],
+}
+
+/// One line vertex.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct LineVertex {
+    /// World position.
+    pub position: [f32; 3],
+    /// RGBA.
+    pub color: [f32; 4],
+}
+
+/// The three meshes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mesh {
+    /// Unit cube centred at the origin.
+    Cube = 0,
+    /// Radius 1, from z = 0 to z = 1.
+    Cylinder = 1,
+    /// Radius 1.
+    Sphere = 2,
+}
+
+/// Everything one frame draws.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SceneFrame {
+    /// Uniforms.
+    pub globals: Option<Globals>,
+    /// Instances per mesh.
+    pub instances: [Vec<Instance>; 3],
+    /// Line list (pairs of vertices).
+    pub lines: Vec<LineVertex>,
+}
+
+/// Per-frame visual state that is not simulation state: rotor blade angles.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Visuals {
+    /// Blade angle of each rotor, rad (advanced by the rotor speeds).
+    pub rotor_phase_rad: [f64; 4],
+}
+
+fn model_matrix(r: &Mat3, p: &Vec3, scale: [f64; 3]) -> [[f32; 4]; 4] {
+    let mut m = [[0f32; 4]; 4];
+    for c in 0..3 {
+        for row in 0..3 {
+            m[c][row] = (r[(row, c)] * scale[c]) as f32;
+        }
+    }
+    m[3] = [p.x as f32, p.y as f32, p.z as f32, 1.0];
+    m
+}
+
+fn rotation_z_to(dir: &Vec3) -> Mat3 {
+    // A rotation taking +z to `dir` (unit).
+    let z = Vec3::z();
+    let c = z.dot(dir);
+    if c > 1.0 - 1e-12 {
+        return Mat3::identity();
+    }
+    if c < -1.0 + 1e-12 {
+        return Mat3::from_diagonal(&Vec3::new(1.0, -1.0, -1.0));
+    }
+    let axis = z.cross(dir).normalize();
+    nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), c.acos())
+        .into_inner()
+}
+
+impl SceneFrame {
+    /// A box of `size` at `center` turned by `r`.
+    pub fn cube(&mut self, r: &Mat3, center: &Vec3, size: [f64; 3], color: [f32; 4]) {
+        self.instances[Mesh::Cube as usize].push(Instance {
+            model: model_matrix(r, center, size),
+            color,
+        });
+    }
+
+    /// A cylinder of `radius` from `a` to `b`.
+    pub fn rod(&mut self, a: &Vec3, b: &Vec3, radius: f64, color: [f32; 4]) {
+        let d = b - a;
+        let len = d.norm();
+        if len < 1e-9 {
+            return;
+        }
+        let r = rotation_z_to(&(d / len));
+        self.instances[Mesh::Cylinder as usize].push(Instance {
+            model: model_matrix(&r, a, [radius, radius, len]),
+            color,
+        });
+    }
+
+    /// A flat disc (thin cylinder) of `radius` centred at `c` with axis `r`'s z.
+    pub fn disc(&mut self, r: &Mat3, c: &Vec3, radius: f64, thickness: f64, color: [f32; 4]) {
+        let base = c - r.column(2) * (thickness / 2.0);
+        self.instances[Mesh::Cylinder as usize].push(Instance {
+            model: model_matrix(r, &base, [radius, radius, thickness]),
+            color,
+        });
+    }
+
+    /// A sphere.
+    pub fn sphere(&mut self, c: &Vec3, radius: f64, color: [f32; 4]) {
+        self.instances[Mesh::Sphere as usize].push(Instance {
+            model: model_matrix(&Mat3::identity(), c, [radius; 3]),
+            color,
+        });
+    }
+
+    /// A line segment.
+    pub fn line(&mut self, a: &Vec3, b: &Vec3, color: [f32; 4]) {
+        self.lines.push(LineVertex {
+            position: [a.x as f32, a.y as f32, a.z as f32],
+            color,
+        });
+        self.lines.push(LineVertex {
+            position: [b.x as f32, b.y as f32, b.z as f32],
+            color,
+        });
+    }
+
+    /// Number of mesh instances.
+    pub fn instance_count(&self) -> usize {
+        self.instances.iter().map(Vec::len).sum()
+    }
+}
+
+/// Colours.
+pub mod colors {
+    /// The body.
+    pub const BODY: [f32; 4] = [0.20, 0.22, 0.26, 1.0];
+    /// Frame arms.
+    pub const ARM: [f32; 4] = [0.35, 0.37, 0.42, 1.0];
+    /// Rotors 1 and 3 (front/back), 2 and 4.
+    pub const ROTOR_A: [f32; 4] = [0.85, 0.35, 0.20, 0.85];
+    /// Rotors 2 and 4.
+    pub const ROTOR_B: [f32; 4] = [0.25, 0.55, 0.85, 0.85];
+    /// Links.
+    pub const LINK: [f32; 4] = [0.90, 0.70, 0.15, 1.0];
+    /// Gripper.
+    pub const GRIPPER: [f32; 4] = [0.15, 0.15, 0.15, 1.0];
+    /// Payload.
+    pub const PAYLOAD: [f32; 4] = [0.55, 0.20, 0.70, 1.0];
+    /// Reachable target.
+    pub const TARGET_OK: [f32; 4] = [0.10, 0.75, 0.30, 1.0];
+    /// Unreachable target.
+    pub const TARGET_BAD: [f32; 4] = [0.90, 0.10, 0.10, 1.0];
+    /// IK ghost.
+    pub const GHOST: [f32; 4] = [0.10, 0.75, 0.85, 0.9];
+}
+
+/// Draw the vehicle and arm at `q` as solid meshes.
+fn draw_vehicle(
+    frame: &mut SceneFrame,
+    session: &Session,
+    q: &Q,
+    rotor_speeds: &[f64; 4],
+    visuals: &Visuals,
+) {
+    let g = &session.sim.plant.multibody.geometry;
+    let poses = g.link_poses(q);
+    let b: &Pose = &poses.world_from_body;
+    let r = &b.rotation;
+    let d = session.sim.plant.rotors.arm_length_m;
+    frame.cube(r, &b.translation, [0.11, 0.11, 0.05], colors::BODY);
+    frame.cube(r, &b.translation, [2.0 * d, 0.022, 0.018], colors::ARM);
+    frame.cube(r, &b.translation, [0.022, 2.0 * d, 0.018], colors::ARM);
+    let hubs = [
+        Vec3::new(d, 0.0, 0.0),
+        Vec3::new(0.0, -d, 0.0),
+        Vec3::new(-d, 0.0, 0.0),
+        Vec3::new(0.0, d, 0.0),
+    ];
+    for (i, hub) in hubs.iter().enumerate() {
+        let c = b.transform_point(&(hub + Vec3::new(0.0, 0.0, 0.03)));
+        let color = if i % 2 == 0 {
+            colors::ROTOR_A
+        } else {
+            colors::ROTOR_B
+        };
+        // The disc (swept area) fades in with speed; the blade turns with it.
+        let speed = rotor_speeds[i] / session.sim.plant.rotors.max_speed_rad_s;
+        let mut disc = color;
+        disc[3] = 0.25 + 0.35 * speed.clamp(0.0, 1.0) as f32;
+        frame.disc(r, &c, 0.1, 0.004, disc);
+        let blade = r * crate::frames::rot_z(visuals.rotor_phase_rad[i]);
+        frame.cube(
+            &blade,
+            &(c + r.column(2) * 0.004),
+            [0.2, 0.018, 0.004],
+            colors::GRIPPER,
+        );
+        frame.rod(&b.transform_point(hub), &c, 0.008, colors::ARM);
+    }
+    let j1 = poses.world_from_frame0.translation;
+    let j2 = poses.world_from_frame1.translation;
+    let ee = poses.world_from_ee.translation;
+    frame.rod(&b.translation, &j1, 0.007, colors::ARM);
+    frame.rod(&j1, &j2, 0.009, colors::LINK);
+    frame.rod(&j2, &ee, 0.008, colors::LINK);
+    frame.sphere(&j1, 0.014, colors::GRIPPER);
+    frame.sphere(&j2, 0.013, colors::GRIPPER);
+    let e = &poses.world_from_ee.rotation;
+    // Gripper: two fingers along the link direction (x_ee), spread along z_ee.
+    for side in [-1.0, 1.0] {
+        let c = ee + e.column(0) * 0.012 + e.column(2) * (side * 0.012);
+        frame.cube(e, &c, [0.028, 0.01, 0.006], colors::GRIPPER);
+    }
+}
+
+/// Draw the vehicle at `q` as lines (the IK ghost).
+fn draw_ghost(frame: &mut SceneFrame, session: &Session, q: &Q) {
+    let g = &session.sim.plant.multibody.geometry;
+    let poses = g.link_poses(q);
+    let b = &poses.world_from_body;
+    let d = session.sim.plant.rotors.arm_length_m;
+    let p = |x: f64, y: f64| b.transform_point(&Vec3::new(x, y, 0.0));
+    frame.line(&p(d, 0.0), &p(-d, 0.0), colors::GHOST);
+    frame.line(&p(0.0, d), &p(0.0, -d), colors::GHOST);
+    let j1 = poses.world_from_frame0.translation;
+    let j2 = poses.world_from_frame1.translation;
+    let ee = poses.world_from_ee.translation;
+    frame.line(&b.translation, &j1, colors::GHOST);
+    frame.line(&j1, &j2, colors::GHOST);
+    frame.line(&j2, &ee, colors::GHOST);
+}
+
+/// The whole scene of a session seen through `camera` in a viewport of `aspect`.
+pub fn build_scene(
+    session: &Session,
+    camera: &OrbitCamera,
+    aspect: f64,
+    visuals: &Visuals,
+) -> SceneFrame {
+    let mut frame = SceneFrame::default();
+    let vp = camera.view_proj(aspect);
+    let mut m = [[0f32; 4]; 4];
+    for c in 0..4 {
+        for r in 0..4 {
+            m[c][r] = vp[(r, c)] as f32;
+        }
+    }
+    let eye = camera.eye();
+    frame.globals = Some(Globals {
+        view_proj: m,
+        light_dir: [0.4, -0.3, 0.85, 0.35],
+        eye: [eye.x as f32, eye.y as f32, eye.z as f32, 1.0],
+    });
+    // Ground grid: 0.5 m cells over +-5 m (every metre darker), world axes.
+    for i in -10..=10 {
+        let v = i as f64 * 0.5;
+        let color = if i % 2 == 0 {
+            [0.45, 0.45, 0.48, 1.0]
+        } else {
+            [0.72, 0.72, 0.75, 1.0]
+        };
+        frame.line(&Vec3::new(v, -5.0, 0.0), &Vec3::new(v, 5.0, 0.0), color);
+        frame.line(&Vec3::new(-5.0, v, 0.0), &Vec3::new(5.0, v, 0.0), color);
+    }
+    let o = Vec3::new(0.0, 0.0, 0.002);
+    frame.line(&o, &(o + Vec3::x()), [0.9, 0.1, 0.1, 1.0]);
+    frame.line(&o, &(o + Vec3::y()), [0.1, 0.7, 0.1, 1.0]);
+    frame.line(&o, &(o + Vec3::z()), [0.1, 0.2, 0.9, 1.0]);
+    let st = &session.state.plant;
+    draw_vehicle(&mut frame, session, &st.q, &st.rotor_speeds_rad_s, visuals);
+    // Payload.
+    let pm = session
+        .payload
+        .current_position(&session.sim.plant.multibody, st);
+    let pm = if session.payload.carried {
+        let e = session
+            .sim
+            .plant
+            .multibody
+            .geometry
+            .link_poses(&st.q)
+            .world_from_ee;
+        pm + e.rotation.column(0) * 0.03
+    } else {
+        pm
+    };
+    frame.sphere(&pm, 0.03, colors::PAYLOAD);
+    // Target marker, the gripper's target orientation, the IK ghost.
+    let t = Vec3::from(session.target.position_m);
+    let ok = session.target.solution.is_some();
+    frame.sphere(
+        &t,
+        0.035,
+        if ok {
+            colors::TARGET_OK
+        } else {
+            colors::TARGET_BAD
+        },
+    );
+    let [roll, pitch, yaw] = session.target.gripper_rpy_rad;
+    let rt = crate::kinematics::rotation_from_gripper_rpy(roll, pitch, yaw);
+    frame.line(&t, &(t + rt.column(0) * 0.12), [0.9, 0.1, 0.1, 1.0]);
+    frame.line(&t, &(t + rt.column(2) * 0.12), [0.1, 0.2, 0.9, 1.0]);
+    frame.line(&t, &Vec3::new(t.x, t.y, 0.0), [0.3, 0.3, 0.3, 0.5]);
+    if let Some(sol) = &session.target.solution {
+        draw_ghost(&mut frame, session, &sol.full_q());
+    }
+    // Fading trail of the end effector.
+    let n = session.trail.len();
+    for (i, w) in session
+        .trail
+        .iter()
+        .zip(session.trail.iter().skip(1))
+        .enumerate()
+    {
+        let alpha = (i + 1) as f32 / n.max(1) as f32;
+        frame.line(
+            &Vec3::from(*w.0),
+            &Vec3::from(*w.1),
+            [0.85, 0.30, 0.60, alpha],
+        );
+    }
+    frame
+}
