@@ -18,18 +18,29 @@ for component in rustfmt clippy; do
   fi
 done
 
-step "system packages: a TrueType font for the figures (fonts-dejavu-core)"
-if [ ! -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] && [ -z "${QMS_FONT:-}" ]; then
+step "system packages: a TrueType font for the figures, Mesa's CPU renderers for the GPU tests"
+# fonts-dejavu-core: the figures' font. mesa-vulkan-drivers + libvulkan1: lavapipe, the
+# software Vulkan adapter the offscreen render test draws on (no GPU needed).
+need=()
+[ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || [ -n "${QMS_FONT:-}" ] || need+=(fonts-dejavu-core)
+ls /usr/share/vulkan/icd.d/lvp_icd.*.json >/dev/null 2>&1 || need+=(mesa-vulkan-drivers)
+ldconfig -p 2>/dev/null | grep -q 'libvulkan.so.1' || need+=(libvulkan1)
+if [ "${#need[@]}" -gt 0 ]; then
   if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-    echo "installing fonts-dejavu-core"
+    echo "installing ${need[*]}"
     apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends fonts-dejavu-core
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}"
   else
-    echo "DejaVuSans.ttf is missing: install fonts-dejavu-core (as root: apt-get install fonts-dejavu-core) or set QMS_FONT to a .ttf file" >&2
+    echo "missing packages: ${need[*]} (as root: apt-get install ${need[*]})" >&2
     exit 1
   fi
 else
   echo "present"
+fi
+# wgpu and Mesa want a private runtime directory.
+if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
+  export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/qms-xdg-$(id -u)"
+  mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
 fi
 
 step "rustfmt check"

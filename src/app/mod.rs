@@ -343,9 +343,10 @@ impl QmsApp {
         let mut changed = false;
         ui.horizontal(|ui| {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
-                ui.label(*name);
+                let label = ui.label(*name);
                 changed |= ui
                     .add(egui::DragValue::new(&mut pos[k]).speed(0.01).suffix(" m"))
+                    .labelled_by(label.id)
                     .changed();
             }
         });
@@ -405,7 +406,9 @@ impl QmsApp {
         ui.separator();
         ui.heading("Files");
         ui.horizontal(|ui| {
-            ui.text_edit_singleline(&mut self.scenario_path);
+            let label = ui.label("scenario file");
+            ui.text_edit_singleline(&mut self.scenario_path)
+                .labelled_by(label.id);
         });
         ui.horizontal(|ui| {
             if ui.button("load scenario").clicked() {
@@ -416,7 +419,9 @@ impl QmsApp {
             }
         });
         ui.horizontal(|ui| {
-            ui.text_edit_singleline(&mut self.export_path);
+            let label = ui.label("CSV file");
+            ui.text_edit_singleline(&mut self.export_path)
+                .labelled_by(label.id);
         });
         if ui.button("export recorded run (CSV)").clicked() {
             self.export_csv();
@@ -509,8 +514,7 @@ impl QmsApp {
         }
         ui.separator();
         ui.horizontal(|ui| {
-            ui.label("channel");
-            egui::ComboBox::from_id_salt("gain channel")
+            egui::ComboBox::from_label("gains of channel")
                 .selected_text(CHANNELS[self.gain_channel])
                 .show_ui(ui, |ui| {
                     for (c, name) in CHANNELS.iter().enumerate() {
@@ -576,8 +580,7 @@ impl QmsApp {
         }
         ui.separator();
         ui.horizontal(|ui| {
-            ui.label("inspect");
-            egui::ComboBox::from_id_salt("view channel")
+            egui::ComboBox::from_label("inspect channel")
                 .selected_text(CHANNELS[self.view_channel])
                 .show_ui(ui, |ui| {
                     for (c, name) in CHANNELS.iter().enumerate() {

@@ -1,0 +1,176 @@
+//! Headless UI tests: frames of the real app UI, driven through its widgets (egui_kittest),
+//! checking behaviour in the session behind it.
+#![cfg(feature = "app")]
+
+use eframe::egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use qms::app::QmsApp;
+use qms::control::ControllerKind;
+use qms::frames::Vec3;
+use qms::interactive::Session;
+use qms::scenario::Scenario;
+
+fn harness(app: QmsApp) -> Harness<'static, QmsApp> {
+    Harness::builder()
+        .with_size(eframe::egui::vec2(1400.0, 900.0))
+        .with_step_dt(0.02)
+        .with_max_steps(4)
+        .build_ui_state(|ui, app: &mut QmsApp| app.frame(ui), app)
+}
+
+fn app() -> QmsApp {
+    let mut session = Session::new(Scenario::paper());
+    session.playing = false;
+    QmsApp::with_session(session, false)
+}
+
+#[test]
+fn pick_near_the_payload_attaches_it() {
+    let mut a = app();
+    let ee = a.session.sim.ee_actual(&a.session.state).position;
+    a.session.payload.position_world_m = Vec3::from(ee) + Vec3::new(0.01, 0.0, 0.0);
+    let mut h = harness(a);
+    h.run();
+    h.get_by_label("pick (P)").click();
+    h.run();
+    let s = &h.state().session;
+    assert!(s.payload.carried, "{}", s.message);
+    assert_eq!(s.state.plant.payload_kg, 0.15);
+    // The place key releases it.
+    h.key_press(eframe::egui::Key::L);
+    h.run();
+    assert!(!h.state().session.payload.carried);
+}
+
+#[test]
+fn pick_far_away_does_not_attach_and_says_why() {
+    let mut h = harness(app());
+    h.run();
+    // The paper's payload rests at the pick pose, 1.1 m from the start.
+    h.get_by_label("pick (P)").click();
+    h.run();
+    let s = &h.state().session;
+    assert!(!s.payload.carried);
+    assert_eq!(s.state.plant.payload_kg, 0.0);
+    assert!(s.message.contains("m from the payload"), "{}", s.message);
+    assert!(
+        h.query_by_label_contains("m from the payload").is_some(),
+        "the reason is on screen"
+    );
+}
+
+#[test]
+fn a_gain_edit_reaches_the_controller() {
+    let mut h = harness(app());
+    h.run();
+    // The gain panel shows channel Z by default.
+    h.get_by_role_and_label(Role::SpinButton, "kp")
+        .set_value_accesskit(7.5);
+    h.run();
+    assert_eq!(h.state().session.sim.controller.ric.gains[2].kp, 7.5);
+    h.get_by_role_and_label(Role::SpinButton, "g_u")
+        .set_value_accesskit(5.0);
+    h.run();
+    assert_eq!(h.state().session.sim.controller.fmrlc.gains[2].g_u, 5.0);
+    h.get_by_label("reset gains to defaults").click();
+    h.run();
+    assert_eq!(h.state().session.sim.controller.ric.gains[2].kp, 5.0);
+}
+
+#[test]
+fn switching_controllers_keeps_the_vehicle_flying_without_a_jump() {
+    let mut a = app();
+    // Fly a while with RIC first (stepped here; the harness's frames do not advance time).
+    for _ in 0..300 {
+        a.session.step_once();
+    }
+    let thrust_before = a.session.state.output.thrust_n;
+    let mut h = harness(a);
+    h.run();
+    h.get_by_label("FMRLC").click();
+    h.run();
+    assert_eq!(h.state().session.kind, ControllerKind::Fmrlc);
+    h.state_mut().session.step_once();
+    let thrust_after = h.state().session.state.output.thrust_n;
+    assert!(
+        (thrust_after - thrust_before).abs() < 0.05 * thrust_before,
+        "{thrust_before} -> {thrust_after}"
+    );
+    // Two seconds of flight on the new controller: still flying, still near the setpoint.
+    for _ in 0..2000 {
+        h.state_mut().session.step_once();
+    }
+    let s = &h.state().session;
+    assert!(s.state.plant.status.is_running());
+    let qd = s.q_desired();
+    assert!(
+        (s.state.plant.q[2] - qd[2]).abs() < 0.05,
+        "Z error {}",
+        s.state.plant.q[2] - qd[2]
+    );
+    h.get_by_label("direct fuzzy").click();
+    h.run();
+    assert_eq!(h.state().session.kind, ControllerKind::Dflc);
+    h.get_by_label("RIC").click();
+    h.run();
+    for _ in 0..1000 {
+        h.state_mut().session.step_once();
+    }
+    assert!(h.state().session.state.plant.status.is_running());
+}
+
+#[test]
+fn reset_restores_the_start_state() {
+    let mut a = app();
+    for _ in 0..500 {
+        a.session.step_once();
+    }
+    assert!(a.session.state.plant.time_s > 0.4);
+    let start = Scenario::paper().start_state();
+    let mut h = harness(a);
+    h.run();
+    h.get_by_label("reset").click();
+    // After a reset the simulation plays again (and keeps repainting): take single frames.
+    h.step();
+    let s = &h.state().session;
+    assert!(s.state.plant.time_s < 0.05, "t = {}", s.state.plant.time_s);
+    h.state_mut().session.playing = false;
+    h.state_mut().session.reset();
+    let s = &h.state().session;
+    assert_eq!(s.state.plant.time_s, 0.0);
+    assert_eq!(s.state.plant.q, start.q);
+    assert_eq!(s.state.plant.dq, [0.0; 8]);
+}
+
+#[test]
+fn an_unreachable_target_is_flagged() {
+    let mut h = harness(app());
+    h.run();
+    // Below the ground.
+    h.get_by_role_and_label(Role::SpinButton, "z")
+        .set_value_accesskit(-0.5);
+    h.run();
+    let s = &h.state().session;
+    assert!(s.target.solution.is_none());
+    assert!(
+        s.target.problem.as_deref().unwrap_or("").contains("ground"),
+        "{:?}",
+        s.target.problem
+    );
+    assert!(h.query_by_label_contains("unreachable").is_some());
+    // Flying there is refused and says why; the plan is unchanged.
+    let segments = h.state().session.sim.plan.segments.len();
+    h.get_by_label("fly there").click();
+    h.run();
+    assert!(h.state().session.message.starts_with("target refused"));
+    assert_eq!(h.state().session.sim.plan.segments.len(), segments);
+    // A reachable one is accepted and becomes a move.
+    h.get_by_role_and_label(Role::SpinButton, "z")
+        .set_value_accesskit(0.9);
+    h.run();
+    assert!(h.state().session.target.solution.is_some());
+    h.get_by_label("fly there").click();
+    h.run();
+    assert_eq!(h.state().session.sim.plan.segments.len(), 1);
+}
