@@ -50,6 +50,8 @@ pub mod scenario;
 pub mod simulation;
 pub mod spatial;
 pub mod trajectory;
+#[cfg(all(feature = "app", target_arch = "wasm32"))]
+pub mod web;
 
 pub use dynamics::Multibody;
 pub use kinematics::{ArmGeometry, Q};

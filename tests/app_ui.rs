@@ -174,3 +174,34 @@ fn an_unreachable_target_is_flagged() {
     h.run();
     assert_eq!(h.state().session.sim.plan.segments.len(), 1);
 }
+
+#[test]
+fn a_panic_in_a_frame_shows_a_message_and_a_way_back() {
+    let mut h = Harness::builder()
+        .with_size(eframe::egui::vec2(1400.0, 900.0))
+        .build_ui_state(
+            |ui, app: &mut QmsApp| {
+                if app.session.message == "boom" && app.crash.is_none() {
+                    // Simulate a defect inside the frame.
+                    app.session.message.clear();
+                    app.guarded_frame_with(ui, |_| panic!("a defect"));
+                } else {
+                    app.guarded_frame(ui);
+                }
+            },
+            app(),
+        );
+    h.state_mut().session.message = "boom".into();
+    h.run();
+    assert_eq!(h.state().crash.as_deref(), Some("a defect"));
+    assert!(h.query_by_label_contains("internal error").is_some());
+    h.get_by_label("start a fresh session").click();
+    // The fresh session plays (and repaints): single frames.
+    h.step();
+    h.step();
+    assert!(h.state().crash.is_none());
+    assert!(
+        h.query_by_label("pick (P)").is_some(),
+        "the normal UI is back"
+    );
+}

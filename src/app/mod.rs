@@ -152,6 +152,8 @@ pub struct QmsApp {
     pub view_rect: Option<egui::Rect>,
     /// Where the target marker was drawn last frame.
     pub target_screen: Option<egui::Pos2>,
+    /// A panic caught in a frame: shown instead of the UI, with a way back.
+    pub crash: Option<String>,
 }
 
 impl QmsApp {
@@ -194,6 +196,7 @@ impl QmsApp {
             export_path: "qms-run.csv".into(),
             view_rect: None,
             target_screen: None,
+            crash: None,
         }
     }
 
@@ -839,10 +842,48 @@ fn heat_map(ui: &mut egui::Ui, rules: &[[f64; FUZZY_SETS]; FUZZY_SETS], g_u: f64
     }
 }
 
+impl QmsApp {
+    /// One frame with panics caught: a panic replaces the UI by a readable message and a
+    /// button that starts a fresh session, instead of a dead window.
+    pub fn guarded_frame(&mut self, ui: &mut egui::Ui) {
+        if let Some(msg) = self.crash.clone() {
+            egui::CentralPanel::default().show(ui, |ui| {
+                ui.heading(RichText::new("QMS stopped with an internal error").color(Color32::RED));
+                ui.label("Please report it with the message below.");
+                ui.code(&msg);
+                if ui.button("start a fresh session").clicked() {
+                    self.session = Session::new(self.session.scenario.clone());
+                    self.crash = None;
+                }
+            });
+            return;
+        }
+        self.guarded_frame_with(ui, |_| {});
+    }
+
+    /// [`QmsApp::guarded_frame`] with an extra step run inside the guard before the frame
+    /// (tests inject a defect through it).
+    pub fn guarded_frame_with(&mut self, ui: &mut egui::Ui, before: impl FnOnce(&mut QmsApp)) {
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            before(self);
+            self.frame(ui)
+        }));
+        if let Err(payload) = result {
+            let msg = payload
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| payload.downcast_ref::<&str>().map(|s| (*s).to_owned()))
+                .unwrap_or_else(|| "unknown panic".to_owned());
+            self.crash = Some(msg);
+            ui.ctx().request_repaint();
+        }
+    }
+}
+
 impl eframe::App for QmsApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
-        self.frame(ui);
+        self.guarded_frame(ui);
     }
 
     #[cfg(target_arch = "wasm32")]

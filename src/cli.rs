@@ -1,0 +1,430 @@
+//! The `qms` command line (native only): the app without a subcommand, headless runs,
+//! identification and the JSON-lines services.
+
+use clap::{Parser, Subcommand};
+use qms::jsonl::{Service, serve};
+use qms::{Params, Plant};
+use std::io::{BufReader, BufWriter};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "qms",
+    version,
+    about = "QMS: quadrotor manipulation system simulator (headless)"
+)]
+struct Cli {
+    /// Without a subcommand, `qms` opens the interactive app on the paper scenario.
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(clap::Args, Debug)]
+struct ParamsArg {
+    /// Plant parameter file (TOML; see assets/params.toml). Default: Table 1 of the paper.
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Forward kinematics, JSON lines on stdin: {"q":[8 numbers]} ->
+    /// {"position","rotation","gripper_rpy","euler_zyx"}.
+    Fk(ParamsArg),
+    /// Inverse kinematics, JSON lines on stdin: {"position":[3],"rotation":[[3],[3],[3]]} or
+    /// {"position":[3],"gripper_rpy":[3]}, optional "psi_hint" -> {"case","solutions","chosen"}.
+    Ik(ParamsArg),
+    /// Forward dynamics, JSON lines on stdin: {"q":[8],"dq":[8],"rotor_speeds_rad_s":[4],
+    /// "joint_torques_nm":[2],"payload_kg":0.0} -> {"ddq":[8]}.
+    Dynamics(ParamsArg),
+    /// Print the parameters (the defaults, or FILE after validating it) as TOML.
+    Params(ParamsArg),
+    /// Run a scenario headless: CSV per controller, the paper's Fig. 3 and Fig. 4 (PNG, SVG),
+    /// a metrics table (Markdown, JSON).
+    Run(RunArgs),
+    /// Identify rotor coefficients KF, KM (the paper's section 4): run the virtual test stand
+    /// for one or all rotors, or fit measured data from a CSV file.
+    Identify(IdentifyArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct IdentifyArgs {
+    /// Rotor 1, 2, 3, 4 or `all` (for --csv: the rotor the data belongs to).
+    #[arg(long, default_value = "all")]
+    rotor: String,
+    /// Fit measured data (`speed_rad_s,thrust_n,moment_nm`) instead of running the stand.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    #[command(flatten)]
+    params: ParamsArg,
+    /// First speed, rad/s.
+    #[arg(long, default_value_t = 100.0)]
+    from: f64,
+    /// Last speed, rad/s.
+    #[arg(long, default_value_t = 800.0)]
+    to: f64,
+    /// Speed step, rad/s.
+    #[arg(long, default_value_t = 50.0)]
+    step: f64,
+    /// Time at each speed, s.
+    #[arg(long, default_value_t = 2.0)]
+    dwell: f64,
+    /// Time discarded at the start of each step while the motor settles, s.
+    #[arg(long, default_value_t = 0.2)]
+    settle: f64,
+    /// Thrust noise standard deviation, N.
+    #[arg(long, default_value_t = 0.05)]
+    thrust_noise: f64,
+    /// Moment noise standard deviation, N m.
+    #[arg(long, default_value_t = 0.002)]
+    moment_noise: f64,
+    /// Thrust sensor bias, N.
+    #[arg(long, default_value_t = 0.0)]
+    thrust_bias: f64,
+    /// Moment sensor bias, N m.
+    #[arg(long, default_value_t = 0.0)]
+    moment_bias: f64,
+    /// Sensor sample rate, Hz.
+    #[arg(long, default_value_t = 1000.0)]
+    rate: f64,
+    /// Noise seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Rotor speeds follow commands instantly (no motor lag, nothing to settle).
+    #[arg(long)]
+    no_lag: bool,
+    /// Output folder for the data CSV and the figures.
+    #[arg(long, default_value = "qms-identify")]
+    out: PathBuf,
+    /// Write nothing; print only the table (or JSON).
+    #[arg(long)]
+    no_files: bool,
+    /// Print the report as JSON (`qms run --mixer-from` reads it).
+    #[arg(long)]
+    json: bool,
+}
+
+fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
+    use qms::identification::{
+        IdentifyReport, RotorReport, SensorModel, SpeedSchedule, TestStand, fit_rotor, load_csv,
+        points_to_csv, samples_to_csv,
+    };
+    let plant = load_plant(&args.params)?;
+    let rotors: Vec<usize> = match args.rotor.as_str() {
+        "all" => vec![1, 2, 3, 4],
+        r => match r.parse::<usize>() {
+            Ok(n) if (1..=4).contains(&n) => vec![n],
+            _ => return Err(format!("--rotor: must be 1, 2, 3, 4 or all, got `{r}`")),
+        },
+    };
+    if !args.no_files {
+        create_out(&args.out)?;
+    }
+    let write = |file: &str, bytes: &[u8]| write_out(&args.out, file, bytes);
+    let mut report = IdentifyReport { rotors: Vec::new() };
+    if let Some(csv) = &args.csv {
+        if rotors.len() != 1 {
+            return Err("--csv holds one rotor's data: give --rotor 1, 2, 3 or 4".into());
+        }
+        let points = load_csv(csv)?;
+        let fit = fit_rotor(&points).map_err(|e| format!("{}: {e}", csv.display()))?;
+        let rotor = rotors[0];
+        if !args.no_files {
+            let stem = format!("rotor{rotor}_fit");
+            qms::figures::write_identification_figure(
+                &args.out,
+                &stem,
+                &format!("Rotor {rotor}: fit of {}", csv.display()),
+                &points,
+                &fit,
+            )?;
+        }
+        report
+            .rotors
+            .push(RotorReport::new(rotor, &fit, None, points.len()));
+    } else {
+        let schedule = SpeedSchedule {
+            from_rad_s: args.from,
+            to_rad_s: args.to,
+            step_rad_s: args.step,
+            dwell_s: args.dwell,
+            settle_s: args.settle,
+        };
+        for rotor in rotors {
+            let sensor = SensorModel {
+                thrust_noise_sd_n: args.thrust_noise,
+                moment_noise_sd_nm: args.moment_noise,
+                thrust_bias_n: args.thrust_bias,
+                moment_bias_nm: args.moment_bias,
+                sample_rate_hz: args.rate,
+                seed: args.seed.wrapping_add(rotor as u64 - 1),
+            };
+            let stand = TestStand::new(plant.params(), rotor, schedule, sensor, !args.no_lag)?;
+            let state = stand.run();
+            let fit = fit_rotor(&state.points).map_err(|e| e.to_string())?;
+            if !args.no_files {
+                write(
+                    &format!("rotor{rotor}_points.csv"),
+                    points_to_csv(&state.points).as_bytes(),
+                )?;
+                write(
+                    &format!("rotor{rotor}_samples.csv"),
+                    samples_to_csv(&state.samples).as_bytes(),
+                )?;
+                qms::figures::write_identification_figure(
+                    &args.out,
+                    &format!("rotor{rotor}_fit"),
+                    &format!(
+                        "Rotor {rotor}: virtual test stand, {} steps",
+                        state.points.len()
+                    ),
+                    &state.points,
+                    &fit,
+                )?;
+            }
+            report.rotors.push(RotorReport::new(
+                rotor,
+                &fit,
+                Some((stand.kf, stand.km)),
+                state.points.len(),
+            ));
+        }
+    }
+    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+    if !args.no_files {
+        write("identified.json", json.as_bytes())?;
+        eprintln!(
+            "qms: wrote {} (data CSV, figures, identified.json)",
+            args.out.display()
+        );
+    }
+    if args.json {
+        println!("{json}");
+    } else {
+        print!("{}", report.table());
+    }
+    Ok(())
+}
+
+#[derive(clap::Args, Debug)]
+struct RunArgs {
+    /// The scenario file (TOML; assets/scenarios/paper.toml is the paper's).
+    scenario: PathBuf,
+    /// ric, fmrlc, dflc or all (default: the scenario's `controller`).
+    #[arg(long)]
+    controller: Option<String>,
+    /// Output folder (created if missing).
+    #[arg(long, default_value = "qms-out")]
+    out: PathBuf,
+    /// Write nothing; print only the metrics summary.
+    #[arg(long)]
+    no_files: bool,
+    /// Print the metrics as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Give the controller's mixer the coefficients identified in FILE (`qms identify
+    /// --json` output, all four rotors); the plant keeps its own.
+    #[arg(long, value_name = "FILE")]
+    mixer_from: Option<PathBuf>,
+}
+
+fn run_command(args: &RunArgs) -> Result<(), String> {
+    use qms::control::ControllerKind;
+    use qms::scenario::Scenario;
+    let scenario = Scenario::load(&args.scenario).map_err(|e| e.to_string())?;
+    let kinds: Vec<ControllerKind> = match args.controller.as_deref() {
+        None => vec![scenario.controller],
+        Some("all") => ControllerKind::ALL.to_vec(),
+        Some(name) => vec![ControllerKind::parse(name).ok_or_else(|| {
+            format!("--controller: unknown controller `{name}` (allowed: ric, fmrlc, dflc, all)")
+        })?],
+    };
+    let mixer = match &args.mixer_from {
+        None => None,
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("{}: cannot read the file: {e}", path.display()))?;
+            let report: qms::identification::IdentifyReport =
+                serde_json::from_str(&text).map_err(|e| {
+                    format!(
+                        "{}: not a `qms identify --json` report: {e}",
+                        path.display()
+                    )
+                })?;
+            let (kf, km) = report
+                .mixer_coefficients()
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            Some(qms::scenario::MixerOverride {
+                thrust_coefficients_n_s2: kf,
+                drag_coefficients_n_m_s2: km,
+            })
+        }
+    };
+    let mut records = Vec::new();
+    let mut metrics = Vec::new();
+    for kind in kinds {
+        let sim = scenario.simulation(kind, mixer.as_ref());
+        let record = qms::run::run(&scenario, kind, &sim, true);
+        metrics.push(qms::run::metrics(&scenario, &record));
+        records.push(record);
+    }
+    let name = if scenario.file.name.is_empty() {
+        args.scenario.display().to_string()
+    } else {
+        scenario.file.name.clone()
+    };
+    let markdown = qms::run::metrics_markdown(&name, &metrics);
+    let json = serde_json::to_string_pretty(&metrics).map_err(|e| e.to_string())?;
+    if !args.no_files {
+        create_out(&args.out)?;
+        let write = |file: &str, bytes: &[u8]| write_out(&args.out, file, bytes);
+        for r in &records {
+            write(
+                &format!("{}.csv", r.kind.name()),
+                qms::run::to_csv(r).as_bytes(),
+            )?;
+        }
+        write("metrics.md", markdown.as_bytes())?;
+        write("metrics.json", json.as_bytes())?;
+        qms::figures::write_figures(&args.out, &name, &records)?;
+        eprintln!(
+            "qms: wrote {} (CSV per controller, fig3/fig4 PNG and SVG, metrics.md, metrics.json)",
+            args.out.display()
+        );
+    }
+    if args.json {
+        println!("{json}");
+    } else {
+        print!("{markdown}");
+    }
+    for r in &records {
+        if !r.status.is_running() {
+            eprintln!(
+                "qms: the {} run stopped early: {:?}",
+                r.kind.name(),
+                r.status
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Create an output folder, with an error naming it.
+fn create_out(dir: &std::path::Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("{}: cannot create the output folder: {e}", dir.display()))
+}
+
+/// Write one output file whole (through a temporary), with an error naming it.
+fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), String> {
+    let path = dir.join(file);
+    qms::params::write_atomically(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Open the native app (feature `app`).
+#[cfg(feature = "app")]
+fn run_app() -> ExitCode {
+    let options = eframe::NativeOptions {
+        depth_buffer: 24,
+        viewport: eframe::egui::ViewportBuilder::default()
+            .with_title("QMS: quadrotor manipulation system")
+            .with_inner_size([1400.0, 900.0]),
+        ..Default::default()
+    };
+    match eframe::run_native(
+        "QMS",
+        options,
+        Box::new(|cc| Ok(Box::new(qms::app::QmsApp::new(cc)))),
+    ) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("qms: the app could not start: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Without the app feature there is nothing to open.
+#[cfg(not(feature = "app"))]
+fn run_app() -> ExitCode {
+    eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
+    ExitCode::from(2)
+}
+
+fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
+    let params = match &arg.params {
+        Some(path) => Params::load(path).map_err(|e| e.to_string())?,
+        None => Params::default(),
+    };
+    Plant::new(params).map_err(|errs| {
+        errs.iter()
+            .map(|e| format!("field `{}`: {}", e.field, e.message))
+            .collect::<Vec<_>>()
+            .join("\n")
+    })
+}
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let Some(command) = &cli.command else {
+        return run_app();
+    };
+    let special = match command {
+        Command::Run(args) => Some(run_command(args)),
+        Command::Identify(args) => Some(identify_command(args)),
+        _ => None,
+    };
+    if let Some(result) = special {
+        return match result {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("qms: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
+    let (service, arg) = match command {
+        Command::Fk(a) => (Service::Fk, a),
+        Command::Ik(a) => (Service::Ik, a),
+        Command::Dynamics(a) => (Service::Dynamics, a),
+        Command::Run(_) | Command::Identify(_) => unreachable!("handled above"),
+        Command::Params(a) => {
+            return match load_plant(a) {
+                Ok(plant) => {
+                    print!("{}", plant.params().to_toml_string());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("qms: {e}");
+                    ExitCode::from(2)
+                }
+            };
+        }
+    };
+    let plant = match load_plant(arg) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("qms: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let stdin = std::io::stdin();
+    let stdout = std::io::stdout();
+    match serve(
+        service,
+        &plant,
+        BufReader::new(stdin.lock()),
+        BufWriter::new(stdout.lock()),
+    ) {
+        Ok(0) => ExitCode::SUCCESS,
+        Ok(n) => {
+            eprintln!("qms: {n} line(s) failed");
+            ExitCode::from(1)
+        }
+        Err(e) => {
+            eprintln!("qms: i/o error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,83 @@
+//! The browser entry point: start the app on the page's canvas, show a readable message in
+//! the page if it panics or cannot start, and offer files as downloads.
+
+use eframe::wasm_bindgen::{self, JsCast};
+use std::fmt::Write as _;
+
+fn show_error(message: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if let Some(el) = document.get_element_by_id("qms_error") {
+        el.set_text_content(Some(message));
+        let _ = el.set_attribute("style", "display: block");
+    }
+    web_sys::console::error_1(&message.into());
+}
+
+/// Start the app on `<canvas id="the_canvas_id">`.
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        let mut msg = String::from("QMS stopped with an internal error (please report it):\n");
+        let _ = write!(msg, "{info}");
+        show_error(&msg);
+    }));
+    let web_options = eframe::WebOptions {
+        depth_buffer: 24,
+        ..Default::default()
+    };
+    wasm_bindgen_futures::spawn_local(async {
+        let canvas = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("the_canvas_id"))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok());
+        let Some(canvas) = canvas else {
+            show_error("QMS: the page has no <canvas id=\"the_canvas_id\">");
+            return;
+        };
+        let started = eframe::WebRunner::new()
+            .start(
+                canvas,
+                web_options,
+                Box::new(|cc| Ok(Box::new(crate::app::QmsApp::new(cc)))),
+            )
+            .await;
+        if let Some(loading) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("qms_loading"))
+        {
+            loading.remove();
+        }
+        if let Err(e) = started {
+            show_error(&format!("QMS could not start: {e:?}"));
+        }
+    });
+}
+
+/// Offer `text` as a file download named `name`.
+pub fn download(name: &str, text: &str) -> Result<(), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let document = window.document().ok_or("no document")?;
+    let parts = js_sys_array(text);
+    let props = web_sys::BlobPropertyBag::new();
+    props.set_type("text/plain");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &props)
+        .map_err(|e| format!("{e:?}"))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| format!("{e:?}"))?;
+    let a = document
+        .create_element("a")
+        .map_err(|e| format!("{e:?}"))?
+        .dyn_into::<web_sys::HtmlAnchorElement>()
+        .map_err(|_| "not an anchor")?;
+    a.set_href(&url);
+    a.set_download(name.rsplit('/').next().unwrap_or(name));
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
+fn js_sys_array(text: &str) -> wasm_bindgen::JsValue {
+    let arr = eframe::web_sys::js_sys::Array::new();
+    arr.push(&wasm_bindgen::JsValue::from_str(text));
+    arr.into()
+}
