@@ -151,7 +151,7 @@ impl Session {
         let dt = self.sim.plant_dt_s;
         self.accumulator_s += real_dt_s.clamp(0.0, 0.25) * self.time_scale.clamp(0.1, 10.0);
         let mut steps = 0;
-        while self.accumulator_s >= dt && steps < MAX_STEPS_PER_ADVANCE {
+        while self.accumulator_s >= dt * (1.0 - 1e-9) && steps < MAX_STEPS_PER_ADVANCE {
             self.step_once();
             self.accumulator_s -= dt;
             steps += 1;

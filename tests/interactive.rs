@@ -1,0 +1,148 @@
+//! The interactive session (what the app drives): real-time stepping, retargeting,
+//! bumpless controller switching, scenario events and the payload object.
+
+use qms::control::ControllerKind;
+use qms::frames::Vec3;
+use qms::interactive::{MAX_STEPS_PER_ADVANCE, Session};
+use qms::scenario::Scenario;
+
+#[test]
+fn advance_follows_real_time_and_the_time_scale() {
+    let mut s = Session::new(Scenario::paper());
+    let steps = s.advance(0.05);
+    assert_eq!(steps, 50);
+    s.time_scale = 2.0;
+    assert_eq!(s.advance(0.05), 100);
+    assert!((s.state.plant.time_s - 0.15).abs() < 1e-9);
+    // A long stall is bounded (no spiral of death), and paused means no time passes.
+    s.time_scale = 10.0;
+    assert_eq!(s.advance(10.0), MAX_STEPS_PER_ADVANCE);
+    s.playing = false;
+    assert_eq!(s.advance(0.1), 0);
+}
+
+#[test]
+fn a_new_target_is_flown_to_along_a_quintic() {
+    let mut s = Session::new(Scenario::paper());
+    s.move_duration_s = 4.0;
+    assert!(s.preview_target([0.4, -0.3, 1.1], [0.2, -0.1, 0.6]));
+    s.commit_target().unwrap();
+    // Halfway the end effector is on its way; after the move and 3 s of settling it is there.
+    for _ in 0..2000 {
+        s.step_once();
+    }
+    let mid = Vec3::from(s.sim.ee_actual(&s.state).position);
+    assert!((mid - Vec3::new(0.4, -0.3, 1.1)).norm() > 0.1);
+    for _ in 0..5000 {
+        s.step_once();
+    }
+    let ee = s.sim.ee_actual(&s.state);
+    assert!(
+        (Vec3::from(ee.position) - Vec3::new(0.4, -0.3, 1.1)).norm() < 0.02,
+        "{:?}",
+        ee.position
+    );
+    assert!((ee.gripper_rpy[2] - 0.6).abs() < 0.02);
+}
+
+#[test]
+fn switching_controllers_does_not_jump_the_commands() {
+    let mut s = Session::new(Scenario::paper());
+    for _ in 0..6000 {
+        s.step_once();
+    }
+    for kind in [
+        ControllerKind::Fmrlc,
+        ControllerKind::Dflc,
+        ControllerKind::Ric,
+    ] {
+        let before = s.state.output;
+        s.switch_controller(kind);
+        // The new controller's first output (at most one FMRLC period away).
+        for _ in 0..10 {
+            s.step_once();
+            if s.state.output != before {
+                break;
+            }
+        }
+        let after = s.state.output;
+        assert!(
+            (after.thrust_n - before.thrust_n).abs() < 0.3,
+            "{kind:?}: thrust {} -> {}",
+            before.thrust_n,
+            after.thrust_n
+        );
+        for k in 0..3 {
+            assert!(
+                (after.moments_nm[k] - before.moments_nm[k]).abs() < 0.05,
+                "{kind:?}: moment {k}: {} -> {}",
+                before.moments_nm[k],
+                after.moments_nm[k]
+            );
+        }
+        for _ in 0..3000 {
+            s.step_once();
+        }
+        assert!(
+            s.state.plant.status.is_running(),
+            "{kind:?}: {:?}",
+            s.state.plant.status
+        );
+    }
+}
+
+#[test]
+fn the_scenario_pick_and_place_move_the_payload_object() {
+    let mut s = Session::new(Scenario::paper());
+    let rest = s.payload.position_world_m;
+    assert!(
+        (rest - Vec3::new(1.0, 0.5, 0.5)).norm() < 1e-9,
+        "the payload waits at the pick pose"
+    );
+    while s.state.plant.time_s < 15.5 {
+        s.step_once();
+    }
+    assert!(s.payload.carried);
+    assert!(s.message.contains("scenario pick"));
+    while s.state.plant.time_s < 65.5 {
+        s.step_once();
+    }
+    assert!(!s.payload.carried);
+    assert!(
+        (s.payload.position_world_m - Vec3::new(-1.5, 1.0, 0.6)).norm() < 0.03,
+        "{}",
+        s.payload.position_world_m
+    );
+    // History keeps its window; the trail is bounded.
+    let h = &s.history.samples;
+    assert!(h.back().unwrap().time_s - h.front().unwrap().time_s <= s.history.window_s + 0.05);
+    assert!(s.trail.len() <= 500);
+}
+
+#[test]
+fn gains_are_validated_and_a_crash_is_a_clear_stopped_state() {
+    let mut s = Session::new(Scenario::paper());
+    assert!(
+        s.set_ric_gain(2, "tau_c", 0.0)
+            .unwrap_err()
+            .contains("must be a finite number > 0")
+    );
+    assert!(s.set_ric_gain(2, "kp", f64::NAN).is_err());
+    assert!(
+        s.set_fmrlc_gain(3, "zeta", 1.0)
+            .unwrap_err()
+            .contains("unknown FMRLC gain")
+    );
+    // Cut the thrust: Z gains zero and the weight feed-forward cannot hold it alone.
+    s.sim.controller.cascade.nominal_mass_kg = 0.0;
+    for g in ["kp", "kd", "kp_i", "kd_i", "ki_i"] {
+        s.set_ric_gain(2, g, 0.0).unwrap();
+    }
+    for _ in 0..20_000 {
+        s.step_once();
+    }
+    assert!(!s.state.plant.status.is_running());
+    assert!(s.message.starts_with("stopped:"), "{}", s.message);
+    s.reset();
+    assert!(s.state.plant.status.is_running());
+}
