@@ -272,7 +272,15 @@ impl QmsApp {
             ui.separator();
             ui.label(format!("real-time factor {:.2}", self.rtf));
             ui.separator();
-            ui.label(format!("frame {:.2} ms CPU", self.frame_cpu_s * 1000.0));
+            let interval_ms = ui.input(|i| i.unstable_dt) * 1000.0;
+            if self.frame_cpu_s > 0.0 {
+                ui.label(format!(
+                    "frame {interval_ms:.1} ms, {:.2} ms CPU",
+                    self.frame_cpu_s * 1000.0
+                ));
+            } else {
+                ui.label(format!("frame {interval_ms:.1} ms"));
+            }
             ui.separator();
             ui.label(format!(
                 "controller {}",

@@ -133,7 +133,7 @@ pub struct SceneRenderer {
     bind_group: wgpu::BindGroup,
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
-    /// Per mesh: (first index, index count, base vertex).
+    /// Per mesh: (first index, index count, base vertex: always 0, see `new`).
     ranges: [(u32, u32, i32); 3],
     instances: wgpu::Buffer,
     lines: wgpu::Buffer,
@@ -276,9 +276,11 @@ impl SceneRenderer {
             .into_iter()
             .enumerate()
         {
-            ranges[k] = (all_i.len() as u32, i.len() as u32, all_v.len() as i32);
+            // Indices carry the vertex offset: WebGL2 has no base vertex in instanced draws.
+            let base = all_v.len() as u32;
+            ranges[k] = (all_i.len() as u32, i.len() as u32, 0);
             all_v.extend(v);
-            all_i.extend(i);
+            all_i.extend(i.into_iter().map(|x| x + base));
         }
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("qms mesh vertices"),
