@@ -205,3 +205,51 @@ fn a_panic_in_a_frame_shows_a_message_and_a_way_back() {
         "the normal UI is back"
     );
 }
+
+#[test]
+fn scenario_files_load_save_and_bad_ones_change_nothing() {
+    let dir = std::env::temp_dir().join(format!("qms-app-files-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut a = app();
+    a.session.set_ric_gain(2, "kp", 6.5).unwrap();
+    let mut h = harness(a);
+    h.run();
+    // Save to a typed path: the gains in use go into the file.
+    let path = dir.join("saved.toml");
+    h.get_by_role_and_label(Role::TextInput, "scenario file")
+        .set_text_value_accesskit(path.to_str().unwrap());
+    h.run();
+    h.get_by_label("save").click();
+    h.run();
+    let saved = qms::scenario::Scenario::load(&path).unwrap();
+    assert_eq!(saved.ric.gains[2].kp, 6.5);
+    // A bad file: an error naming it, the session unchanged.
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "duration_s = -1\n").unwrap();
+    let t = h.state().session.state.plant.time_s;
+    h.state_mut()
+        .load_scenario_text(bad.to_str().unwrap(), "duration_s = -1\n");
+    h.run();
+    assert!(
+        h.state()
+            .session
+            .message
+            .contains("bad.toml:1: field `duration_s`"),
+        "{}",
+        h.state().session.message
+    );
+    assert_eq!(h.state().session.state.plant.time_s, t);
+    // Export the recorded window as CSV.
+    let csv = dir.join("run.csv");
+    h.get_by_role_and_label(Role::TextInput, "CSV file")
+        .set_text_value_accesskit(csv.to_str().unwrap());
+    h.run();
+    h.get_by_label("export").click();
+    h.run();
+    assert!(
+        std::fs::read_to_string(&csv)
+            .unwrap()
+            .starts_with("time_s,")
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -154,6 +154,35 @@ pub struct QmsApp {
     pub target_screen: Option<egui::Pos2>,
     /// A panic caught in a frame: shown instead of the UI, with a way back.
     pub crash: Option<String>,
+    /// A scenario file picked in the browser, waiting for the next frame.
+    #[cfg(target_arch = "wasm32")]
+    upload: std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>,
+}
+
+/// What a cancelled (or unavailable) native file dialog leaves in the status line.
+const NO_DIALOG: &str =
+    "no file chosen (without a desktop file dialog, type a path and use load/save/export)";
+
+/// A path chosen in a save dialog (natively), or the typed one in the browser (where saving
+/// downloads a file of that name).
+fn dialog_save_path(current: &str, kind: &str, ext: &str) -> Option<String> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let file_name = std::path::Path::new(current.trim())
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        rfd::FileDialog::new()
+            .add_filter(kind, &[ext])
+            .set_file_name(file_name)
+            .save_file()
+            .map(|p| p.display().to_string())
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = (kind, ext);
+        Some(current.to_owned())
+    }
 }
 
 impl QmsApp {
@@ -197,11 +226,20 @@ impl QmsApp {
             view_rect: None,
             target_screen: None,
             crash: None,
+            #[cfg(target_arch = "wasm32")]
+            upload: Default::default(),
         }
     }
 
     /// Advance the simulation by a frame's real time and draw the whole UI.
     pub fn frame(&mut self, ui: &mut egui::Ui) {
+        #[cfg(target_arch = "wasm32")]
+        {
+            let picked = self.upload.borrow_mut().take();
+            if let Some((name, text)) = picked {
+                self.load_scenario_text(&name, &text);
+            }
+        }
         let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, 0.1);
         let t0 = self.session.state.plant.time_s;
         let steps = self.session.advance(dt);
@@ -422,10 +460,34 @@ impl QmsApp {
                 .labelled_by(label.id);
         });
         ui.horizontal(|ui| {
-            if ui.button("load scenario").clicked() {
+            if ui
+                .button("open…")
+                .on_hover_text("choose a scenario file")
+                .clicked()
+            {
+                self.open_scenario_dialog();
+            }
+            if ui
+                .button("load")
+                .on_hover_text("load the file named above")
+                .clicked()
+            {
                 self.load_scenario();
             }
-            if ui.button("save scenario").clicked() {
+            if ui.button("save as…").clicked() {
+                match dialog_save_path(&self.scenario_path, "QMS scenario", "toml") {
+                    Some(p) => {
+                        self.scenario_path = p;
+                        self.save_scenario();
+                    }
+                    None => self.session.message = NO_DIALOG.into(),
+                }
+            }
+            if ui
+                .button("save")
+                .on_hover_text("save to the file named above")
+                .clicked()
+            {
                 self.save_scenario();
             }
         });
@@ -434,9 +496,24 @@ impl QmsApp {
             ui.text_edit_singleline(&mut self.export_path)
                 .labelled_by(label.id);
         });
-        if ui.button("export recorded run (CSV)").clicked() {
-            self.export_csv();
-        }
+        ui.horizontal(|ui| {
+            if ui.button("export recorded run (CSV)…").clicked() {
+                match dialog_save_path(&self.export_path, "CSV", "csv") {
+                    Some(p) => {
+                        self.export_path = p;
+                        self.export_csv();
+                    }
+                    None => self.session.message = NO_DIALOG.into(),
+                }
+            }
+            if ui
+                .button("export")
+                .on_hover_text("to the file named above")
+                .clicked()
+            {
+                self.export_csv();
+            }
+        });
         ui.separator();
         ui.heading("View");
         ui.checkbox(&mut self.follow, "follow the vehicle");
@@ -447,14 +524,60 @@ impl QmsApp {
 
     fn load_scenario(&mut self) {
         let path = std::path::PathBuf::from(self.scenario_path.trim());
-        match Scenario::load(&path) {
+        let loaded = crate::params::read_text(&path).map(|text| (path.display().to_string(), text));
+        match loaded {
+            Ok((name, text)) => self.load_scenario_text(&name, &text),
+            Err(e) => self.session.message = e.to_string(),
+        }
+    }
+
+    /// Replace the session by the scenario in `text` (named `name` in errors); the
+    /// controller in use is kept. A bad file changes nothing and says why.
+    pub fn load_scenario_text(&mut self, name: &str, text: &str) {
+        match Scenario::from_toml_str(text, Some(std::path::Path::new(name))) {
             Ok(sc) => {
                 let kind = self.session.kind;
                 self.session = Session::new(sc);
                 self.session.switch_controller(kind);
-                self.session.message = format!("loaded {}", path.display());
+                self.session.message = format!("loaded {name}");
             }
             Err(e) => self.session.message = e.to_string(),
+        }
+    }
+
+    /// Choose a scenario file: the desktop's file dialog natively, the browser's file picker
+    /// on the web (the file arrives on a later frame).
+    fn open_scenario_dialog(&mut self) {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            match rfd::FileDialog::new()
+                .add_filter("QMS scenario", &["toml"])
+                .set_directory("assets/scenarios")
+                .pick_file()
+            {
+                Some(path) => {
+                    self.scenario_path = path.display().to_string();
+                    self.load_scenario();
+                }
+                None => self.session.message = NO_DIALOG.into(),
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let inbox = self.upload.clone();
+            wasm_bindgen_futures::spawn_local(async move {
+                if let Some(file) = rfd::AsyncFileDialog::new()
+                    .add_filter("QMS scenario", &["toml"])
+                    .pick_file()
+                    .await
+                {
+                    let bytes = file.read().await;
+                    *inbox.borrow_mut() = Some((
+                        file.file_name(),
+                        String::from_utf8_lossy(&bytes).into_owned(),
+                    ));
+                }
+            });
         }
     }
 
