@@ -151,6 +151,33 @@ impl RicGains {
         }
     }
 
+    /// The gains' names, in Table 2's order.
+    pub const NAMES: [&'static str; 6] = ["kp", "kd", "kp_i", "kd_i", "ki_i", "tau_c"];
+
+    /// A gain by name.
+    pub fn slot_mut(&mut self, name: &str) -> Option<&mut f64> {
+        Some(match name {
+            "kp" => &mut self.kp,
+            "kd" => &mut self.kd,
+            "kp_i" => &mut self.kp_i,
+            "kd_i" => &mut self.kd_i,
+            "ki_i" => &mut self.ki_i,
+            "tau_c" => &mut self.tau_c,
+            _ => return None,
+        })
+    }
+
+    /// A gain's value by name.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        let mut copy = *self;
+        copy.slot_mut(name).map(|v| *v)
+    }
+
+    /// Whether a gain must be > 0 (`tau_c`) rather than >= 0.
+    pub fn must_be_positive(name: &str) -> bool {
+        name == "tau_c"
+    }
+
     /// Every gain multiplied by `s` (the closed loop of a channel whose inertia is `s tau_c`
     /// then behaves as Table 2's on a channel whose inertia is `tau_c`).
     pub fn scaled(&self, s: f64) -> Self {
@@ -287,6 +314,60 @@ pub struct FmrlcGains {
     pub omega_m_rad_s: f64,
     /// Reference-model damping zeta_m.
     pub zeta_m: f64,
+}
+
+impl FmrlcGains {
+    /// The gains' names.
+    pub const NAMES: [&'static str; 8] = [
+        "g_e",
+        "g_c",
+        "g_u",
+        "g_ye",
+        "g_yc",
+        "g_p",
+        "omega_m_rad_s",
+        "zeta_m",
+    ];
+
+    /// A gain by name.
+    pub fn slot_mut(&mut self, name: &str) -> Option<&mut f64> {
+        Some(match name {
+            "g_e" => &mut self.g_e,
+            "g_c" => &mut self.g_c,
+            "g_u" => &mut self.g_u,
+            "g_ye" => &mut self.g_ye,
+            "g_yc" => &mut self.g_yc,
+            "g_p" => &mut self.g_p,
+            "omega_m_rad_s" => &mut self.omega_m_rad_s,
+            "zeta_m" => &mut self.zeta_m,
+            _ => return None,
+        })
+    }
+
+    /// A gain's value by name.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        let mut copy = *self;
+        copy.slot_mut(name).map(|v| *v)
+    }
+
+    /// Whether a gain must be > 0 (all but `g_p`, which may be 0: learning off).
+    pub fn must_be_positive(name: &str) -> bool {
+        name != "g_p"
+    }
+}
+
+/// Check a gain value: finite, and > 0 or >= 0 as the gain requires.
+pub fn check_gain(channel: usize, name: &str, value: f64, positive: bool) -> Result<(), String> {
+    let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} {name}: must be a finite number {} 0, got {value}",
+            CHANNELS.get(channel).copied().unwrap_or("?"),
+            if positive { ">" } else { ">=" }
+        ))
+    }
 }
 
 /// FMRLC gains for all channels.

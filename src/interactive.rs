@@ -5,7 +5,9 @@
 //!
 //! Everything here is GUI-free; a front end reads the session's state and calls its methods.
 
-use crate::control::{CHANNELS, ControllerKind, ControllerState, FmrlcConfig, RicConfig};
+use crate::control::{
+    ControllerKind, ControllerState, FmrlcConfig, FmrlcGains, RicConfig, RicGains, check_gain,
+};
 use crate::frames::Vec3;
 use crate::kinematics::{IkSolution, Q, idx};
 use crate::payload::Payload;
@@ -387,6 +389,7 @@ impl Session {
 
     /// Set one RIC gain (`kp`, `kd`, `kp_i`, `kd_i`, `ki_i`, `tau_c`) of a channel (0..8).
     pub fn set_ric_gain(&mut self, channel: usize, name: &str, value: f64) -> Result<(), String> {
+        check_gain(channel, name, value, RicGains::must_be_positive(name))?;
         let g = self
             .sim
             .controller
@@ -394,29 +397,8 @@ impl Session {
             .gains
             .get_mut(channel)
             .ok_or("no such channel")?;
-        let slot = match name {
-            "kp" => &mut g.kp,
-            "kd" => &mut g.kd,
-            "kp_i" => &mut g.kp_i,
-            "kd_i" => &mut g.kd_i,
-            "ki_i" => &mut g.ki_i,
-            "tau_c" => &mut g.tau_c,
-            _ => return Err(format!("unknown RIC gain `{name}`")),
-        };
-        let ok = value.is_finite()
-            && if name == "tau_c" {
-                value > 0.0
-            } else {
-                value >= 0.0
-            };
-        if !ok {
-            return Err(format!(
-                "{} {name}: must be a finite number {} 0, got {value}",
-                CHANNELS[channel],
-                if name == "tau_c" { ">" } else { ">=" }
-            ));
-        }
-        *slot = value;
+        *g.slot_mut(name)
+            .ok_or_else(|| format!("unknown RIC gain `{name}`"))? = value;
         Ok(())
     }
 
@@ -425,30 +407,10 @@ impl Session {
     pub fn set_fmrlc_gain(&mut self, channel: usize, name: &str, value: f64) -> Result<(), String> {
         let c = &mut self.sim.controller;
         let g = c.fmrlc.gains.get_mut(channel).ok_or("no such channel")?;
-        let slot = match name {
-            "g_e" => &mut g.g_e,
-            "g_c" => &mut g.g_c,
-            "g_u" => &mut g.g_u,
-            "g_ye" => &mut g.g_ye,
-            "g_yc" => &mut g.g_yc,
-            "g_p" => &mut g.g_p,
-            "omega_m_rad_s" => &mut g.omega_m_rad_s,
-            "zeta_m" => &mut g.zeta_m,
-            _ => return Err(format!("unknown FMRLC gain `{name}`")),
-        };
-        let ok = value.is_finite()
-            && if name == "g_p" {
-                value >= 0.0
-            } else {
-                value > 0.0
-            };
-        if !ok {
-            return Err(format!(
-                "{} {name}: must be a finite number {} 0, got {value}",
-                CHANNELS[channel],
-                if name == "g_p" { ">=" } else { ">" }
-            ));
-        }
+        let slot = g
+            .slot_mut(name)
+            .ok_or_else(|| format!("unknown FMRLC gain `{name}`"))?;
+        check_gain(channel, name, value, FmrlcGains::must_be_positive(name))?;
         *slot = value;
         // The reference models depend on w_m and zeta_m.
         *c = crate::control::Controller::new(c.kind, c.ric, c.fmrlc, c.cascade, c.period_s);

@@ -6,7 +6,7 @@ pub mod camera;
 pub mod render;
 pub mod scene;
 
-use crate::control::{CHANNELS, ControllerKind, ControllerState, FUZZY_SETS};
+use crate::control::{CHANNELS, ControllerKind, ControllerState, FUZZY_SETS, FmrlcGains, RicGains};
 use crate::interactive::Session;
 use crate::plant::SimStatus;
 use crate::scenario::Scenario;
@@ -111,18 +111,6 @@ const PLOT_VARS: [PlotVar; 22] = [
         label: "payload (kg)",
         read: |s| (None, s.payload_kg),
     },
-];
-
-const RIC_GAINS: [&str; 6] = ["kp", "kd", "kp_i", "kd_i", "ki_i", "tau_c"];
-const FMRLC_GAINS: [&str; 8] = [
-    "g_e",
-    "g_c",
-    "g_u",
-    "g_ye",
-    "g_yc",
-    "g_p",
-    "omega_m_rad_s",
-    "zeta_m",
 ];
 
 /// The app.
@@ -658,57 +646,25 @@ impl QmsApp {
         });
         let c = self.gain_channel;
         ui.label(RichText::new("RIC gains (Table 2)").strong());
-        egui::Grid::new("ric gains").num_columns(2).show(ui, |ui| {
-            for name in RIC_GAINS {
-                let g = self.session.sim.controller.ric.gains[c];
-                let mut v = match name {
-                    "kp" => g.kp,
-                    "kd" => g.kd,
-                    "kp_i" => g.kp_i,
-                    "kd_i" => g.kd_i,
-                    "ki_i" => g.ki_i,
-                    _ => g.tau_c,
-                };
-                let label = ui.label(name);
-                let speed = v.abs().max(1e-3) * 0.01;
-                let edited = ui
-                    .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
-                    .labelled_by(label.id)
-                    .changed();
-                if edited && let Err(e) = self.session.set_ric_gain(c, name, v) {
-                    self.session.message = e;
-                }
-                ui.end_row();
-            }
+        let ric = self.session.sim.controller.ric.gains[c];
+        let edit = gain_grid(ui, "ric gains", &RicGains::NAMES, |n| {
+            ric.get(n).unwrap_or(0.0)
         });
+        if let Some((name, v)) = edit
+            && let Err(e) = self.session.set_ric_gain(c, name, v)
+        {
+            self.session.message = e;
+        }
         ui.label(RichText::new("FMRLC gains").strong());
-        egui::Grid::new("fmrlc gains")
-            .num_columns(2)
-            .show(ui, |ui| {
-                for name in FMRLC_GAINS {
-                    let g = self.session.sim.controller.fmrlc.gains[c];
-                    let mut v = match name {
-                        "g_e" => g.g_e,
-                        "g_c" => g.g_c,
-                        "g_u" => g.g_u,
-                        "g_ye" => g.g_ye,
-                        "g_yc" => g.g_yc,
-                        "g_p" => g.g_p,
-                        "omega_m_rad_s" => g.omega_m_rad_s,
-                        _ => g.zeta_m,
-                    };
-                    let label = ui.label(name);
-                    let speed = v.abs().max(1e-3) * 0.01;
-                    let edited = ui
-                        .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
-                        .labelled_by(label.id)
-                        .changed();
-                    if edited && let Err(e) = self.session.set_fmrlc_gain(c, name, v) {
-                        self.session.message = e;
-                    }
-                    ui.end_row();
-                }
-            });
+        let fm = self.session.sim.controller.fmrlc.gains[c];
+        let edit = gain_grid(ui, "fmrlc gains", &FmrlcGains::NAMES, |n| {
+            fm.get(n).unwrap_or(0.0)
+        });
+        if let Some((name, v)) = edit
+            && let Err(e) = self.session.set_fmrlc_gain(c, name, v)
+        {
+            self.session.message = e;
+        }
         if ui.button("reset gains to defaults").clicked() {
             self.session.reset_gains();
         }
@@ -945,6 +901,32 @@ fn save_text(path: &str, text: &str) -> String {
             Err(e) => format!("download failed: {e}"),
         }
     }
+}
+
+/// A grid of labelled gain fields; returns the one the user edited this frame.
+fn gain_grid<'a>(
+    ui: &mut egui::Ui,
+    id: &str,
+    names: &[&'a str],
+    value: impl Fn(&str) -> f64,
+) -> Option<(&'a str, f64)> {
+    let mut edited = None;
+    egui::Grid::new(id).num_columns(2).show(ui, |ui| {
+        for &name in names {
+            let mut v = value(name);
+            let label = ui.label(name);
+            let speed = v.abs().max(1e-3) * 0.01;
+            let changed = ui
+                .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
+                .labelled_by(label.id)
+                .changed();
+            if changed {
+                edited = Some((name, v));
+            }
+            ui.end_row();
+        }
+    });
+    edited
 }
 
 /// The FMRLC rule base as an 11 x 11 heat map (blue negative, red positive, scaled by g_u).
