@@ -314,10 +314,13 @@ impl Session {
         }
     }
 
-    /// Distance from the gripper to the payload, m.
+    /// Distance from the gripper to the payload, m (0 while carried).
     pub fn gripper_to_payload_m(&self) -> f64 {
         let ee = self.sim.ee_actual(&self.state).position;
-        (Vec3::from(ee) - self.payload.position_world_m).norm()
+        let at = self
+            .payload
+            .current_position(&self.sim.plant.multibody, &self.state.plant);
+        (Vec3::from(ee) - at).norm()
     }
 
     /// Switch the controller without a jump in the commands: the new controller's state is

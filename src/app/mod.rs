@@ -133,6 +133,8 @@ pub struct QmsApp {
     /// CPU time of the last frame, s (from eframe).
     pub frame_cpu_s: f32,
     rtf: f64,
+    /// Frame interval, smoothed, s.
+    frame_interval_s: f64,
     scenario_path: String,
     export_path: String,
     /// The 3D view's rectangle and the target marker's screen position last frame (for
@@ -209,6 +211,7 @@ impl QmsApp {
             has_renderer,
             frame_cpu_s: 0.0,
             rtf: 0.0,
+            frame_interval_s: 1.0 / 60.0,
             scenario_path: "assets/scenarios/paper.toml".into(),
             export_path: "qms-run.csv".into(),
             view_rect: None,
@@ -234,6 +237,7 @@ impl QmsApp {
         if dt > 0.0 {
             let rtf = (self.session.state.plant.time_s - t0) / dt;
             self.rtf = 0.9 * self.rtf + 0.1 * rtf;
+            self.frame_interval_s = 0.95 * self.frame_interval_s + 0.05 * dt;
         }
         let sim_dt = steps as f64 * self.session.sim.plant_dt_s;
         for (p, w) in self
@@ -298,14 +302,14 @@ impl QmsApp {
             ui.separator();
             ui.label(format!("real-time factor {:.2}", self.rtf));
             ui.separator();
-            let interval_ms = ui.input(|i| i.unstable_dt) * 1000.0;
+            let fps = 1.0 / self.frame_interval_s.max(1e-6);
             if self.frame_cpu_s > 0.0 {
                 ui.label(format!(
-                    "frame {interval_ms:.1} ms, {:.2} ms CPU",
+                    "{fps:.0} fps, {:.2} ms CPU per frame",
                     self.frame_cpu_s * 1000.0
                 ));
             } else {
-                ui.label(format!("frame {interval_ms:.1} ms"));
+                ui.label(format!("{fps:.0} fps"));
             }
             ui.separator();
             ui.label(format!(
