@@ -795,8 +795,13 @@ impl QmsApp {
             .project(self.session.target.position_m, size)
             .map(|p| rect.min + egui::vec2(p[0] as f32, p[1] as f32));
         // Start dragging the target when the press lands on its marker.
+        // Hit-test where the button went down, not where the pointer is once the drag is
+        // recognized (it may have moved past the marker by then at a low frame rate).
+        let press = ui
+            .input(|i| i.pointer.press_origin())
+            .or(response.interact_pointer_pos());
         if response.drag_started_by(egui::PointerButton::Primary)
-            && let (Some(pos), Some(marker)) = (response.interact_pointer_pos(), self.target_screen)
+            && let (Some(pos), Some(marker)) = (press, self.target_screen)
         {
             self.dragging_target = pos.distance(marker) < 18.0;
         }
