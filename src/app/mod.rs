@@ -734,13 +734,10 @@ impl QmsApp {
                 ui.checkbox(&mut self.plot_vars[k], v.label);
             }
         });
-        let live: Vec<crate::run::Sample>;
+        // The live history is read in place (no per-frame copy); a paused plot shows its copy.
         let samples: &[crate::run::Sample] = match &self.frozen {
             Some(f) => f,
-            None => {
-                live = self.session.history.samples.iter().copied().collect();
-                &live
-            }
+            None => self.session.history.samples.make_contiguous(),
         };
         let events: Vec<f64> = self
             .session
