@@ -286,8 +286,18 @@ impl Plant {
         ]
     }
 
+    /// How far any contact point can be from the body origin, m: the bounding sphere that
+    /// lets [`Plant::ground_contact`] skip the per-point check high above the ground.
+    pub fn reach_m(&self) -> f64 {
+        let g = &self.multibody.geometry;
+        self.rotors.arm_length_m.max(g.l0_m + g.l1_m + g.l2_m)
+    }
+
     /// What touches the ground plane Z = 0, if anything.
     pub fn ground_contact(&self, q: &Q) -> Option<String> {
+        if q[idx::Z] > self.reach_m() * 1.001 {
+            return None;
+        }
         self.contact_points(q)
             .iter()
             .filter(|(_, p)| p.z <= 0.0)

@@ -147,3 +147,44 @@ fn invalid_parameters_are_refused_by_the_plant() {
     let errs = Plant::new(p).unwrap_err();
     assert_eq!(errs[0].field, "arm.link1_mass_kg");
 }
+
+#[test]
+fn the_bounding_sphere_shortcut_agrees_with_the_per_point_check() {
+    // ground_contact skips the per-point check above the arm's reach: it must never miss.
+    let plant = Plant::new(Params::default()).unwrap();
+    let mut rng = 12345u64;
+    let mut next = || {
+        rng = rng
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (rng >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut touching = 0;
+    for _ in 0..20_000 {
+        let q = [
+            0.0,
+            0.0,
+            next() * 0.5,
+            (next() - 0.5) * 3.0,
+            (next() - 0.5) * 2.5,
+            (next() - 0.5) * 6.0,
+            next() * std::f64::consts::PI,
+            (next() - 0.5) * std::f64::consts::PI,
+        ];
+        let lowest = plant
+            .contact_points(&q)
+            .iter()
+            .map(|(_, p)| p.z)
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(
+            plant.ground_contact(&q).is_some(),
+            lowest <= 0.0,
+            "q = {q:?}"
+        );
+        touching += usize::from(lowest <= 0.0);
+    }
+    assert!(
+        touching > 1000,
+        "the sample reaches the ground often enough ({touching})"
+    );
+}
