@@ -1,19 +1,9 @@
 //! `qms identify` and `qms run --mixer-from` as a user runs them.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn qms(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_qms"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use common::qms;
+use std::path::Path;
 
 #[test]
 fn identify_all_rotors_as_json_then_fly_with_that_mixer() {

@@ -1,19 +1,9 @@
 //! `qms run` as a user runs it.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn qms(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_qms"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use common::qms;
+use std::path::Path;
 
 fn paper() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -467,13 +467,7 @@ impl QmsApp {
                 self.load_scenario();
             }
             if ui.button("save as…").clicked() {
-                match dialog_save_path(&self.scenario_path, "QMS scenario", "toml") {
-                    Some(p) => {
-                        self.scenario_path = p;
-                        self.save_scenario();
-                    }
-                    None => self.session.message = NO_DIALOG.into(),
-                }
+                self.save_as(false);
             }
             if ui
                 .button("save")
@@ -490,13 +484,7 @@ impl QmsApp {
         });
         ui.horizontal(|ui| {
             if ui.button("export recorded run (CSV)…").clicked() {
-                match dialog_save_path(&self.export_path, "CSV", "csv") {
-                    Some(p) => {
-                        self.export_path = p;
-                        self.export_csv();
-                    }
-                    None => self.session.message = NO_DIALOG.into(),
-                }
+                self.save_as(true);
             }
             if ui
                 .button("export")
@@ -511,6 +499,26 @@ impl QmsApp {
         ui.checkbox(&mut self.follow, "follow the vehicle");
         if ui.button("reset view").clicked() {
             self.camera = OrbitCamera::default();
+        }
+    }
+
+    /// "Save as": choose a path in a dialog, then save the scenario (or export the CSV).
+    fn save_as(&mut self, csv: bool) {
+        let (current, kind, ext) = if csv {
+            (&self.export_path, "CSV", "csv")
+        } else {
+            (&self.scenario_path, "QMS scenario", "toml")
+        };
+        match dialog_save_path(current, kind, ext) {
+            None => self.session.message = NO_DIALOG.into(),
+            Some(p) if csv => {
+                self.export_path = p;
+                self.export_csv();
+            }
+            Some(p) => {
+                self.scenario_path = p;
+                self.save_scenario();
+            }
         }
     }
 
