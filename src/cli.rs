@@ -18,6 +18,14 @@ struct Cli {
     /// Without a subcommand, `qms` opens the interactive app on the paper scenario.
     #[command(subcommand)]
     command: Option<Command>,
+    /// App only: after `--frames` frames, save a screenshot of the window to this PNG file
+    /// (and the app's state as JSON beside it, same name with .json), then exit.
+    #[arg(long, value_name = "PNG")]
+    screenshot: Option<PathBuf>,
+    /// App only: frames to draw before the screenshot (1 to 100000).
+    #[arg(long, value_name = "N", default_value_t = 60, requires = "screenshot",
+          value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    frames: u64,
 }
 
 #[derive(clap::Args, Debug)]
@@ -322,9 +330,9 @@ fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), Stri
     qms::params::write_atomically(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Open the native app (feature `app`).
+/// Open the native app (feature `app`), optionally to take one screenshot and exit.
 #[cfg(feature = "app")]
-fn run_app() -> ExitCode {
+fn run_app(screenshot: Option<(PathBuf, u64)>) -> ExitCode {
     let options = eframe::NativeOptions {
         depth_buffer: 24,
         viewport: eframe::egui::ViewportBuilder::default()
@@ -332,22 +340,44 @@ fn run_app() -> ExitCode {
             .with_inner_size([1400.0, 900.0]),
         ..Default::default()
     };
-    match eframe::run_native(
+    let capture = screenshot.map(|(path, frames)| qms::app::capture::Capture::new(path, frames));
+    let result = capture.as_ref().map(|c| c.result.clone());
+    let started = eframe::run_native(
         "QMS",
         options,
-        Box::new(|cc| Ok(Box::new(qms::app::QmsApp::new(cc)))),
-    ) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("qms: the app could not start: {e}");
-            ExitCode::from(2)
+        Box::new(move |cc| {
+            let mut app = qms::app::QmsApp::new(cc);
+            app.capture = capture;
+            Ok(Box::new(app))
+        }),
+    );
+    if let Err(e) = started {
+        eprintln!("qms: the app could not start: {e}");
+        return ExitCode::from(2);
+    }
+    let Some(result) = result else {
+        return ExitCode::SUCCESS;
+    };
+    let outcome = result.lock().unwrap_or_else(|e| e.into_inner()).take();
+    match outcome {
+        Some(Ok(what)) => {
+            println!("{what}");
+            ExitCode::SUCCESS
+        }
+        Some(Err(e)) => {
+            eprintln!("qms: screenshot failed: {e}");
+            ExitCode::FAILURE
+        }
+        None => {
+            eprintln!("qms: the window closed before the screenshot was taken");
+            ExitCode::FAILURE
         }
     }
 }
 
 /// Without the app feature there is nothing to open.
 #[cfg(not(feature = "app"))]
-fn run_app() -> ExitCode {
+fn run_app(_screenshot: Option<(PathBuf, u64)>) -> ExitCode {
     eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
     ExitCode::from(2)
 }
@@ -368,8 +398,12 @@ fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let Some(command) = &cli.command else {
-        return run_app();
+        return run_app(cli.screenshot.map(|p| (p, cli.frames)));
     };
+    if cli.screenshot.is_some() {
+        eprintln!("qms: --screenshot is for the app; leave out the subcommand");
+        return ExitCode::from(2);
+    }
     let special = match command {
         Command::Run(args) => Some(run_command(args)),
         Command::Identify(args) => Some(identify_command(args)),

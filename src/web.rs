@@ -15,6 +15,46 @@ fn show_error(message: &str) {
     web_sys::console::error_1(&message.into());
 }
 
+thread_local! {
+    /// The running app, for the state hook.
+    static RUNNER: std::cell::RefCell<Option<eframe::WebRunner>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// The read-only state hook (`window.qms.state()` in `index.html` parses it): the app's
+/// state as JSON text (see `app::hook`), or `null` before the app has started or while it
+/// is drawing a frame.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn qms_state() -> String {
+    RUNNER.with(|r| {
+        r.borrow()
+            .as_ref()
+            .and_then(|runner| runner.app_mut::<crate::app::QmsApp>())
+            .map_or_else(|| "null".to_owned(), |app| app.state_json().to_string())
+    })
+}
+
+/// The GPU backends to try: `?backend=webgpu` or `?backend=gl` in the page's address forces
+/// one (the browser tests run both); otherwise WebGPU where the browser offers it, else
+/// WebGL2.
+fn requested_backends() -> Result<eframe::wgpu::Backends, String> {
+    let search = web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default();
+    let value = search
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|kv| kv.strip_prefix("backend="));
+    match value {
+        None | Some("") => Ok(eframe::wgpu::Backends::BROWSER_WEBGPU | eframe::wgpu::Backends::GL),
+        Some("webgpu") => Ok(eframe::wgpu::Backends::BROWSER_WEBGPU),
+        Some("gl") | Some("webgl2") => Ok(eframe::wgpu::Backends::GL),
+        Some(other) => Err(format!(
+            "QMS: unknown backend={other} in the address (allowed: webgpu, gl)"
+        )),
+    }
+}
+
 /// Start the app on `<canvas id="the_canvas_id">`.
 pub fn start() {
     std::panic::set_hook(Box::new(|info| {
@@ -22,10 +62,23 @@ pub fn start() {
         let _ = write!(msg, "{info}");
         show_error(&msg);
     }));
-    let web_options = eframe::WebOptions {
+    let mut web_options = eframe::WebOptions {
         depth_buffer: 24,
         ..Default::default()
     };
+    match requested_backends() {
+        Ok(backends) => {
+            if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) =
+                &mut web_options.wgpu_options.wgpu_setup
+            {
+                setup.instance_descriptor.backends = backends;
+            }
+        }
+        Err(e) => {
+            show_error(&e);
+            return;
+        }
+    }
     wasm_bindgen_futures::spawn_local(async {
         let canvas = web_sys::window()
             .and_then(|w| w.document())
@@ -35,13 +88,17 @@ pub fn start() {
             show_error("QMS: the page has no <canvas id=\"the_canvas_id\">");
             return;
         };
-        let started = eframe::WebRunner::new()
+        let runner = eframe::WebRunner::new();
+        let started = runner
             .start(
                 canvas,
                 web_options,
                 Box::new(|cc| Ok(Box::new(crate::app::QmsApp::new(cc)))),
             )
             .await;
+        if started.is_ok() {
+            RUNNER.with(|r| *r.borrow_mut() = Some(runner));
+        }
         if let Some(loading) = web_sys::window()
             .and_then(|w| w.document())
             .and_then(|d| d.get_element_by_id("qms_loading"))

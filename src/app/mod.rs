@@ -3,6 +3,9 @@
 //! the session's API, and the 3D view draws a snapshot of its state.
 
 pub mod camera;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod capture;
+mod hook;
 pub mod render;
 pub mod scene;
 
@@ -142,6 +145,20 @@ pub struct QmsApp {
     pub view_rect: Option<egui::Rect>,
     /// Where the target marker was drawn last frame.
     pub target_screen: Option<egui::Pos2>,
+    /// Where the vehicle's body centre was drawn last frame.
+    pub body_screen: Option<egui::Pos2>,
+    /// Frames drawn so far.
+    pub frames: u64,
+    /// Rectangles of the widgets end-to-end tests press, by name ("controller/fmrlc",
+    /// "gain/ric/kp", "button/pick", ...), from the last frame.
+    pub widgets: std::collections::BTreeMap<String, egui::Rect>,
+    /// The GPU backend and adapter the 3D view draws with (none in headless tests).
+    pub renderer_info: Option<String>,
+    /// Physical pixels per egui point, last frame.
+    pub pixels_per_point: f32,
+    /// A pending screenshot of the window (the `--screenshot` flag).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub capture: Option<capture::Capture>,
     /// A panic caught in a frame: shown instead of the UI, with a way back.
     pub crash: Option<String>,
     /// A scenario file picked in the browser, waiting for the next frame.
@@ -178,18 +195,19 @@ fn dialog_save_path(current: &str, kind: &str, ext: &str) -> Option<String> {
 impl QmsApp {
     /// The app on eframe, with the renderer's GPU resources built once.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let has_renderer = if let Some(rs) = cc.wgpu_render_state.as_ref() {
+        let renderer_info = cc.wgpu_render_state.as_ref().map(|rs| {
             let r = render::SceneRenderer::new(
                 &rs.device,
                 rs.target_format,
                 Some(render::DEPTH_FORMAT),
             );
             rs.renderer.write().callback_resources.insert(r);
-            true
-        } else {
-            false
-        };
-        Self::with_session(Session::new(Scenario::paper()), has_renderer)
+            let info = rs.adapter.get_info();
+            format!("{:?}: {}", info.backend, info.name)
+        });
+        let mut app = Self::with_session(Session::new(Scenario::paper()), renderer_info.is_some());
+        app.renderer_info = renderer_info;
+        app
     }
 
     /// The app on a session, with or without a GPU renderer (headless tests have none).
@@ -216,6 +234,13 @@ impl QmsApp {
             export_path: "qms-run.csv".into(),
             view_rect: None,
             target_screen: None,
+            body_screen: None,
+            frames: 0,
+            widgets: Default::default(),
+            renderer_info: None,
+            pixels_per_point: 1.0,
+            #[cfg(not(target_arch = "wasm32"))]
+            capture: None,
             crash: None,
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
@@ -231,6 +256,9 @@ impl QmsApp {
                 self.load_scenario_text(&name, &text);
             }
         }
+        self.frames += 1;
+        self.pixels_per_point = ui.ctx().pixels_per_point();
+        self.widgets.clear();
         let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, 0.1);
         let t0 = self.session.state.plant.time_s;
         let steps = self.session.advance(dt);
@@ -385,10 +413,11 @@ impl QmsApp {
         ui.horizontal(|ui| {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
                 let label = ui.label(*name);
-                changed |= ui
+                let field = ui
                     .add(egui::DragValue::new(&mut pos[k]).speed(0.01).suffix(" m"))
-                    .labelled_by(label.id)
-                    .changed();
+                    .labelled_by(label.id);
+                self.widgets.insert(format!("target/{name}"), field.rect);
+                changed |= field.changed();
             }
         });
         for (k, name) in ["gripper roll", "gripper pitch", "gripper yaw"]
@@ -437,12 +466,16 @@ impl QmsApp {
         }
         ui.add(egui::Slider::new(&mut s.pick_tolerance_m, 0.01..=0.3).text("pick tolerance (m)"));
         ui.horizontal(|ui| {
-            if ui.button("pick (P)").clicked() {
+            let pick = ui.button("pick (P)");
+            if pick.clicked() {
                 let _ = s.pick();
             }
-            if ui.button("place (L)").clicked() {
+            let place = ui.button("place (L)");
+            if place.clicked() {
                 let _ = s.place();
             }
+            self.widgets.insert("button/pick".into(), pick.rect);
+            self.widgets.insert("button/place".into(), place.rect);
         });
         ui.separator();
         ui.heading("Files");
@@ -639,9 +672,15 @@ impl QmsApp {
         ui.heading("Controller");
         let mut kind = self.session.kind;
         ui.horizontal(|ui| {
-            ui.radio_value(&mut kind, ControllerKind::Ric, "RIC");
-            ui.radio_value(&mut kind, ControllerKind::Fmrlc, "FMRLC");
-            ui.radio_value(&mut kind, ControllerKind::Dflc, "direct fuzzy");
+            for (k, label) in [
+                (ControllerKind::Ric, "RIC"),
+                (ControllerKind::Fmrlc, "FMRLC"),
+                (ControllerKind::Dflc, "direct fuzzy"),
+            ] {
+                let r = ui.radio_value(&mut kind, k, label);
+                self.widgets
+                    .insert(format!("controller/{}", k.name()), r.rect);
+            }
         });
         if kind != self.session.kind {
             self.session.switch_controller(kind);
@@ -659,7 +698,7 @@ impl QmsApp {
         let c = self.gain_channel;
         ui.label(RichText::new("RIC gains (Table 2)").strong());
         let ric = self.session.sim.controller.ric.gains[c];
-        let edit = gain_grid(ui, "ric gains", &RicGains::NAMES, |n| {
+        let edit = gain_grid(ui, "ric", &RicGains::NAMES, &mut self.widgets, |n| {
             ric.get(n).unwrap_or(0.0)
         });
         if let Some((name, v)) = edit
@@ -669,7 +708,7 @@ impl QmsApp {
         }
         ui.label(RichText::new("FMRLC gains").strong());
         let fm = self.session.sim.controller.fmrlc.gains[c];
-        let edit = gain_grid(ui, "fmrlc gains", &FmrlcGains::NAMES, |n| {
+        let edit = gain_grid(ui, "fmrlc", &FmrlcGains::NAMES, &mut self.widgets, |n| {
             fm.get(n).unwrap_or(0.0)
         });
         if let Some((name, v)) = edit
@@ -795,10 +834,13 @@ impl QmsApp {
             self.camera.target = [q[0], q[1], q[2] - 0.1];
         }
         let to_local = |p: egui::Pos2| [f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y)];
+        let on_screen = |p: [f64; 2]| rect.min + egui::vec2(p[0] as f32, p[1] as f32);
         self.target_screen = self
             .camera
             .project(self.session.target.position_m, size)
-            .map(|p| rect.min + egui::vec2(p[0] as f32, p[1] as f32));
+            .map(on_screen);
+        let q = self.session.state.plant.q;
+        self.body_screen = self.camera.project([q[0], q[1], q[2]], size).map(on_screen);
         // Start dragging the target when the press lands on its marker.
         // Hit-test where the button went down, not where the pointer is once the drag is
         // recognized (it may have moved past the marker by then at a low frame rate).
@@ -917,29 +959,33 @@ fn save_text(path: &str, text: &str) -> String {
     }
 }
 
-/// A grid of labelled gain fields; returns the one the user edited this frame.
+/// A grid of labelled gain fields (each published as `gain/{id}/{name}`); returns the one
+/// the user edited this frame.
 fn gain_grid<'a>(
     ui: &mut egui::Ui,
     id: &str,
     names: &[&'a str],
+    widgets: &mut std::collections::BTreeMap<String, egui::Rect>,
     value: impl Fn(&str) -> f64,
 ) -> Option<(&'a str, f64)> {
     let mut edited = None;
-    egui::Grid::new(id).num_columns(2).show(ui, |ui| {
-        for &name in names {
-            let mut v = value(name);
-            let label = ui.label(name);
-            let speed = v.abs().max(1e-3) * 0.01;
-            let changed = ui
-                .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
-                .labelled_by(label.id)
-                .changed();
-            if changed {
-                edited = Some((name, v));
+    egui::Grid::new(format!("{id} gains"))
+        .num_columns(2)
+        .show(ui, |ui| {
+            for &name in names {
+                let mut v = value(name);
+                let label = ui.label(name);
+                let speed = v.abs().max(1e-3) * 0.01;
+                let field = ui
+                    .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
+                    .labelled_by(label.id);
+                widgets.insert(format!("gain/{id}/{name}"), field.rect);
+                if field.changed() {
+                    edited = Some((name, v));
+                }
+                ui.end_row();
             }
-            ui.end_row();
-        }
-    });
+        });
     edited
 }
 
@@ -1011,6 +1057,8 @@ impl eframe::App for QmsApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
         self.guarded_frame(ui);
+        #[cfg(not(target_arch = "wasm32"))]
+        self.poll_capture(ui.ctx());
     }
 
     #[cfg(target_arch = "wasm32")]

@@ -1,0 +1,54 @@
+// Desktop end-to-end test: the native app in a real X window (Xvfb, lavapipe), started with
+// `--screenshot`; checks that the picture it saved shows the vehicle where its state says.
+// Usage: node e2e/desktop.mjs PATH/TO/qms OUT_DIR
+import { spawnSync } from "node:child_process";
+import { readFileSync, mkdirSync, rmSync } from "node:fs";
+import { join } from "node:path";
+import { decodePng, checkVehicle } from "./pixels.mjs";
+
+const [qms, outDir] = process.argv.slice(2);
+if (!qms || !outDir) {
+  console.error("usage: node e2e/desktop.mjs QMS_BINARY OUT_DIR");
+  process.exit(2);
+}
+mkdirSync(outDir, { recursive: true });
+const png = join(outDir, "desktop.png");
+const json = join(outDir, "desktop.json");
+rmSync(png, { force: true });
+rmSync(json, { force: true });
+
+const frames = 60;
+const t0 = Date.now();
+const run = spawnSync(
+  "xvfb-run",
+  ["-a", "-s", "-screen 0 1280x800x24", qms, "--screenshot", png, "--frames", String(frames)],
+  { encoding: "utf8", timeout: 180_000 },
+);
+const seconds = (Date.now() - t0) / 1000;
+process.stdout.write(run.stdout || "");
+process.stderr.write(run.stderr || "");
+if (run.status !== 0) {
+  console.error(`desktop: qms exited with ${run.status} (signal ${run.signal}) after ${seconds} s`);
+  process.exit(1);
+}
+const state = JSON.parse(readFileSync(json, "utf8"));
+const failures = [];
+if (state.frames < frames) failures.push(`only ${state.frames} frames drawn, asked for ${frames}`);
+if (state.status !== "running") failures.push(`simulation ${state.status}: ${state.status_reason}`);
+if (state.crash) failures.push(`the app caught a panic: ${state.crash}`);
+if (!state.renderer || !/vulkan|gl/i.test(state.renderer)) failures.push(`renderer: ${state.renderer}`);
+if (!(state.time_s > 0.1)) failures.push(`the simulation did not advance: t = ${state.time_s} s`);
+let m;
+try {
+  m = checkVehicle(decodePng(readFileSync(png)), state, "desktop");
+} catch (e) {
+  failures.push(e.message);
+}
+if (failures.length) {
+  console.error("desktop test FAILED:\n  " + failures.join("\n  "));
+  process.exit(1);
+}
+console.log(
+  `desktop test passed in ${seconds.toFixed(1)} s: ${state.frames} frames on ${state.renderer}, ` +
+    `t = ${state.time_s.toFixed(2)} s, vehicle ${JSON.stringify(m)}; screenshot ${png}`,
+);

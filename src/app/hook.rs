@@ -1,0 +1,87 @@
+//! The app's read-only state as JSON, for end-to-end tests and scripts: the browser exposes
+//! it as `window.qms.state()`, the desktop screenshot flag writes it next to the picture. It
+//! reads the session and the last frame's layout and changes nothing.
+//!
+//! Screen positions are in egui points from the top-left corner of the window (in the
+//! browser: CSS pixels of the page, the canvas filling it); multiply by `pixels_per_point`
+//! for physical pixels.
+
+use super::QmsApp;
+use crate::control::{CHANNELS, FmrlcGains, RicGains};
+use crate::plant::SimStatus;
+use eframe::egui;
+use serde_json::{Value, json};
+
+/// A rectangle as `[min_x, min_y, max_x, max_y]`.
+fn rect(r: egui::Rect) -> Value {
+    json!([r.min.x, r.min.y, r.max.x, r.max.y])
+}
+
+fn pos(p: Option<egui::Pos2>) -> Value {
+    p.map_or(Value::Null, |p| json!([p.x, p.y]))
+}
+
+impl QmsApp {
+    /// The published state (see the module's documentation for the units of `screen`).
+    pub fn state_json(&self) -> Value {
+        let s = &self.session;
+        let st = &s.state.plant;
+        let (status, reason) = match &st.status {
+            SimStatus::Running => ("running", None),
+            SimStatus::Crashed { reason, .. } => ("crashed", Some(reason.clone())),
+            SimStatus::Diverged { reason, .. } => ("diverged", Some(reason.clone())),
+        };
+        let c = self.gain_channel;
+        let ric = s.sim.controller.ric.gains[c];
+        let fm = s.sim.controller.fmrlc.gains[c];
+        let ric_gains: serde_json::Map<String, Value> = RicGains::NAMES
+            .iter()
+            .map(|n| ((*n).to_owned(), json!(ric.get(n))))
+            .collect();
+        let fmrlc_gains: serde_json::Map<String, Value> = FmrlcGains::NAMES
+            .iter()
+            .map(|n| ((*n).to_owned(), json!(fm.get(n))))
+            .collect();
+        let widgets: serde_json::Map<String, Value> = self
+            .widgets
+            .iter()
+            .map(|(k, r)| (k.clone(), rect(*r)))
+            .collect();
+        let ee = s.sim.ee_actual(&s.state);
+        json!({
+            "frames": self.frames,
+            "time_s": st.time_s,
+            "playing": s.playing,
+            "status": status,
+            "status_reason": reason,
+            "crash": self.crash,
+            "message": s.message,
+            "q": st.q.as_slice(),
+            "ee_position_m": ee.position,
+            "thrust_n": s.history.samples.back().map(|x| x.thrust_n),
+            "target": {
+                "position_m": s.target.position_m,
+                "gripper_rpy_rad": s.target.gripper_rpy_rad,
+                "reachable": s.target.solution.is_some(),
+                "problem": s.target.problem,
+            },
+            "payload": {
+                "carried": s.payload.carried,
+                "mass_kg": s.payload.mass_kg,
+                "gripper_distance_m": s.gripper_to_payload_m(),
+                "pick_tolerance_m": s.pick_tolerance_m,
+            },
+            "controller": s.kind.name(),
+            "gain_channel": CHANNELS[c],
+            "gains": { "ric": ric_gains, "fmrlc": fmrlc_gains },
+            "renderer": self.renderer_info,
+            "pixels_per_point": self.pixels_per_point,
+            "screen": {
+                "view": self.view_rect.map_or(Value::Null, rect),
+                "target": pos(self.target_screen),
+                "body": pos(self.body_screen),
+            },
+            "widgets": widgets,
+        })
+    }
+}
