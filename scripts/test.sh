@@ -1,47 +1,35 @@
 #!/usr/bin/env bash
-# QMS: the whole test suite. Installs what it needs that is missing, then runs every check
-# CI runs. Usage: bash scripts/test.sh
+# QMS: every test CI runs. Installs what it needs that is missing (Debian packages, the
+# rustfmt/clippy components, the wasm32 target, wasm-bindgen-cli and trunk, the npm test
+# packages), then: rustfmt, clippy (native and wasm32), the no-GUI-core check, cargo test with
+# and without default features, the web build, the browser tests (WebGPU and WebGL2) and the
+# desktop test. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-step() { printf '\n== %s\n' "$*"; }
+source scripts/setup.sh
+start=$(date +%s)
+need_cargo
 
 step "toolchain: rustfmt and clippy components"
-if ! command -v cargo >/dev/null 2>&1; then
-  echo "cargo is not on PATH: install Rust (rustup) first" >&2
-  exit 1
-fi
-for component in rustfmt clippy; do
-  if ! rustup component list --installed 2>/dev/null | grep -q "^${component}"; then
-    echo "installing the ${component} component"
-    rustup component add "${component}"
-  fi
-done
+rust_components
 
-step "system packages: a TrueType font for the figures, Mesa's CPU renderers for the GPU tests"
-# fonts-dejavu-core: the figures' font. mesa-vulkan-drivers + libvulkan1: lavapipe, the
-# software Vulkan adapter the offscreen render test draws on (no GPU needed).
-need=()
-[ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || [ -n "${QMS_FONT:-}" ] || need+=(fonts-dejavu-core)
-ls /usr/share/vulkan/icd.d/lvp_icd.*.json >/dev/null 2>&1 || need+=(mesa-vulkan-drivers)
-ldconfig -p 2>/dev/null | grep -q 'libvulkan.so.1' || need+=(libvulkan1)
-if [ "${#need[@]}" -gt 0 ]; then
-  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-    echo "installing ${need[*]}"
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}"
-  else
-    echo "missing packages: ${need[*]} (as root: apt-get install ${need[*]})" >&2
-    exit 1
-  fi
-else
-  echo "present"
-fi
-# wgpu and Mesa want a private runtime directory.
-if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
-  export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/qms-xdg-$(id -u)"
-  mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-fi
+step "system packages"
+# fonts-dejavu-core: the figures' font. mesa-vulkan-drivers, libvulkan1, libgl1-mesa-dri,
+# libegl1: Mesa's CPU renderers (lavapipe, llvmpipe) for the GPU tests. chromium: the browser
+# tests. xvfb, xauth and the X client libraries: the desktop test's window. nodejs, npm: the
+# test driver (playwright-core).
+packages=(mesa-vulkan-drivers libvulkan1 libgl1-mesa-dri libegl1 chromium xvfb xauth
+  libxkbcommon-x11-0 libx11-xcb1 libxcursor1 libxi6 libxrandr2)
+[ -n "${QMS_FONT:-}" ] || packages+=(fonts-dejavu-core)
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+apt_install "${packages[@]}"
+runtime_dir
+
+step "web tools: wasm32 target, wasm-bindgen-cli, trunk"
+web_tools
+
+step "npm packages for the end-to-end tests (e2e/package-lock.json)"
+(cd e2e && npm ci --no-audit --no-fund --loglevel=error)
 
 step "rustfmt check"
 cargo fmt --all -- --check
@@ -51,6 +39,9 @@ cargo clippy --all-targets --locked -- -D warnings
 
 step "clippy, core only (--no-default-features, -D warnings)"
 cargo clippy --all-targets --locked --no-default-features -- -D warnings
+
+step "clippy, wasm32 (the web app, -D warnings)"
+cargo clippy --locked --target wasm32-unknown-unknown -- -D warnings
 
 step "the core depends on no GUI crate"
 gui=$(cargo tree --locked --no-default-features -e normal --prefix none | grep -E '^(egui|eframe|wgpu|winit)[ -]' || true)
@@ -67,4 +58,14 @@ cargo test --locked
 step "tests, core only (--no-default-features)"
 cargo test --locked --no-default-features
 
-step "all checks passed"
+step "web build (trunk build --release -> dist/)"
+trunk build --release
+
+step "browser tests: headless Chromium on WebGPU and on WebGL2 (screenshots in target/e2e/)"
+node e2e/browser.mjs dist target/e2e webgpu gl
+
+step "desktop test: the native app under Xvfb, --screenshot (target/e2e/desktop.png)"
+cargo build --release --locked
+node e2e/desktop.mjs target/release/qms target/e2e
+
+step "all checks passed in $(($(date +%s) - start)) s"

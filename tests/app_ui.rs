@@ -253,3 +253,47 @@ fn scenario_files_load_save_and_bad_ones_change_nothing() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_state_hook_publishes_what_the_screen_shows() {
+    let mut h = harness(app());
+    h.run();
+    let s = h.state().state_json();
+    assert_eq!(s["controller"], "ric");
+    assert_eq!(s["gain_channel"], "Z");
+    assert_eq!(s["gains"]["ric"]["kp"], 5.0);
+    assert_eq!(s["payload"]["carried"], false);
+    assert_eq!(s["q"].as_array().map(Vec::len), Some(8));
+    assert!(s["frames"].as_u64().unwrap() >= 1);
+    // The vehicle and the target marker are inside the 3D view.
+    let view: Vec<f64> = serde_json::from_value(s["screen"]["view"].clone()).unwrap();
+    for key in ["body", "target"] {
+        let p: Vec<f64> = serde_json::from_value(s["screen"][key].clone()).unwrap();
+        assert!(
+            p[0] > view[0] && p[0] < view[2] && p[1] > view[1] && p[1] < view[3],
+            "{key} at {p:?} outside the view {view:?}"
+        );
+    }
+    // A click at the centre of a published widget rectangle presses that widget.
+    let r: Vec<f32> = serde_json::from_value(s["widgets"]["controller/fmrlc"].clone()).unwrap();
+    let centre = eframe::egui::pos2((r[0] + r[2]) / 2.0, (r[1] + r[3]) / 2.0);
+    h.hover_at(centre);
+    h.event(eframe::egui::Event::PointerButton {
+        pos: centre,
+        button: eframe::egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Default::default(),
+    });
+    h.event(eframe::egui::Event::PointerButton {
+        pos: centre,
+        button: eframe::egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Default::default(),
+    });
+    h.run();
+    assert_eq!(h.state().session.kind, ControllerKind::Fmrlc);
+    assert_eq!(h.state().state_json()["controller"], "fmrlc");
+    for w in ["gain/ric/kp", "gain/fmrlc/g_u", "button/pick", "target/x"] {
+        assert!(s["widgets"][w].is_array(), "widget {w} not published");
+    }
+}

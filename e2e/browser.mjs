@@ -1,0 +1,260 @@
+// Browser end-to-end test: the trunk build (dist/) served from 127.0.0.1 to the machine's
+// Chromium, driven by playwright-core, once on WebGPU and once on WebGL2. Everything is read
+// through the app's read-only state hook `window.qms.state()` and checked in screenshots.
+//
+// Usage: node e2e/browser.mjs DIST_DIR OUT_DIR [webgpu|gl ...]   (default: both backends)
+// Env: QMS_CHROMIUM (default /usr/bin/chromium).
+import { createServer } from "node:http";
+import { readFile, mkdir, writeFile, rm, mkdtemp } from "node:fs/promises";
+import { tmpdir } from "node:os";
+import { join, extname, resolve, normalize } from "node:path";
+import { chromium } from "playwright-core";
+import { decodePng, checkVehicle } from "./pixels.mjs";
+
+const [distArg, outArg, ...backendArgs] = process.argv.slice(2);
+if (!distArg || !outArg) {
+  console.error("usage: node e2e/browser.mjs DIST_DIR OUT_DIR [webgpu|gl ...]");
+  process.exit(2);
+}
+const dist = resolve(distArg);
+const outDir = resolve(outArg);
+const backends = backendArgs.length ? backendArgs : ["webgpu", "gl"];
+const executablePath = process.env.QMS_CHROMIUM || "/usr/bin/chromium";
+
+/** The bound on loading: navigation to the first frame the app draws (measured here: about 1 s). */
+const FIRST_FRAME_BOUND_S = 15;
+
+// Chromium's flags: no network chatter (the machine's network is closed), software GPUs.
+const BASE_FLAGS = [
+  "--no-sandbox",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--disable-quic",
+];
+const BACKEND_FLAGS = {
+  webgpu: [
+    "--enable-unsafe-webgpu",
+    "--enable-features=Vulkan",
+    "--use-vulkan=swiftshader",
+    "--use-angle=swiftshader",
+  ],
+  gl: ["--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
+};
+const EXPECTED_RENDERER = { webgpu: /^BrowserWebGpu/, gl: /^Gl/ };
+
+const MIME = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript",
+  ".wasm": "application/wasm",
+  ".css": "text/css",
+  ".png": "image/png",
+  ".toml": "text/plain",
+};
+
+function serve(root) {
+  const server = createServer(async (req, res) => {
+    const url = new URL(req.url, "http://127.0.0.1");
+    const rel = normalize(decodeURIComponent(url.pathname)).replace(/^([/\\])+/, "");
+    const path = join(root, rel === "" ? "index.html" : rel);
+    if (!path.startsWith(root)) {
+      res.writeHead(403).end();
+      return;
+    }
+    try {
+      const body = await readFile(path);
+      res.writeHead(200, { "content-type": MIME[extname(path)] || "application/octet-stream" });
+      res.end(body);
+    } catch {
+      console.log(`  server: 404 ${url.pathname}`);
+      res.writeHead(404).end("not found");
+    }
+  });
+  return new Promise((ok) => server.listen(0, "127.0.0.1", () => ok(server)));
+}
+
+const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
+const dist3 = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
+
+class Check {
+  constructor(backend) {
+    this.backend = backend;
+    this.failures = [];
+    this.measured = {};
+  }
+  that(ok, what) {
+    console.log(`  [${this.backend}] ${ok ? "ok  " : "FAIL"} ${what}`);
+    if (!ok) this.failures.push(what);
+    return ok;
+  }
+}
+
+async function runBackend(backend, port) {
+  const check = new Check(backend);
+  const errors = [];
+  const profile = await mkdtemp(join(tmpdir(), "qms-chromium-"));
+  const browser = await chromium.launch({
+    executablePath,
+    headless: true,
+    args: [...BASE_FLAGS, ...BACKEND_FLAGS[backend]],
+    env: { ...process.env, HOME: profile },
+  });
+  try {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    page.on("console", (msg) => {
+      if (msg.type() === "error") errors.push(`console error: ${msg.text()} (${msg.location().url})`);
+    });
+    page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    const state = () => page.evaluate(() => window.qms && window.qms.state());
+    const waitState = async (what, pred, timeoutS) => {
+      const t0 = Date.now();
+      let s = null;
+      while (Date.now() - t0 < timeoutS * 1000) {
+        s = await state();
+        if (s && pred(s)) return s;
+        const panel = await page.evaluate(() => {
+          const e = document.getElementById("qms_error");
+          return e && e.style.display === "block" ? e.textContent : null;
+        });
+        if (panel) throw new Error(`the page shows an error while waiting for ${what}: ${panel}`);
+        await sleep(100);
+      }
+      throw new Error(`timed out after ${timeoutS} s waiting for ${what}; last state: ${JSON.stringify(s && { t: s.time_s, message: s.message, target: s.target, payload: s.payload, controller: s.controller, status: s.status })}`);
+    };
+    const shot = async (name) => {
+      const buf = await page.screenshot({ path: join(outDir, `browser-${backend}-${name}.png`) });
+      return decodePng(buf);
+    };
+    const click = async (s, widget) => {
+      const r = s.widgets[widget];
+      if (!check.that(Array.isArray(r), `widget ${widget} is published`)) throw new Error(`no widget ${widget}`);
+      const [x, y] = centre(r);
+      await page.mouse.click(x, y);
+    };
+
+    // 1. Load and first frame.
+    const t0 = Date.now();
+    await page.goto(`http://127.0.0.1:${port}/?backend=${backend}`);
+    let s = await waitState("the first frame", (s) => s.frames >= 1, FIRST_FRAME_BOUND_S);
+    const firstFrameS = (Date.now() - t0) / 1000;
+    check.measured.first_frame_s = firstFrameS;
+    check.that(firstFrameS < FIRST_FRAME_BOUND_S, `first frame after ${firstFrameS.toFixed(1)} s (bound ${FIRST_FRAME_BOUND_S} s)`);
+    check.that(EXPECTED_RENDERER[backend].test(s.renderer || ""), `renderer is ${s.renderer}`);
+    s = await waitState("1 s of simulated time", (s) => s.time_s > 1.0, 30);
+    const f0 = s.frames;
+    const w0 = Date.now();
+    await sleep(2000);
+    s = await state();
+    check.measured.fps = ((s.frames - f0) * 1000) / (Date.now() - w0);
+
+    // 2. The canvas shows the vehicle.
+    s = await state();
+    check.measured.start = checkVehicle(await shot("start"), s, `${backend} start`);
+    check.that(true, `vehicle drawn at the body's position: ${JSON.stringify(check.measured.start)}`);
+
+    // 3. Pick far from the payload is refused, with the reason.
+    const view = s.screen.view;
+    await page.mouse.click(view[0] + 20, view[1] + 20); // focus the canvas, an empty corner
+    await page.keyboard.press("p");
+    s = await waitState("the pick-refused message", (s) => /pick refused/.test(s.message), 10);
+    check.that(!s.payload.carried, `P far from the payload (${s.payload.gripper_distance_m.toFixed(2)} m): "${s.message}"`);
+
+    // 4. The scenario brings the gripper to the payload at 13 s (its own pick is at 15 s):
+    //    the P key picks it before that.
+    s = await waitState(
+      "the gripper within the pick tolerance",
+      (s) => s.payload.gripper_distance_m < s.payload.pick_tolerance_m * 0.8,
+      60,
+    );
+    await page.keyboard.press("p");
+    s = await waitState("the payload carried", (s) => s.payload.carried, 10);
+    check.that(/^picked/.test(s.message) && s.time_s < 15.0, `P near the payload picks it at t = ${s.time_s.toFixed(2)} s: "${s.message}"`);
+
+    // 5. Drag the end-effector target in the view: the target moves, then the vehicle.
+    const before = s.target.position_m.slice();
+    const bodyBefore = s.screen.body.slice();
+    const [mx, my] = s.screen.target;
+    await page.mouse.move(mx, my);
+    await page.mouse.down();
+    for (let k = 1; k <= 10; k++) {
+      await page.mouse.move(mx - 14 * k, my + 6 * k);
+      await sleep(60);
+    }
+    await sleep(300);
+    await page.mouse.up();
+    s = await waitState("the target to move", (s) => dist3(s.target.position_m, before) > 0.2, 10);
+    const target = s.target.position_m;
+    check.that(s.target.reachable, `drag moved the target ${dist3(target, before).toFixed(2)} m to ${target.map((v) => v.toFixed(2))}`);
+    const tMove = s.time_s;
+    s = await waitState("the vehicle to reach the target", (s) => dist3(s.ee_position_m, target) < 0.05, 60);
+    check.measured.move_s = s.time_s - tMove;
+    check.that(true, `end effector within 5 cm of the dragged target ${check.measured.move_s.toFixed(2)} s (simulated) after the drag`);
+    check.measured.moved = checkVehicle(await shot("moved"), s, `${backend} after the drag`);
+    const px = Math.hypot(s.screen.body[0] - bodyBefore[0], s.screen.body[1] - bodyBefore[1]);
+    check.that(px > 20, `the vehicle moved ${px.toFixed(0)} points on screen and is drawn there`);
+
+    // 6. Switch the controller by its radio button, fly on FMRLC, switch back.
+    await click(s, "controller/fmrlc");
+    s = await waitState("controller FMRLC", (s) => s.controller === "fmrlc", 10);
+    const tSwitch = s.time_s;
+    s = await waitState("2 s on FMRLC", (s) => s.time_s > tSwitch + 2, 30);
+    check.that(s.status === "running" && dist3(s.ee_position_m, target) < 0.1, `FMRLC flies: end effector ${dist3(s.ee_position_m, target).toFixed(3)} m from the target, ${s.status}`);
+    await click(s, "controller/ric");
+    s = await waitState("controller RIC", (s) => s.controller === "ric", 10);
+    check.that(true, "switched back to RIC");
+
+    // 7. Edit a gain: type a new kp for the shown channel into its field.
+    const channel = s.gain_channel;
+    const kp0 = s.gains.ric.kp;
+    const kp1 = Math.round((kp0 * 1.3 + 0.5) * 100) / 100;
+    await click(s, "gain/ric/kp");
+    await sleep(300);
+    await page.keyboard.press("Control+A");
+    await page.keyboard.type(String(kp1));
+    await page.keyboard.press("Enter");
+    s = await waitState(`RIC kp of ${channel} = ${kp1}`, (s) => Math.abs(s.gains.ric.kp - kp1) < 1e-9, 10);
+    const tGain = s.time_s;
+    s = await waitState("2 s after the gain edit", (s) => s.time_s > tGain + 2, 30);
+    check.that(s.status === "running", `RIC kp of ${channel} ${kp0} -> ${s.gains.ric.kp}, still flying (${dist3(s.ee_position_m, target).toFixed(3)} m from the target)`);
+
+    // 8. No panic, no error.
+    check.that(s.crash === null, `no panic caught in a frame (${s.crash})`);
+    check.that(errors.length === 0, `no console or page error${errors.length ? ": " + errors.join(" | ") : ""}`);
+    check.measured.frames = s.frames;
+    check.measured.sim_time_s = s.time_s;
+    check.measured.renderer = s.renderer;
+  } catch (e) {
+    check.that(false, `${e.message}${errors.length ? " (errors: " + errors.join(" | ") + ")" : ""}`);
+  } finally {
+    await browser.close();
+    await rm(profile, { recursive: true, force: true });
+  }
+  return check;
+}
+
+await mkdir(outDir, { recursive: true });
+const server = await serve(dist);
+const port = server.address().port;
+console.log(`serving ${dist} on http://127.0.0.1:${port}/`);
+let failed = 0;
+const report = {};
+for (const backend of backends) {
+  if (!BACKEND_FLAGS[backend]) {
+    console.error(`unknown backend ${backend} (allowed: webgpu, gl)`);
+    process.exit(2);
+  }
+  const t0 = Date.now();
+  const c = await runBackend(backend, port);
+  report[backend] = { ...c.measured, wall_s: (Date.now() - t0) / 1000, failures: c.failures };
+  if (c.failures.length) failed++;
+}
+server.close();
+await writeFile(join(outDir, "browser.json"), JSON.stringify(report, null, 2));
+for (const [b, r] of Object.entries(report)) {
+  console.log(
+    `${b}: ${r.failures.length ? "FAILED" : "passed"} in ${r.wall_s.toFixed(1)} s; first frame ${r.first_frame_s?.toFixed(1)} s, ${r.fps?.toFixed(1)} fps, ${r.renderer}`,
+  );
+}
+process.exit(failed ? 1 : 0);

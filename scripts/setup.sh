@@ -1,0 +1,90 @@
+# QMS: install what the build and the tests need that is missing (sourced by serve.sh and
+# test.sh; every step says what it does). Versions are pinned: wasm-bindgen-cli to the
+# wasm-bindgen of Cargo.lock, trunk to 0.21.14 (0.22 needs a newer rustc).
+
+TRUNK_VERSION=0.21.14
+
+step() { printf '\n== %s\n' "$*"; }
+die() {
+  echo "error: $*" >&2
+  exit 1
+}
+
+# The wasm-bindgen version Cargo.lock resolved (the CLI must be exactly this version).
+lock_version() {
+  awk -v crate="$1" '$1 == "name" && $3 == "\"" crate "\"" { getline; gsub(/"/, "", $3); print $3; exit }' Cargo.lock
+}
+
+need_cargo() {
+  command -v cargo >/dev/null 2>&1 || die "cargo is not on PATH: install Rust with rustup first (https://rustup.rs)"
+}
+
+# apt_install PACKAGE... : install the Debian packages that are not installed yet.
+apt_install() {
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    echo "system packages present: $*"
+    return
+  fi
+  local sudo=()
+  if [ "$(id -u)" != 0 ]; then
+    command -v sudo >/dev/null 2>&1 || die "missing Debian packages ${missing[*]}; as root: apt-get install ${missing[*]}"
+    sudo=(sudo)
+  fi
+  command -v apt-get >/dev/null 2>&1 || die "missing packages ${missing[*]} and no apt-get to install them"
+  echo "installing Debian packages: ${missing[*]}"
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+rust_components() {
+  for component in rustfmt clippy; do
+    if ! rustup component list --installed 2>/dev/null | grep -q "^${component}"; then
+      echo "installing the ${component} component"
+      rustup component add "${component}"
+    else
+      echo "${component} present"
+    fi
+  done
+}
+
+# The web build's tools: the wasm32 target, wasm-bindgen-cli (= Cargo.lock), trunk.
+web_tools() {
+  need_cargo
+  export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+  if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+    echo "adding the wasm32-unknown-unknown target"
+    rustup target add wasm32-unknown-unknown
+  else
+    echo "wasm32-unknown-unknown target present"
+  fi
+  local wb
+  wb=$(lock_version wasm-bindgen)
+  [ -n "$wb" ] || die "Cargo.lock names no wasm-bindgen"
+  grep -q "^wasm_bindgen = \"$wb\"" Trunk.toml ||
+    die "Trunk.toml's [tools] wasm_bindgen must equal Cargo.lock's wasm-bindgen $wb"
+  if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $wb" ]; then
+    echo "installing wasm-bindgen-cli $wb (about 3 minutes on 2 cores)"
+    # Not --locked: its lock file names a webpki-roots the registry no longer has.
+    cargo install --quiet wasm-bindgen-cli --version "$wb" --force
+  else
+    echo "wasm-bindgen-cli $wb present"
+  fi
+  if [ "$(trunk --version 2>/dev/null)" != "trunk $TRUNK_VERSION" ]; then
+    echo "installing trunk $TRUNK_VERSION (about 8 minutes on 2 cores)"
+    cargo install --quiet --locked trunk --version "$TRUNK_VERSION" --force
+  else
+    echo "trunk $TRUNK_VERSION present"
+  fi
+}
+
+# wgpu and Mesa want a private runtime directory.
+runtime_dir() {
+  if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
+    export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/qms-xdg-$(id -u)"
+    mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+  fi
+}
