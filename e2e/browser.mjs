@@ -197,12 +197,12 @@ async function runBackend(backend, port) {
 
     // 6. Switch the controller by its radio button, fly on FMRLC, switch back.
     await click(s, "controller/fmrlc");
-    s = await waitState("controller FMRLC", (s) => s.controller === "fmrlc", 10);
+    s = await waitState("controller FMRLC", (s) => s.controller === "fmrlc" && s.controller_state === "fuzzy", 10);
     const tSwitch = s.time_s;
     s = await waitState("2 s on FMRLC", (s) => s.time_s > tSwitch + 2, 30);
     check.that(s.status === "running" && dist3(s.ee_position_m, target) < 0.1, `FMRLC flies: end effector ${dist3(s.ee_position_m, target).toFixed(3)} m from the target, ${s.status}`);
     await click(s, "controller/ric");
-    s = await waitState("controller RIC", (s) => s.controller === "ric", 10);
+    s = await waitState("controller RIC", (s) => s.controller === "ric" && s.controller_state === "ric", 10);
     check.that(true, "switched back to RIC");
 
     // 7. Edit a gain: type a new kp for the shown channel into its field.

@@ -4,7 +4,8 @@
 
 TRUNK_VERSION=0.21.14
 
-step() { printf '\n== %s\n' "$*"; }
+# A step's heading, with the seconds since the script started.
+step() { printf '\n== [%4ss] %s\n' "$SECONDS" "$*"; }
 die() {
   echo "error: $*" >&2
   exit 1

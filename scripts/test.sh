@@ -7,7 +7,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
-start=$(date +%s)
 need_cargo
 
 step "toolchain: rustfmt and clippy components"
@@ -68,4 +67,4 @@ step "desktop test: the native app under Xvfb, --screenshot (target/e2e/desktop.
 cargo build --release --locked
 node e2e/desktop.mjs target/release/qms target/e2e
 
-step "all checks passed in $(($(date +%s) - start)) s"
+step "all checks passed in ${SECONDS} s"

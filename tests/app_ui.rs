@@ -293,6 +293,7 @@ fn the_state_hook_publishes_what_the_screen_shows() {
     h.run();
     assert_eq!(h.state().session.kind, ControllerKind::Fmrlc);
     assert_eq!(h.state().state_json()["controller"], "fmrlc");
+    assert_eq!(h.state().state_json()["controller_state"], "fuzzy");
     for w in ["gain/ric/kp", "gain/fmrlc/g_u", "button/pick", "target/x"] {
         assert!(s["widgets"][w].is_array(), "widget {w} not published");
     }

@@ -7,7 +7,7 @@
 //! for physical pixels.
 
 use super::QmsApp;
-use crate::control::{CHANNELS, FmrlcGains, RicGains};
+use crate::control::{CHANNELS, ControllerState, FmrlcGains, RicGains};
 use crate::plant::SimStatus;
 use eframe::egui;
 use serde_json::{Value, json};
@@ -72,6 +72,11 @@ impl QmsApp {
                 "pick_tolerance_m": s.pick_tolerance_m,
             },
             "controller": s.kind.name(),
+            // Which controller state the closed loop is running on (the switch's effect).
+            "controller_state": match &s.state.controller {
+                ControllerState::Ric(_) => "ric",
+                ControllerState::Fuzzy(_) => "fuzzy",
+            },
             "gain_channel": CHANNELS[c],
             "gains": { "ric": ric_gains, "fmrlc": fmrlc_gains },
             "renderer": self.renderer_info,
