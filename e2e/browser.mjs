@@ -127,8 +127,9 @@ async function runBackend(backend, port) {
       const buf = await page.screenshot({ path: join(outDir, `browser-${backend}-${name}.png`) });
       return decodePng(buf);
     };
-    const click = async (s, widget) => {
-      const r = s.widgets[widget];
+    // Click a widget where the last frame drew it (a fresh read: layouts move).
+    const click = async (widget) => {
+      const r = (await state()).widgets[widget];
       if (!check.that(Array.isArray(r), `widget ${widget} is published`)) throw new Error(`no widget ${widget}`);
       const [x, y] = centre(r);
       await page.mouse.click(x, y);
@@ -196,12 +197,12 @@ async function runBackend(backend, port) {
     check.that(px > 20, `the vehicle moved ${px.toFixed(0)} points on screen and is drawn there`);
 
     // 6. Switch the controller by its radio button, fly on FMRLC, switch back.
-    await click(s, "controller/fmrlc");
+    await click("controller/fmrlc");
     s = await waitState("controller FMRLC", (s) => s.controller === "fmrlc" && s.controller_state === "fuzzy", 10);
     const tSwitch = s.time_s;
     s = await waitState("2 s on FMRLC", (s) => s.time_s > tSwitch + 2, 30);
     check.that(s.status === "running" && dist3(s.ee_position_m, target) < 0.1, `FMRLC flies: end effector ${dist3(s.ee_position_m, target).toFixed(3)} m from the target, ${s.status}`);
-    await click(s, "controller/ric");
+    await click("controller/ric");
     s = await waitState("controller RIC", (s) => s.controller === "ric" && s.controller_state === "ric", 10);
     check.that(true, "switched back to RIC");
 
@@ -209,7 +210,7 @@ async function runBackend(backend, port) {
     const channel = s.gain_channel;
     const kp0 = s.gains.ric.kp;
     const kp1 = Math.round((kp0 * 1.3 + 0.5) * 100) / 100;
-    await click(s, "gain/ric/kp");
+    await click("gain/ric/kp");
     await sleep(300);
     await page.keyboard.press("Control+A");
     await page.keyboard.type(String(kp1));
@@ -219,7 +220,55 @@ async function runBackend(backend, port) {
     s = await waitState("2 s after the gain edit", (s) => s.time_s > tGain + 2, 30);
     check.that(s.status === "running", `RIC kp of ${channel} ${kp0} -> ${s.gains.ric.kp}, still flying (${dist3(s.ee_position_m, target).toFixed(3)} m from the target)`);
 
-    // 8. No panic, no error.
+    // 8. Gains that destabilize the loop end in a crash the status line shows, and
+    //    "reset with default gains" flies again from the scenario's start.
+    await click("gain/ric/kd");
+    await sleep(300);
+    await page.keyboard.press("Control+A");
+    await page.keyboard.type("1000000");
+    await page.keyboard.press("Enter");
+    s = await waitState("the crash", (s) => s.status !== "running", 30);
+    check.that(/Press reset/.test(s.message), `Z kd = ${s.gains.ric.kd}: ${s.status} at t = ${s.time_s.toFixed(2)} s: ${s.status_reason}`);
+    await shot("crashed");
+    await click("status/reset_defaults");
+    s = await waitState("the reset", (s) => s.status === "running" && s.time_s < 2, 10);
+    check.that(s.gains.ric.kd === 3 && s.gains.ric.kp === kp0, `reset with default gains: Z kd ${s.gains.ric.kd}, kp ${s.gains.ric.kp}`);
+    s = await waitState("3 s of flight after the reset", (s) => s.time_s > 3, 30);
+    check.that(s.status === "running", `flying again after the reset (t = ${s.time_s.toFixed(2)} s)`);
+    checkVehicle(await shot("after-reset"), s, `${backend} after the reset`);
+
+    // 9. Files in the browser: the recorded run downloads as CSV; a scenario file opens from
+    //    the file picker; a bad one is refused with its line and field.
+    const [download] = await Promise.all([page.waitForEvent("download"), click("button/export")]);
+    const csv = await readFile(await download.path(), "utf8");
+    const lines = csv.trim().split("\n");
+    check.that(/^time_s,/.test(lines[0]) && lines.length > 50, `export downloads ${download.suggestedFilename()}: ${lines.length - 1} rows, columns ${lines[0].split(",").length}`);
+    const paper = await readFile(new URL("../assets/scenarios/paper.toml", import.meta.url), "utf8");
+    const moved = paper
+      .replace(/^name = .*$/m, 'name = "browser test: start elsewhere"')
+      .replace("position_m = [0.0, 0.0, 1.0]", "position_m = [0.5, -0.5, 1.2]");
+    const upload = async (name, text) => {
+      const [chooser] = await Promise.all([
+        page.waitForEvent("filechooser", { timeout: 15_000 }).catch(async (e) => {
+          const why = await page.evaluate(() => ({
+            user_activation: navigator.userActivation.isActive,
+            rfd_overlays: [...document.querySelectorAll("#rfd-overlay")].map((o) => o.className),
+            state: window.qms.state().message,
+          }));
+          throw new Error(`${e.message}; page: ${JSON.stringify(why)}`);
+        }),
+        click("button/open"),
+      ]);
+      await chooser.setFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
+    };
+    await upload("elsewhere.toml", moved);
+    s = await waitState("the opened scenario", (s) => s.scenario === "browser test: start elsewhere", 10);
+    check.that(Math.abs(s.q[0] - 0.5) < 0.05 && Math.abs(s.q[2] - 1.2) < 0.05, `opened elsewhere.toml: starts at X ${s.q[0].toFixed(2)}, Z ${s.q[2].toFixed(2)} m ("${s.message}")`);
+    await upload("bad.toml", paper.replace("duration_s = 100.0", "duration_s = -5.0"));
+    s = await waitState("the refusal", (s) => /bad\.toml/.test(s.message), 10);
+    check.that(/^bad\.toml:\d+: field `duration_s`/.test(s.message) && s.scenario === "browser test: start elsewhere", `bad.toml refused, the open scenario kept: "${s.message}"`);
+
+    // 10. No panic, no error.
     check.that(s.crash === null, `no panic caught in a frame (${s.crash})`);
     check.that(errors.length === 0, `no console or page error${errors.length ? ": " + errors.join(" | ") : ""}`);
     check.measured.frames = s.frames;

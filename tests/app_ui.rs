@@ -298,3 +298,44 @@ fn the_state_hook_publishes_what_the_screen_shows() {
         assert!(s["widgets"][w].is_array(), "widget {w} not published");
     }
 }
+
+#[test]
+fn destabilizing_gains_crash_and_reset_with_defaults_recovers() {
+    let mut a = app();
+    a.session.playing = true;
+    // Z's derivative gain at the top of its range drives the vehicle into the ground.
+    a.session.set_ric_gain(2, "kd", 1e6).unwrap();
+    for _ in 0..500 {
+        a.session.advance(0.02);
+    }
+    assert!(
+        !a.session.state.plant.status.is_running(),
+        "{:?}",
+        a.session.state.plant.status
+    );
+    let mut h = harness(a);
+    h.run();
+    assert!(
+        h.query_by_label_contains("CRASHED at").is_some(),
+        "the crash is on screen"
+    );
+    // "reset" alone keeps the gains that crashed it.
+    h.get_by_label("reset with default gains").click();
+    // It plays on after the reset, so the UI keeps repainting: two frames, not "run to rest".
+    h.run_steps(2);
+    let s = &h.state().session;
+    assert!(s.state.plant.status.is_running());
+    assert_eq!(s.sim.controller.ric.gains[2].kd, 3.0);
+    assert!(s.state.plant.time_s < 0.1);
+    // And it flies again: 5 s on the default gains without a crash.
+    let mut s = h.state().session.clone();
+    s.playing = true;
+    for _ in 0..250 {
+        s.advance(0.02);
+    }
+    assert!(
+        s.state.plant.status.is_running(),
+        "{:?}",
+        s.state.plant.status
+    );
+}

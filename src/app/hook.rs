@@ -50,6 +50,7 @@ impl QmsApp {
         let ee = s.sim.ee_actual(&s.state);
         json!({
             "frames": self.frames,
+            "scenario": s.scenario.file.name,
             "time_s": st.time_s,
             "playing": s.playing,
             "status": status,

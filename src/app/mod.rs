@@ -345,29 +345,38 @@ impl QmsApp {
                 self.session.kind.name().to_uppercase()
             ));
             ui.separator();
-            match &st.status {
-                SimStatus::Running => {
+            let stopped = match &st.status {
+                SimStatus::Running => None,
+                SimStatus::Crashed { time_s, reason } => Some(("CRASHED", *time_s, reason.clone())),
+                SimStatus::Diverged { time_s, reason } => {
+                    Some(("DIVERGED", *time_s, reason.clone()))
+                }
+            };
+            match stopped {
+                None => {
                     ui.label(RichText::new("flying").color(Color32::from_rgb(20, 140, 60)));
                 }
-                SimStatus::Crashed { time_s, reason } => {
+                Some((what, time_s, reason)) => {
                     ui.label(
-                        RichText::new(format!("CRASHED at {time_s:.2} s: {reason}"))
+                        RichText::new(format!("{what} at {time_s:.2} s: {reason}"))
                             .color(Color32::RED)
                             .strong(),
                     );
-                    if ui.button("reset").clicked() {
+                    let reset = ui.button("reset");
+                    if reset.clicked() {
                         self.session.reset();
                     }
-                }
-                SimStatus::Diverged { time_s, reason } => {
-                    ui.label(
-                        RichText::new(format!("DIVERGED at {time_s:.2} s: {reason}"))
-                            .color(Color32::RED)
-                            .strong(),
-                    );
-                    if ui.button("reset").clicked() {
+                    // Gains that destabilized the loop would do it again: offer the defaults.
+                    let defaults = ui
+                        .button("reset with default gains")
+                        .on_hover_text("the scenario's start with the default RIC and FMRLC gains");
+                    if defaults.clicked() {
+                        self.session.reset_gains();
                         self.session.reset();
                     }
+                    self.widgets.insert("status/reset".into(), reset.rect);
+                    self.widgets
+                        .insert("status/reset_defaults".into(), defaults.rect);
                 }
             }
             if !self.session.message.is_empty() {
@@ -485,11 +494,9 @@ impl QmsApp {
                 .labelled_by(label.id);
         });
         ui.horizontal(|ui| {
-            if ui
-                .button("open…")
-                .on_hover_text("choose a scenario file")
-                .clicked()
-            {
+            let open = ui.button("open…").on_hover_text("choose a scenario file");
+            self.widgets.insert("button/open".into(), open.rect);
+            if open.clicked() {
                 self.open_scenario_dialog();
             }
             if ui
@@ -519,11 +526,9 @@ impl QmsApp {
             if ui.button("export recorded run (CSV)…").clicked() {
                 self.save_as(true);
             }
-            if ui
-                .button("export")
-                .on_hover_text("to the file named above")
-                .clicked()
-            {
+            let export = ui.button("export").on_hover_text("to the file named above");
+            self.widgets.insert("button/export".into(), export.rect);
+            if export.clicked() {
                 self.export_csv();
             }
         });
