@@ -103,3 +103,23 @@ fn bad_scenario_and_bad_controller_fail_clearly() {
     assert!(stderr.contains("unknown controller `pid`"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_screenshot_flags_are_checked_before_any_window_opens() {
+    // Out of range: clap names the flag and the range.
+    let (ok, _, err) = qms(&["--screenshot", "x.png", "--frames", "0"]);
+    assert!(!ok);
+    assert!(
+        err.contains("--frames") && err.contains("1..=100000"),
+        "{err}"
+    );
+    // --frames alone needs --screenshot.
+    let (ok, _, err) = qms(&["--frames", "5"]);
+    assert!(!ok);
+    assert!(err.contains("--screenshot"), "{err}");
+    // The screenshot is the app's: with a subcommand it is refused, and nothing runs.
+    let (ok, out, err) = qms(&["--screenshot", "x.png", "params"]);
+    assert!(!ok);
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("--screenshot is for the app"), "{err}");
+}
