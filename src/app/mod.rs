@@ -324,7 +324,7 @@ impl QmsApp {
     }
 
     fn status_line(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let st = &self.session.state.plant;
             ui.label(format!("t = {:.2} s", st.time_s));
             ui.separator();
