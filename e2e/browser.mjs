@@ -84,6 +84,9 @@ class Check {
     this.failures = [];
     this.measured = {};
   }
+  info(what) {
+    console.log(`  [${this.backend}] info ${what}`);
+  }
   that(ok, what) {
     console.log(`  [${this.backend}] ${ok ? "ok  " : "FAIL"} ${what}`);
     if (!ok) this.failures.push(what);
@@ -134,6 +137,14 @@ async function runBackend(backend, port) {
       const [x, y] = centre(r);
       await page.mouse.click(x, y);
     };
+    // Type a value into a number field: a click turns it into a text edit; select all, type, Enter.
+    const typeInto = async (widget, text) => {
+      await click(widget);
+      await sleep(300);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.type(text);
+      await page.keyboard.press("Enter");
+    };
 
     // 1. Load and first frame.
     const t0 = Date.now();
@@ -153,7 +164,7 @@ async function runBackend(backend, port) {
     // 2. The canvas shows the vehicle.
     s = await state();
     check.measured.start = checkVehicle(await shot("start"), s, `${backend} start`);
-    check.that(true, `vehicle drawn at the body's position: ${JSON.stringify(check.measured.start)}`);
+    check.info(`vehicle drawn at the body's position: ${JSON.stringify(check.measured.start)}`);
 
     // 3. Pick far from the payload is refused, with the reason.
     const view = s.screen.view;
@@ -191,7 +202,7 @@ async function runBackend(backend, port) {
     const tMove = s.time_s;
     s = await waitState("the vehicle to reach the target", (s) => dist3(s.ee_position_m, target) < 0.05, 60);
     check.measured.move_s = s.time_s - tMove;
-    check.that(true, `end effector within 5 cm of the dragged target ${check.measured.move_s.toFixed(2)} s (simulated) after the drag`);
+    check.info(`end effector within 5 cm of the dragged target ${check.measured.move_s.toFixed(2)} s (simulated) after the drag`);
     check.measured.moved = checkVehicle(await shot("moved"), s, `${backend} after the drag`);
     const px = Math.hypot(s.screen.body[0] - bodyBefore[0], s.screen.body[1] - bodyBefore[1]);
     check.that(px > 20, `the vehicle moved ${px.toFixed(0)} points on screen and is drawn there`);
@@ -204,17 +215,13 @@ async function runBackend(backend, port) {
     check.that(s.status === "running" && dist3(s.ee_position_m, target) < 0.1, `FMRLC flies: end effector ${dist3(s.ee_position_m, target).toFixed(3)} m from the target, ${s.status}`);
     await click("controller/ric");
     s = await waitState("controller RIC", (s) => s.controller === "ric" && s.controller_state === "ric", 10);
-    check.that(true, "switched back to RIC");
+    check.info("switched back to RIC");
 
     // 7. Edit a gain: type a new kp for the shown channel into its field.
     const channel = s.gain_channel;
     const kp0 = s.gains.ric.kp;
     const kp1 = Math.round((kp0 * 1.3 + 0.5) * 100) / 100;
-    await click("gain/ric/kp");
-    await sleep(300);
-    await page.keyboard.press("Control+A");
-    await page.keyboard.type(String(kp1));
-    await page.keyboard.press("Enter");
+    await typeInto("gain/ric/kp", String(kp1));
     s = await waitState(`RIC kp of ${channel} = ${kp1}`, (s) => Math.abs(s.gains.ric.kp - kp1) < 1e-9, 10);
     const tGain = s.time_s;
     s = await waitState("2 s after the gain edit", (s) => s.time_s > tGain + 2, 30);
@@ -222,11 +229,7 @@ async function runBackend(backend, port) {
 
     // 8. Gains that destabilize the loop end in a crash the status line shows, and
     //    "reset with default gains" flies again from the scenario's start.
-    await click("gain/ric/kd");
-    await sleep(300);
-    await page.keyboard.press("Control+A");
-    await page.keyboard.type("1000000");
-    await page.keyboard.press("Enter");
+    await typeInto("gain/ric/kd", "1000000");
     s = await waitState("the crash", (s) => s.status !== "running", 30);
     check.that(/Press reset/.test(s.message), `Z kd = ${s.gains.ric.kd}: ${s.status} at t = ${s.time_s.toFixed(2)} s: ${s.status_reason}`);
     await shot("crashed");

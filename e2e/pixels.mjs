@@ -66,10 +66,3 @@ export function checkVehicle(png, state, label) {
   }
   return m;
 }
-
-/** Dark pixels around a point given in egui points (to tell whether the vehicle left it). */
-export function darkAround(png, state, pointPts) {
-  const ppp = state.pixels_per_point;
-  const r = Math.max(6, Math.round(7 * ppp));
-  return countBox(png, Math.round(pointPts[0] * ppp), Math.round(pointPts[1] * ppp), r, isDark);
-}
