@@ -166,7 +166,7 @@ fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
                 thrust_bias_n: args.thrust_bias,
                 moment_bias_nm: args.moment_bias,
                 sample_rate_hz: args.rate,
-                seed: args.seed.wrapping_add(rotor as u64 - 1),
+                seed: args.seed,
             };
             let stand = TestStand::new(plant.params(), rotor, schedule, sensor, !args.no_lag)?;
             let state = stand.run();
@@ -269,33 +269,54 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
             })
         }
     };
-    let mut records = Vec::new();
-    let mut metrics = Vec::new();
-    for kind in kinds {
-        let sim = scenario.simulation(kind, mixer.as_ref());
-        let record = qms::run::run(&scenario, kind, &sim, true);
-        metrics.push(qms::run::metrics(&scenario, &record));
-        records.push(record);
-    }
     let name = if scenario.file.name.is_empty() {
         args.scenario.display().to_string()
     } else {
         scenario.file.name.clone()
     };
+    if !args.no_files {
+        create_out(&args.out)?;
+    }
+    // Each run streams: its CSV is written as it goes, its metrics computed online, and only
+    // the figures' decimated trace is kept (nothing at all with --no-files).
+    let planned = scenario.total_steps().div_ceil(scenario.log_every()) + 1;
+    let mut metrics = Vec::new();
+    let mut traces = Vec::new();
+    let mut outcomes = Vec::new();
+    for kind in kinds {
+        let sim = scenario.simulation(kind, mixer.as_ref());
+        let mut acc = qms::run::MetricsAccumulator::new(&scenario);
+        let outcome = if args.no_files {
+            qms::run::run_with(&scenario, kind, &sim, true, &mut acc)
+        } else {
+            let path = args.out.join(format!("{}.csv", kind.name()));
+            let mut csv = StreamedFile::create(&path)?;
+            let mut trace = qms::run::FigureTrace::new(kind, planned);
+            let outcome = {
+                let mut fan = qms::run::Fanout {
+                    recorders: vec![&mut acc, &mut trace, &mut csv.recorder],
+                };
+                qms::run::run_with(&scenario, kind, &sim, true, &mut fan)
+            };
+            csv.commit()?;
+            traces.push(trace);
+            outcome
+        };
+        metrics.push(acc.finish(
+            kind,
+            &outcome.status,
+            &outcome.mixer_model,
+            &outcome.compute,
+        ));
+        outcomes.push(outcome);
+    }
     let markdown = qms::run::metrics_markdown(&name, &metrics);
     let json = serde_json::to_string_pretty(&metrics).map_err(|e| e.to_string())?;
     if !args.no_files {
-        create_out(&args.out)?;
         let write = |file: &str, bytes: &[u8]| write_out(&args.out, file, bytes);
-        for r in &records {
-            write(
-                &format!("{}.csv", r.kind.name()),
-                qms::run::to_csv(r).as_bytes(),
-            )?;
-        }
         write("metrics.md", markdown.as_bytes())?;
         write("metrics.json", json.as_bytes())?;
-        qms::figures::write_figures(&args.out, &name, &records)?;
+        qms::figures::write_figures(&args.out, &name, &traces)?;
         eprintln!(
             "qms: wrote {} (CSV per controller, fig3/fig4 PNG and SVG, metrics.md, metrics.json)",
             args.out.display()
@@ -306,7 +327,7 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
     } else {
         print!("{markdown}");
     }
-    for r in &records {
+    for r in &outcomes {
         if !r.status.is_running() {
             eprintln!(
                 "qms: the {} run stopped early: {:?}",
@@ -316,6 +337,44 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// A CSV file written as a run goes: into `NAME.part` beside it (buffered), renamed to its
+/// name once complete, so an interrupted or failed run never leaves a truncated file under the
+/// real name.
+struct StreamedFile {
+    path: PathBuf,
+    part: PathBuf,
+    recorder: qms::run::CsvRecorder<BufWriter<std::fs::File>>,
+}
+
+impl StreamedFile {
+    fn create(path: &std::path::Path) -> Result<Self, String> {
+        let mut part = path.as_os_str().to_owned();
+        part.push(".part");
+        let part = PathBuf::from(part);
+        let file = std::fs::File::create(&part)
+            .map_err(|e| format!("{}: cannot create the file: {e}", part.display()))?;
+        Ok(Self {
+            path: path.to_owned(),
+            recorder: qms::run::CsvRecorder::new(BufWriter::with_capacity(1 << 16, file)),
+            part,
+        })
+    }
+
+    fn commit(self) -> Result<(), String> {
+        let fail = |e: std::io::Error| {
+            let _ = std::fs::remove_file(&self.part);
+            format!("{}: cannot write the file: {e}", self.path.display())
+        };
+        let file = self
+            .recorder
+            .finish()
+            .and_then(|w| w.into_inner().map_err(|e| e.into_error()))
+            .map_err(fail)?;
+        file.sync_all().map_err(fail)?;
+        std::fs::rename(&self.part, &self.path).map_err(fail)
+    }
 }
 
 /// Create an output folder, with an error naming it.

@@ -18,6 +18,7 @@
 
 use crate::frames::wrap_angle;
 use crate::kinematics::{Q, idx};
+use crate::math;
 use crate::trajectory::Sample;
 use serde::{Deserialize, Serialize};
 
@@ -486,13 +487,15 @@ impl ReferenceModel {
     /// Exact discretization through the exponential of the augmented matrix.
     pub fn new(omega_rad_s: f64, zeta: f64, dt: f64) -> Self {
         let w = omega_rad_s;
-        let m =
-            nalgebra::Matrix3::new(0.0, 1.0, 0.0, -w * w, -2.0 * zeta * w, w * w, 0.0, 0.0, 0.0)
-                * dt;
-        let e = m.exp();
+        let m = [
+            [0.0, dt, 0.0],
+            [-w * w * dt, -2.0 * zeta * w * dt, w * w * dt],
+            [0.0, 0.0, 0.0],
+        ];
+        let e = math::expm(&m);
         Self {
-            phi: [[e[(0, 0)], e[(0, 1)]], [e[(1, 0)], e[(1, 1)]]],
-            gamma: [e[(0, 2)], e[(1, 2)]],
+            phi: [[e[0][0], e[0][1]], [e[1][0], e[1][1]]],
+            gamma: [e[0][2], e[1][2]],
         }
     }
 
@@ -735,7 +738,7 @@ impl Controller {
         // X and Y through the attitude (eqs. 49-50, applied to the outputs).
         let u_x = law(state, idx::X, sp[0].pos, sp[0].vel, saturation.tilt);
         let u_y = law(state, idx::Y, sp[1].pos, sp[1].vel, saturation.tilt);
-        let (s_psi, c_psi) = q[idx::PSI].sin_cos();
+        let (s_psi, c_psi) = math::sin_cos(q[idx::PSI]);
         let theta_raw = u_x * c_psi + u_y * s_psi;
         let phi_raw = u_x * s_psi - u_y * c_psi;
         let lim = self.cascade.max_tilt_rad;
@@ -764,7 +767,7 @@ impl Controller {
         out.channel_u = [u_x, u_y, u_z, u_phi, u_theta, u_psi, tm1, tm2];
         out.compensation = compensation;
         let weight = self.cascade.nominal_mass_kg * self.cascade.gravity_m_s2;
-        let tilt_cos = (q[idx::PHI].cos() * q[idx::THETA].cos()).max(0.5);
+        let tilt_cos = (math::cos(q[idx::PHI]) * math::cos(q[idx::THETA])).max(0.5);
         out.thrust_n = (u_z + weight) / tilt_cos;
         out.moments_nm = [u_phi, u_theta, u_psi];
         out.joint_torques_nm = [tm1, tm2];

@@ -17,6 +17,7 @@
 
 use crate::frames::{EULER_SINGULARITY_COS, EulerTrig, Mat3, Vec3, rot_x};
 use crate::kinematics::{ArmGeometry, Q, body_from_frame0_rotation, idx};
+use crate::math;
 use crate::params::Params;
 use crate::spatial::{Force, Inertia, Motion, Xform};
 use nalgebra::{SMatrix, SVector};
@@ -224,7 +225,7 @@ impl Crba {
 /// `Rz(theta)^T * t`, touching only the two rows the rotation mixes.
 #[inline]
 fn rot_z_transpose_mul(theta_rad: f64, t: &Mat3) -> Mat3 {
-    let (s, c) = theta_rad.sin_cos();
+    let (s, c) = math::sin_cos(theta_rad);
     let mut out = *t;
     for j in 0..3 {
         let (a, b) = (t[(0, j)], t[(1, j)]);

@@ -3,7 +3,7 @@
 //! desired dashed, one colour per controller, pick and place instants marked, axes labelled
 //! with units.
 
-use crate::run::{RunRecord, Sample};
+use crate::run::{FigureTrace, Sample};
 use crate::simulation::PayloadAction;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -160,25 +160,27 @@ type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
-    runs: &[RunRecord],
-    stride: usize,
+    runs: &[FigureTrace],
 ) -> DrawResult<()>
 where
     DB::ErrorType: 'static,
 {
     let t_max = runs
         .iter()
-        .filter_map(|r| r.samples.last())
+        .filter_map(|r| r.last.as_ref())
         .map(|s| s.time_s)
         .fold(1.0, f64::max);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    // The traces keep each variable's range over every sample (the panels read fields).
     for r in runs {
-        for s in &r.samples {
-            for v in [(panel.desired)(s), (panel.actual)(s)] {
-                if v.is_finite() {
-                    lo = lo.min(v);
-                    hi = hi.max(v);
-                }
+        for v in [(panel.desired)(&r.lo), (panel.actual)(&r.lo)] {
+            if v.is_finite() {
+                lo = lo.min(v);
+            }
+        }
+        for v in [(panel.desired)(&r.hi), (panel.actual)(&r.hi)] {
+            if v.is_finite() {
+                hi = hi.max(v);
             }
         }
     }
@@ -225,7 +227,6 @@ where
         let pts: Vec<(f64, f64)> = r
             .samples
             .iter()
-            .step_by(stride)
             .map(|s| (s.time_s, (panel.actual)(s)))
             .collect();
         chart.draw_series(LineSeries::new(pts, colour.stroke_width(2)))?;
@@ -239,7 +240,7 @@ where
                 BLACK.mix(0.8)
             };
             let mut dash: Vec<(f64, f64)> = Vec::new();
-            for s in r.samples.iter().step_by(stride) {
+            for s in &r.samples {
                 let phase = s.time_s % 1.0;
                 if phase < 0.6 {
                     dash.push((s.time_s, (panel.desired)(s)));
@@ -263,7 +264,7 @@ fn draw_figure<DB: DrawingBackend>(
     title: &str,
     panels: &[Panel],
     cols: usize,
-    runs: &[RunRecord],
+    runs: &[FigureTrace],
 ) -> DrawResult<()>
 where
     DB::ErrorType: 'static,
@@ -309,10 +310,8 @@ where
     ))?;
     let rows = panels.len().div_ceil(cols);
     let areas = body.split_evenly((rows, cols));
-    let n = runs.iter().map(|r| r.samples.len()).max().unwrap_or(1);
-    let stride = (n / 2500).max(1);
     for (area, panel) in areas.iter().zip(panels) {
-        draw_panel(area, panel, runs, stride)?;
+        draw_panel(area, panel, runs)?;
     }
     root.present()?;
     Ok(())
@@ -322,7 +321,7 @@ where
 pub fn write_figures(
     dir: &Path,
     scenario_name: &str,
-    runs: &[RunRecord],
+    runs: &[FigureTrace],
 ) -> Result<Vec<PathBuf>, String> {
     ensure_font()?;
     let mut written = Vec::new();

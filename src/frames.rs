@@ -6,6 +6,7 @@
 //! `omega_body = Jv(phi, theta) * d(eta2)/dt` (the paper's eq. 7 with entry (3,2) corrected to
 //! `-sin(phi)`).
 
+use crate::math;
 use nalgebra::{Matrix3, Vector3};
 
 /// A 3-vector of `f64` (SI units; the frame is named by the variable).
@@ -16,21 +17,21 @@ pub type Mat3 = Matrix3<f64>;
 /// Rotation about x by `angle_rad`.
 #[inline]
 pub fn rot_x(angle_rad: f64) -> Mat3 {
-    let (s, c) = angle_rad.sin_cos();
+    let (s, c) = math::sin_cos(angle_rad);
     Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
 /// Rotation about y by `angle_rad`.
 #[inline]
 pub fn rot_y(angle_rad: f64) -> Mat3 {
-    let (s, c) = angle_rad.sin_cos();
+    let (s, c) = math::sin_cos(angle_rad);
     Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 /// Rotation about z by `angle_rad`.
 #[inline]
 pub fn rot_z(angle_rad: f64) -> Mat3 {
-    let (s, c) = angle_rad.sin_cos();
+    let (s, c) = math::sin_cos(angle_rad);
     Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -45,14 +46,14 @@ pub fn world_from_body_rotation(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> M
 /// about z goes into `psi`.
 pub fn euler_zyx_from_rotation(r: &Mat3) -> Vec3 {
     let r31 = r[(2, 0)].clamp(-1.0, 1.0);
-    let theta = -r31.asin();
+    let theta = -math::asin(r31);
     if 1.0 - r31.abs() < 1e-12 {
         // Gimbal lock: only psi - phi (or psi + phi) is defined; choose phi = 0.
-        let psi = (-r[(0, 1)]).atan2(r[(1, 1)]);
+        let psi = math::atan2(-r[(0, 1)], r[(1, 1)]);
         Vec3::new(0.0, theta, psi)
     } else {
-        let phi = r[(2, 1)].atan2(r[(2, 2)]);
-        let psi = r[(1, 0)].atan2(r[(0, 0)]);
+        let phi = math::atan2(r[(2, 1)], r[(2, 2)]);
+        let psi = math::atan2(r[(1, 0)], r[(0, 0)]);
         Vec3::new(phi, theta, psi)
     }
 }
@@ -99,9 +100,9 @@ impl EulerTrig {
     /// The sines and cosines of (phi, theta, psi).
     #[inline]
     pub fn new(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Self {
-        let (sf, cf) = phi_rad.sin_cos();
-        let (st, ct) = theta_rad.sin_cos();
-        let (sp, cp) = psi_rad.sin_cos();
+        let (sf, cf) = math::sin_cos(phi_rad);
+        let (st, ct) = math::sin_cos(theta_rad);
+        let (sp, cp) = math::sin_cos(psi_rad);
         Self {
             sf,
             cf,

@@ -7,7 +7,10 @@
 //! The stand is a plain library API ([`TestStand::start`], [`TestStand::step`],
 //! [`StandState`]) so a UI can step it and draw it while it runs.
 
+use crate::csvio;
+use crate::math;
 use crate::params::Params;
+use crate::random::{Rng, Stream};
 use crate::rotors::MotorLag;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -156,62 +159,6 @@ impl SensorModel {
     }
 }
 
-/// A small, seedable normal generator (xoshiro256** and Box-Muller): the same seed gives the
-/// same noise on every platform.
-#[derive(Clone, Debug)]
-pub struct Normal {
-    s: [u64; 4],
-    spare: Option<f64>,
-}
-
-impl Normal {
-    /// Seeded by splitmix64 from `seed`.
-    pub fn new(seed: u64) -> Self {
-        let mut x = seed;
-        let mut next = || {
-            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = x;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        };
-        Self {
-            s: [next(), next(), next(), next()],
-            spare: None,
-        }
-    }
-
-    fn next_u64(&mut self) -> u64 {
-        let s = &mut self.s;
-        let result = s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
-        let t = s[1] << 17;
-        s[2] ^= s[0];
-        s[3] ^= s[1];
-        s[1] ^= s[2];
-        s[0] ^= s[3];
-        s[2] ^= t;
-        s[3] = s[3].rotate_left(45);
-        result
-    }
-
-    /// Uniform in (0, 1).
-    pub fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-
-    /// Standard normal.
-    pub fn sample(&mut self) -> f64 {
-        if let Some(z) = self.spare.take() {
-            return z;
-        }
-        let (u1, u2) = (self.uniform(), self.uniform());
-        let r = (-2.0 * u1.ln()).sqrt();
-        let (s, c) = (2.0 * std::f64::consts::PI * u2).sin_cos();
-        self.spare = Some(r * s);
-        r * c
-    }
-}
-
 /// One sensor sample.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct RawSample {
@@ -270,7 +217,8 @@ pub struct StandState {
     pub samples: Vec<RawSample>,
     /// Averaged points of the completed steps.
     pub points: Vec<DataPoint>,
-    rng: Normal,
+    thrust_noise: Rng,
+    moment_noise: Rng,
     step_index: usize,
     step_sum: (f64, f64, usize),
 }
@@ -312,7 +260,18 @@ impl TestStand {
             speed_rad_s: 0.0,
             samples: Vec::new(),
             points: Vec::new(),
-            rng: Normal::new(self.sensor.seed),
+            thrust_noise: Rng::new(
+                self.sensor.seed,
+                Stream::TestStandThrust {
+                    rotor: self.rotor as u8,
+                },
+            ),
+            moment_noise: Rng::new(
+                self.sensor.seed,
+                Stream::TestStandMoment {
+                    rotor: self.rotor as u8,
+                },
+            ),
             step_index: 0,
             step_sum: (0.0, 0.0, 0),
         }
@@ -339,7 +298,7 @@ impl TestStand {
                 } else {
                     lag.time_constant_down_s
                 };
-                command + (s.speed_rad_s - command) * (-dt / tau).exp()
+                command + (s.speed_rad_s - command) * math::exp(-dt / tau)
             }
             None => command,
         };
@@ -347,10 +306,10 @@ impl TestStand {
         let w2 = s.speed_rad_s * s.speed_rad_s;
         let thrust = self.kf * w2
             + self.sensor.thrust_bias_n
-            + self.sensor.thrust_noise_sd_n * s.rng.sample();
+            + self.sensor.thrust_noise_sd_n * s.thrust_noise.standard_normal();
         let moment = self.km * w2
             + self.sensor.moment_bias_nm
-            + self.sensor.moment_noise_sd_nm * s.rng.sample();
+            + self.sensor.moment_noise_sd_nm * s.moment_noise.standard_normal();
         let transient = t_in_step < self.schedule.settle_s;
         s.samples.push(RawSample {
             time_s: s.time_s,
@@ -389,94 +348,14 @@ impl TestStand {
     }
 }
 
-/// Student's t quantile for a two-sided 95% interval with `dof` degrees of freedom.
+/// Student's t quantile for a two-sided 95% interval with `dof` degrees of freedom
+/// (`statrs`; at least 1 degree of freedom).
 pub fn t_quantile_975(dof: usize) -> f64 {
-    let dof = dof.max(1) as f64;
-    // Bisection on the CDF (regularized incomplete beta).
-    let cdf = |t: f64| {
-        let x = dof / (dof + t * t);
-        1.0 - 0.5 * incomplete_beta(0.5 * dof, 0.5, x)
-    };
-    let (mut lo, mut hi) = (0.0, 1000.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if cdf(mid) < 0.975 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+    use statrs::distribution::{ContinuousCDF, StudentsT};
+    match StudentsT::new(0.0, 1.0, dof.max(1) as f64) {
+        Ok(t) => t.inverse_cdf(0.975),
+        Err(_) => f64::NAN,
     }
-    0.5 * (lo + hi)
-}
-
-fn ln_gamma(x: f64) -> f64 {
-    // Lanczos approximation (g = 7, n = 9).
-    const G: [f64; 9] = [
-        0.999_999_999_999_809_9,
-        676.520_368_121_885_1,
-        -1_259.139_216_722_402_8,
-        771.323_428_777_653_1,
-        -176.615_029_162_140_6,
-        12.507_343_278_686_905,
-        -0.138_571_095_265_720_12,
-        9.984_369_578_019_572e-6,
-        1.505_632_735_149_311_6e-7,
-    ];
-    if x < 0.5 {
-        return (std::f64::consts::PI / (std::f64::consts::PI * x).sin()).ln() - ln_gamma(1.0 - x);
-    }
-    let x = x - 1.0;
-    let mut a = G[0];
-    let t = x + 7.5;
-    for (i, g) in G.iter().enumerate().skip(1) {
-        a += g / (x + i as f64);
-    }
-    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
-}
-
-/// The regularized incomplete beta function I_x(a, b) (continued fraction).
-fn incomplete_beta(a: f64, b: f64, x: f64) -> f64 {
-    if x <= 0.0 {
-        return 0.0;
-    }
-    if x >= 1.0 {
-        return 1.0;
-    }
-    let front =
-        (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp();
-    if x > (a + 1.0) / (a + b + 2.0) {
-        return 1.0 - incomplete_beta(b, a, 1.0 - x);
-    }
-    // Lentz's method.
-    let tiny = 1e-300;
-    let mut f = 1.0;
-    let mut c = 1.0;
-    let mut d = 0.0;
-    for i in 0..400 {
-        let m = (i / 2) as f64;
-        let numerator = if i == 0 {
-            1.0
-        } else if i % 2 == 0 {
-            m * (b - m) * x / ((a + 2.0 * m - 1.0) * (a + 2.0 * m))
-        } else {
-            -((a + m) * (a + b + m) * x) / ((a + 2.0 * m) * (a + 2.0 * m + 1.0))
-        };
-        d = 1.0 + numerator * d;
-        if d.abs() < tiny {
-            d = tiny;
-        }
-        d = 1.0 / d;
-        c = 1.0 + numerator / c;
-        if c.abs() < tiny {
-            c = tiny;
-        }
-        let cd = c * d;
-        f *= cd;
-        if (1.0 - cd).abs() < 1e-15 {
-            break;
-        }
-    }
-    front * (f - 1.0) / a
 }
 
 /// A least-squares fit of `y = k x` (or `y = k x + c`), `x = W^2`.
@@ -552,7 +431,7 @@ pub fn fit_with_offset(x: &[f64], y: &[f64]) -> Result<Fit, FitError> {
     let nf = n as f64;
     let mx = x.iter().sum::<f64>() / nf;
     let my = y.iter().sum::<f64>() / nf;
-    let sxx: f64 = x.iter().map(|v| (v - mx).powi(2)).sum();
+    let sxx: f64 = x.iter().map(|v| (v - mx) * (v - mx)).sum();
     if !(sxx > 0.0) {
         return Err(FitError::Degenerate);
     }
@@ -565,7 +444,7 @@ pub fn fit_with_offset(x: &[f64], y: &[f64]) -> Result<Fit, FitError> {
     let se = (s2 / sxx).sqrt();
     let se_c = (s2 * (1.0 / nf + mx * mx / sxx)).sqrt();
     let t = t_quantile_975(n - 2);
-    let ss_tot: f64 = y.iter().map(|v| (v - my).powi(2)).sum();
+    let ss_tot: f64 = y.iter().map(|v| (v - my) * (v - my)).sum();
     Ok(Fit {
         coefficient: k,
         standard_error: se,
@@ -613,82 +492,64 @@ pub fn fit_rotor(points: &[DataPoint]) -> Result<RotorFit, FitError> {
 /// The CSV header of data points.
 pub const CSV_HEADER: &str = "speed_rad_s,thrust_n,moment_nm";
 
+/// The data columns.
+pub const CSV_COLUMNS: [&str; 3] = ["speed_rad_s", "thrust_n", "moment_nm"];
+
 /// Data points as CSV (round-trips through [`parse_csv`]).
 pub fn points_to_csv(points: &[DataPoint]) -> String {
-    let mut s = String::from(CSV_HEADER);
-    s.push('\n');
+    let mut w = csvio::Writer::in_memory();
+    let _ = w.row(CSV_COLUMNS);
     for p in points {
-        let _ = writeln!(s, "{},{},{}", p.speed_rad_s, p.thrust_n, p.moment_nm);
+        let _ = w.number(p.speed_rad_s);
+        let _ = w.number(p.thrust_n);
+        let _ = w.number(p.moment_nm);
+        let _ = w.end_row();
     }
-    s
+    w.into_string()
 }
 
 /// Raw sensor samples as CSV.
 pub fn samples_to_csv(samples: &[RawSample]) -> String {
-    let mut s = String::from("time_s,command_rad_s,speed_rad_s,thrust_n,moment_nm,transient\n");
+    let mut w = csvio::Writer::in_memory();
+    let _ = w.row([
+        "time_s",
+        "command_rad_s",
+        "speed_rad_s",
+        "thrust_n",
+        "moment_nm",
+        "transient",
+    ]);
     for r in samples {
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{},{}",
+        for v in [
             r.time_s,
             r.command_rad_s,
             r.speed_rad_s,
             r.thrust_n,
             r.moment_nm,
-            u8::from(r.transient)
-        );
+        ] {
+            let _ = w.number(v);
+        }
+        let _ = w.integer(i64::from(r.transient));
+        let _ = w.end_row();
     }
-    s
+    w.into_string()
 }
 
-/// Parse measured data: an optional header `speed_rad_s,thrust_n,moment_nm`, then one row per
-/// point. Errors name the line and the column; non-finite values, negative speeds and files
-/// without data are refused. `file` labels errors.
-pub fn parse_csv(text: &str, file: &str) -> Result<Vec<DataPoint>, String> {
-    const COLUMNS: [&str; 3] = ["speed_rad_s", "thrust_n", "moment_nm"];
-    let mut points = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line_no = i + 1;
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        if points.is_empty() && cells.first().is_some_and(|c| c.parse::<f64>().is_err()) {
-            if cells == COLUMNS {
-                continue;
-            }
-            return Err(format!(
-                "{file}:{line_no}: the header must be `{CSV_HEADER}`, got `{line}`"
-            ));
-        }
-        if cells.len() != 3 {
-            return Err(format!(
-                "{file}:{line_no}: expected 3 columns ({CSV_HEADER}), got {}",
-                cells.len()
-            ));
-        }
-        let mut v = [0.0; 3];
-        for (c, cell) in cells.iter().enumerate() {
-            let x: f64 = cell.parse().map_err(|_| {
-                format!(
-                    "{file}:{line_no}: column {} ({}): not a number: `{cell}`",
-                    c + 1,
-                    COLUMNS[c]
-                )
-            })?;
-            if !x.is_finite() {
-                return Err(format!(
-                    "{file}:{line_no}: column {} ({}): must be finite, got {cell}",
-                    c + 1,
-                    COLUMNS[c]
-                ));
-            }
-            v[c] = x;
-        }
+/// Parse measured data: an optional header naming the columns `speed_rad_s`, `thrust_n`,
+/// `moment_nm` (in any order; other columns are ignored), then one row per point. Accepts
+/// what spreadsheets export (see [`csvio`]: byte-order mark, quotes, CRLF, `;` with decimal
+/// commas, comment lines). Errors name the line and the column; non-finite values, negative
+/// speeds and files without data are refused. `file` labels errors.
+pub fn parse_csv(bytes: &[u8], file: &str) -> Result<Vec<DataPoint>, String> {
+    let table = csvio::read_table(bytes, file, csvio::first_cell_is_text)?;
+    let rows = table.numeric_columns(&CSV_COLUMNS)?;
+    let at = table.column_indices(&CSV_COLUMNS)?;
+    let mut points = Vec::with_capacity(rows.len());
+    for (line, v) in rows {
         if v[0] < 0.0 {
             return Err(format!(
-                "{file}:{line_no}: column 1 (speed_rad_s): a speed must be >= 0 rad/s, got {}",
+                "{file}:{line}: column {} (speed_rad_s): a speed must be >= 0 rad/s, got {}",
+                at[0] + 1,
                 v[0]
             ));
         }
@@ -708,9 +569,9 @@ pub fn parse_csv(text: &str, file: &str) -> Result<Vec<DataPoint>, String> {
 
 /// Read measured data from a CSV file.
 pub fn load_csv(path: &Path) -> Result<Vec<DataPoint>, String> {
-    let text = std::fs::read_to_string(path)
+    let bytes = std::fs::read(path)
         .map_err(|e| format!("{}: cannot read the file: {e}", path.display()))?;
-    parse_csv(&text, &path.display().to_string())
+    parse_csv(&bytes, &path.display().to_string())
 }
 
 #[cfg(test)]
@@ -734,18 +595,6 @@ mod tests {
                 t_quantile_975(dof)
             );
         }
-    }
-
-    #[test]
-    fn normal_has_unit_variance() {
-        let mut n = Normal::new(7);
-        let xs: Vec<f64> = (0..200_000).map(|_| n.sample()).collect();
-        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
-        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
-        assert!(
-            mean.abs() < 0.01 && (var - 1.0).abs() < 0.01,
-            "{mean} {var}"
-        );
     }
 }
 

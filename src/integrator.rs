@@ -32,6 +32,7 @@ pub fn rk4_step<const N: usize, E>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math;
 
     #[test]
     fn rk4_is_fourth_order_on_the_harmonic_oscillator() {
@@ -42,7 +43,7 @@ mod tests {
             for _ in 0..n {
                 rk4_step::<2, ()>(&mut y, dt, |s| Ok([s[1], -s[0]])).unwrap();
             }
-            (y[0] - 1f64.cos()).abs()
+            (y[0] - math::cos(1.0)).abs()
         };
         let ratio = err(0.1) / err(0.05);
         assert!((14.0..18.0).contains(&ratio), "ratio {ratio}");

@@ -9,6 +9,7 @@ use crate::frames::{
     Mat3, Pose, Vec3, euler_zyx_from_rotation, is_rotation, rot_x, rot_y, rot_z,
     world_from_body_rotation, wrap_angle,
 };
+use crate::math;
 use crate::params::ArmParams;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -46,7 +47,7 @@ pub fn dh(theta_rad: f64, d_m: f64, a_m: f64, alpha_rad: f64) -> Pose {
     let rz = rot_z(theta_rad);
     Pose::new(
         rz * rot_x(alpha_rad),
-        Vec3::new(a_m * theta_rad.cos(), a_m * theta_rad.sin(), d_m),
+        Vec3::new(a_m * math::cos(theta_rad), a_m * math::sin(theta_rad), d_m),
     )
 }
 
@@ -141,8 +142,8 @@ impl ArmGeometry {
     /// rotation): a cheap subset of [`ArmGeometry::link_poses`] for contact checks.
     #[inline]
     pub fn body_points(&self, theta1_rad: f64, theta2_rad: f64) -> [Vec3; 3] {
-        let (s1, c1) = theta1_rad.sin_cos();
-        let (s2, c2) = theta2_rad.sin_cos();
+        let (s1, c1) = math::sin_cos(theta1_rad);
+        let (s2, c2) = math::sin_cos(theta2_rad);
         let reach = self.l1_m + self.l2_m * c2;
         [
             Vec3::new(0.0, 0.0, -self.l0_m),
@@ -220,14 +221,14 @@ pub fn gripper_rpy_from_rotation(r_ee: &Mat3) -> [f64; 3] {
     // G12 = -sin(yaw) cos(roll), G22 = cos(yaw) cos(roll).
     let g = r_ee * ArmGeometry::home_rotation().transpose();
     let s_roll = g[(2, 1)].clamp(-1.0, 1.0);
-    let roll = s_roll.asin();
+    let roll = math::asin(s_roll);
     if 1.0 - s_roll.abs() < 1e-12 {
         // G = Rz(yaw) Rx(+-pi/2) Ry(pitch): only yaw -+ pitch is defined; choose pitch = 0.
-        let yaw = g[(1, 0)].atan2(g[(0, 0)]);
+        let yaw = math::atan2(g[(1, 0)], g[(0, 0)]);
         return [roll, 0.0, yaw];
     }
-    let pitch = (-g[(2, 0)]).atan2(g[(2, 2)]);
-    let yaw = (-g[(0, 1)]).atan2(g[(1, 1)]);
+    let pitch = math::atan2(-g[(2, 0)], g[(2, 2)]);
+    let yaw = math::atan2(-g[(0, 1)], g[(1, 1)]);
     [roll, pitch, yaw]
 }
 
@@ -340,24 +341,32 @@ impl ArmGeometry {
         let r = world_from_ee;
         let (r11, r12, r13) = (r[(0, 0)], r[(0, 1)], r[(0, 2)]);
         let (r23, r31, r32, r33) = (r[(1, 2)], r[(2, 0)], r[(2, 1)], r[(2, 2)]);
-        let s1 = r13.hypot(r23);
+        let s1 = math::hypot(r13, r23);
         let mut orientations: Vec<(f64, f64, f64)> = Vec::with_capacity(2);
         let case = if s1 > IK_DEGENERATE_TOLERANCE {
             // eq. (15)-(18): sin(theta1) > 0. We use sqrt(r13^2 + r23^2) for sqrt(1 - r33^2):
             // equal for a rotation, and accurate near r33 = +-1.
-            orientations.push((r13.atan2(-r23), s1.atan2(r33), r32.atan2(-r31)));
+            orientations.push((
+                math::atan2(r13, -r23),
+                math::atan2(s1, r33),
+                math::atan2(r32, -r31),
+            ));
             // eq. (16), (19), (20): sin(theta1) < 0.
-            orientations.push(((-r13).atan2(r23), (-s1).atan2(r33), (-r32).atan2(r31)));
+            orientations.push((
+                math::atan2(-r13, r23),
+                math::atan2(-s1, r33),
+                math::atan2(-r32, r31),
+            ));
             IkCase::One
         } else if r33 > 0.0 {
             // eq. (21)-(22): theta1 = 0, theta2 + psi = atan2(r11, r12).
             let psi = wrap_angle(psi_hint_rad.unwrap_or(0.0));
-            orientations.push((psi, 0.0, wrap_angle(r11.atan2(r12) - psi)));
+            orientations.push((psi, 0.0, wrap_angle(math::atan2(r11, r12) - psi)));
             IkCase::Two
         } else {
             // eq. (23)-(24): theta1 = pi, theta2 - psi = atan2(r11, r12).
             let psi = wrap_angle(psi_hint_rad.unwrap_or(0.0));
-            orientations.push((psi, PI, wrap_angle(r11.atan2(r12) + psi)));
+            orientations.push((psi, PI, wrap_angle(math::atan2(r11, r12) + psi)));
             IkCase::Three
         };
         let solutions: Vec<IkSolution> = orientations
@@ -366,7 +375,7 @@ impl ArmGeometry {
                 let p = self.inverse_position(position, psi, t1, t2);
                 IkSolution {
                     q: [p.x, p.y, p.z, psi, t1, t2],
-                    arm_below_body: t1.sin() >= -1e-12,
+                    arm_below_body: math::sin(t1) >= -1e-12,
                     within_limits: self.within_limits(t1, t2),
                 }
             })
@@ -407,9 +416,9 @@ impl ArmGeometry {
 
     /// Eqs. (25)-(27): the body position that puts the end effector at `p` (phi = theta = 0).
     pub fn inverse_position(&self, p: &Vec3, psi: f64, theta1: f64, theta2: f64) -> Vec3 {
-        let (sp, cp) = psi.sin_cos();
-        let (s1, c1) = theta1.sin_cos();
-        let (s2, c2) = theta2.sin_cos();
+        let (sp, cp) = math::sin_cos(psi);
+        let (s1, c1) = math::sin_cos(theta1);
+        let (s2, c2) = math::sin_cos(theta2);
         let (l0, l1, l2) = (self.l0_m, self.l1_m, self.l2_m);
         Vec3::new(
             p.x - (l1 * c1 * sp + l2 * cp * s2 + l2 * c1 * c2 * sp),

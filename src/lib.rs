@@ -32,6 +32,7 @@
 #[cfg(feature = "app")]
 pub mod app;
 pub mod control;
+pub mod csvio;
 pub mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
@@ -41,9 +42,11 @@ pub mod integrator;
 pub mod interactive;
 pub mod jsonl;
 pub mod kinematics;
+pub mod math;
 pub mod params;
 pub mod payload;
 pub mod plant;
+pub mod random;
 pub mod rotors;
 pub mod run;
 pub mod scenario;

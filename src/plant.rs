@@ -10,6 +10,7 @@ use crate::dynamics::{DynamicsError, Multibody};
 use crate::frames::{Pose, Vec3};
 use crate::integrator::rk4_step;
 use crate::kinematics::{Q, idx};
+use crate::math;
 use crate::params::{FieldError, Params};
 use crate::rotors::{MotorLag, RotorModel};
 use std::f64::consts::FRAC_PI_2;
@@ -342,7 +343,7 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             ));
         }
     }
-    let cos_theta = state.q[idx::THETA].cos().abs();
+    let cos_theta = math::cos(state.q[idx::THETA]).abs();
     let near_gimbal_lock = cos_theta < 0.1;
     for i in 3..8 {
         if state.dq[i].abs() > runaway::RATE_RAD_S {

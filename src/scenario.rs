@@ -278,6 +278,37 @@ impl Scenario {
         Self::from_toml_str(PAPER_SCENARIO, None).expect("the built-in scenario is valid")
     }
 
+    /// A soak and benchmark scenario of any length: the paper's start, then `moves` moves of
+    /// the end effector, each 0.5 s long and one per second, back and forth between the
+    /// hanging home pose (0, 0, 0.815) m and (0.05, 0.03, 0.83) m with a gripper yaw of 0.1 rad;
+    /// `moves + 5` s long. The text goes through the same check as a file.
+    pub fn shuttle_text(moves: usize) -> String {
+        use std::fmt::Write as _;
+        let mut text = format!(
+            "name = \"shuttle, {moves} moves\"\nduration_s = {}.0\n",
+            moves + 5
+        );
+        for i in 0..moves {
+            let (p, yaw) = if i % 2 == 0 {
+                ("[0.05, 0.03, 0.83]", 0.1)
+            } else {
+                ("[0.0, 0.0, 0.815]", 0.0)
+            };
+            let _ = write!(
+                text,
+                "[[waypoints]]\nstart_s = {}.0\nend_s = {}.5\nee_position_m = {p}\ngripper_rpy_rad = [0.0, 0.0, {yaw:?}]\n",
+                i + 1,
+                i + 1
+            );
+        }
+        text
+    }
+
+    /// [`Scenario::shuttle_text`] checked.
+    pub fn shuttle(moves: usize) -> Scenario {
+        Self::from_toml_str(&Self::shuttle_text(moves), None).expect("the shuttle is valid")
+    }
+
     /// Check a parsed file; the first problem found is returned.
     pub fn check(file: ScenarioFile) -> Result<Scenario, FieldError> {
         let mut e = Vec::new();

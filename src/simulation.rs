@@ -76,22 +76,59 @@ impl ReferencePlan {
         self.push_move(t_s, t_s + duration_s, target);
     }
 
-    /// The desired sample at `t_s`.
+    /// The desired sample at `t_s` (a binary search over the moves: O(log n)).
     pub fn sample(&self, t_s: f64) -> Setpoint {
-        let mut current = Setpoint::rest(self.start);
-        for seg in &self.segments {
-            if t_s < seg.start_s {
-                break;
-            }
-            if t_s < seg.end_s {
-                let tau = t_s - seg.start_s;
-                current.q6 = std::array::from_fn(|i| seg.quintics[i].sample(tau));
-                return current;
-            }
-            current = Setpoint::rest(seg.to);
-        }
-        current
+        let started = self.segments.partition_point(|g| g.start_s <= t_s);
+        self.sample_after(started, t_s)
     }
+
+    /// The desired sample at `t_s` through a cursor that follows time: O(1) when time moves
+    /// forward by less than a move or two per call (a run), a binary search when it jumps
+    /// (a rewind, a new plan). Gives exactly [`ReferencePlan::sample`]'s setpoint.
+    pub fn sample_with(&self, t_s: f64, cursor: &mut PlanCursor) -> Setpoint {
+        let n = self.segments.len();
+        let mut started = cursor.started.min(n);
+        let valid_below = started == 0 || self.segments[started - 1].start_s <= t_s;
+        if valid_below {
+            // Walk forward over a few moves; further is a jump.
+            let mut walked = 0;
+            while started < n && self.segments[started].start_s <= t_s && walked < 4 {
+                started += 1;
+                walked += 1;
+            }
+            if started < n && self.segments[started].start_s <= t_s {
+                started = self.segments.partition_point(|g| g.start_s <= t_s);
+            }
+        } else {
+            started = self.segments.partition_point(|g| g.start_s <= t_s);
+        }
+        cursor.started = started;
+        self.sample_after(started, t_s)
+    }
+
+    /// The setpoint at `t_s` when the first `started` moves have started (the moves are
+    /// ordered and do not overlap: the last of them is in progress or done).
+    fn sample_after(&self, started: usize, t_s: f64) -> Setpoint {
+        let Some(seg) = started.checked_sub(1).and_then(|i| self.segments.get(i)) else {
+            return Setpoint::rest(self.start);
+        };
+        if t_s < seg.end_s {
+            let tau = t_s - seg.start_s;
+            Setpoint {
+                q6: std::array::from_fn(|i| seg.quintics[i].sample(tau)),
+            }
+        } else {
+            Setpoint::rest(seg.to)
+        }
+    }
+}
+
+/// Where a run is in its [`ReferencePlan`]: the number of moves started at the last sample.
+/// Part of the run's state; any value is safe (a wrong one costs a binary search).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PlanCursor {
+    /// Moves whose start time has passed.
+    pub started: usize,
 }
 
 /// A timed payload action.
@@ -184,6 +221,8 @@ pub struct SimState {
     pub steps: u64,
     /// Index of the next payload event.
     pub next_event: usize,
+    /// Where the run is in the reference plan.
+    pub plan_cursor: PlanCursor,
     /// What the payload events did.
     pub event_log: Vec<EventRecord>,
 }
@@ -200,6 +239,7 @@ impl Simulation {
             setpoint: self.plan.sample(0.0),
             steps: 0,
             next_event: 0,
+            plan_cursor: PlanCursor::default(),
             event_log: Vec::new(),
         }
     }
@@ -234,7 +274,7 @@ impl Simulation {
 
     /// The controller step (call when [`Simulation::control_due`]).
     pub fn control(&self, s: &mut SimState) {
-        s.setpoint = self.plan.sample(s.plant.time_s);
+        s.setpoint = self.plan.sample_with(s.plant.time_s, &mut s.plan_cursor);
         let feedback = SaturationFeedback {
             rotors: s.mixer_output.any_saturated() || s.saturation.rotors.iter().any(|&x| x),
             joints: s.saturation.joints,

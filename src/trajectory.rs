@@ -106,7 +106,8 @@ mod tests {
         for i in 0..=40 {
             let t = i as f64 * 0.1;
             let s = t / 4.0;
-            let want = 1.0 + 2.0 * (10.0 * s.powi(3) - 15.0 * s.powi(4) + 6.0 * s.powi(5));
+            let s3 = s * s * s;
+            let want = 1.0 + 2.0 * (10.0 * s3 - 15.0 * s3 * s + 6.0 * s3 * s * s);
             assert!((q.sample(t).pos - want).abs() < 1e-13);
         }
     }

@@ -100,3 +100,126 @@ fn identify_errors_are_clear() {
     assert!(!ok && stderr.contains("rotor 2 is missing"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The same data as a user's spreadsheet might export it: each form is accepted by `qms
+/// identify --csv` and gives the same fit as the plain file; broken files are refused with
+/// their line and column.
+#[test]
+fn spreadsheet_exports_are_read_like_the_plain_file() {
+    let dir = std::env::temp_dir().join(format!("qms-sheet-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let rows = [
+        ("100", "0.16692", "0.0029811"),
+        ("200", "0.66671", "0.011903"),
+        ("300", "1.5006", "0.026812"),
+        ("400", "2.6674", "0.047601"),
+        ("500", "4.1679", "0.074399"),
+    ];
+    let plain: String = std::iter::once("speed_rad_s,thrust_n,moment_nm\n".to_owned())
+        .chain(rows.iter().map(|(w, f, m)| format!("{w},{f},{m}\n")))
+        .collect();
+    let bom_quoted_crlf: String =
+        std::iter::once("\u{feff}\"speed_rad_s\",\"thrust_n\",\"moment_nm\"\r\n".to_owned())
+            .chain(
+                rows.iter()
+                    .map(|(w, f, m)| format!("\"{w}\",\"{f}\", {m} \r\n")),
+            )
+            .collect();
+    let semicolons: String =
+        std::iter::once("speed_rad_s;thrust_n;moment_nm\r\n".to_owned())
+            .chain(rows.iter().map(|(w, f, m)| {
+                format!("{w};{};{}\r\n", f.replace('.', ","), m.replace('.', ","))
+            }))
+            .collect();
+    let reordered: String = std::iter::once("moment_nm,speed_rad_s,thrust_n\n".to_owned())
+        .chain(rows.iter().map(|(w, f, m)| format!("{m},{w},{f}\n")))
+        .collect();
+    let commented: String = std::iter::once(
+        "# rotor 3, bench run of 2026-12-01\n\nspeed_rad_s,thrust_n,moment_nm\n".to_owned(),
+    )
+    .chain(
+        rows.iter()
+            .map(|(w, f, m)| format!("{w},{f},{m}\n# (a note)\n\n")),
+    )
+    .collect();
+    let fit_of = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let (ok, stdout, stderr) = qms(&[
+            "identify",
+            "--csv",
+            path.to_str().unwrap(),
+            "--rotor",
+            "3",
+            "--no-files",
+            "--json",
+        ]);
+        assert!(ok, "{name}: {stderr}");
+        let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+        let r = &v["rotors"][0];
+        (
+            r["kf"].as_f64().unwrap(),
+            r["km"].as_f64().unwrap(),
+            r["points"].clone(),
+        )
+    };
+    let want = fit_of("plain.csv", &plain);
+    assert_eq!(want.2, 5);
+    assert!((want.0 / 1.667e-5 - 1.0).abs() < 1e-3, "{want:?}");
+    for (name, text) in [
+        ("bom.csv", &bom_quoted_crlf),
+        ("semicolons.csv", &semicolons),
+        ("reordered.csv", &reordered),
+        ("commented.csv", &commented),
+    ] {
+        assert_eq!(fit_of(name, text), want, "{name}");
+    }
+    let refused = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let (ok, _, stderr) = qms(&[
+            "identify",
+            "--csv",
+            path.to_str().unwrap(),
+            "--rotor",
+            "3",
+            "--no-files",
+        ]);
+        assert!(!ok, "{name} was accepted");
+        stderr
+    };
+    let e = refused(
+        "missing.csv",
+        "speed_rad_s;thrust_n\r\n100;0,16\r\n200;0,66\r\n",
+    );
+    assert!(
+        e.contains("missing.csv:1: the header has no column `moment_nm`"),
+        "{e}"
+    );
+    let e = refused(
+        "text.csv",
+        "speed_rad_s,thrust_n,moment_nm\n100,0.16,0.003\n200,n/a,0.01\n",
+    );
+    assert!(
+        e.contains("text.csv:3: column 2 (thrust_n): not a number: `n/a`"),
+        "{e}"
+    );
+    let e = refused(
+        "ragged.csv",
+        "speed_rad_s,thrust_n,moment_nm\n100,0.16,0.003\n200,0.66\n",
+    );
+    assert!(
+        e.contains("ragged.csv:3: expected 3 columns (speed_rad_s,thrust_n,moment_nm), got 2"),
+        "{e}"
+    );
+    let e = refused(
+        "reordered-text.csv",
+        "moment_nm;speed_rad_s;thrust_n\n0,003;100;x\n",
+    );
+    assert!(
+        e.contains("reordered-text.csv:2: column 3 (thrust_n): not a number: `x`"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -174,7 +174,7 @@ fn fmrlc_episode(
         let r = if k < 200 { 1.0 } else { 0.0 };
         // The model state before this step's update is what y is compared with.
         let ym = if state.initialized { state.model[0] } else { y };
-        err2 += (ym - y).powi(2);
+        err2 += (ym - y) * (ym - y);
         let u = state.update(g, model, r, y, dt, false);
         for _ in 0..10 {
             let acc = 4.0 * u - 2.0 * dy;

@@ -1,5 +1,8 @@
 //! The dynamics against physical laws: Lagrange's equations, energy, momentum, the mass
 //! matrix, hover trim, payload momentum.
+// Reference values here come from the platform's own functions, independently of the
+// core's `qms::math` (libm): an independent check, within rounding.
+#![allow(clippy::disallowed_methods)]
 
 use proptest::prelude::*;
 use qms::Q;

@@ -131,13 +131,13 @@ fn csv_round_trip() {
     )
     .unwrap();
     let points = stand.run().points;
-    let back = parse_csv(&points_to_csv(&points), "x.csv").unwrap();
+    let back = parse_csv(points_to_csv(&points).as_bytes(), "x.csv").unwrap();
     assert_eq!(back, points);
 }
 
 #[test]
 fn bad_csv_files_are_refused_with_line_and_column() {
-    let e = |t: &str| parse_csv(t, "d.csv").unwrap_err();
+    let e = |t: &str| parse_csv(t.as_bytes(), "d.csv").unwrap_err();
     assert_eq!(
         e(""),
         "d.csv: no data rows (expected `speed_rad_s,thrust_n,moment_nm` rows)"
@@ -148,7 +148,7 @@ fn bad_csv_files_are_refused_with_line_and_column() {
     );
     assert_eq!(
         e("speed,thrust,moment\n100,1,0.01\n"),
-        "d.csv:1: the header must be `speed_rad_s,thrust_n,moment_nm`, got `speed,thrust,moment`"
+        "d.csv:1: the header has no column `speed_rad_s` (it has: speed, thrust, moment; needed: speed_rad_s, thrust_n, moment_nm)"
     );
     assert_eq!(
         e("100,0.2,0.004\n200,abc,0.01\n"),
@@ -171,7 +171,7 @@ fn bad_csv_files_are_refused_with_line_and_column() {
         "d.csv:1: expected 3 columns (speed_rad_s,thrust_n,moment_nm), got 2"
     );
     // A single point is data, but not enough to fit.
-    let one = parse_csv("100,0.2,0.004\n", "d.csv").unwrap();
+    let one = parse_csv(b"100,0.2,0.004\n", "d.csv").unwrap();
     assert!(
         fit_rotor(&one)
             .unwrap_err()

@@ -1,5 +1,8 @@
 //! Forward kinematics against the paper's eq. (14); inverse kinematics round trips in every
 //! case and branch; the gripper-angle shortcut against the general inverse.
+// Reference values here come from the platform's own functions, independently of the
+// core's `qms::math` (libm): an independent check, within rounding.
+#![allow(clippy::disallowed_methods)]
 
 use proptest::prelude::*;
 use qms::frames::{Mat3, Vec3, wrap_angle};

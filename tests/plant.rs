@@ -1,5 +1,8 @@
 //! The plant as a user meets it: bad input never panics, it ends in a stopped state that says
 //! why; actuators saturate; the motor lag follows its time constants.
+// Reference values here come from the platform's own functions, independently of the
+// core's `qms::math` (libm): an independent check, within rounding.
+#![allow(clippy::disallowed_methods)]
 
 use qms::params::Params;
 use qms::plant::{Plant, PlantInput, PlantState, SimStatus};

@@ -1,6 +1,9 @@
 //! The interactive app (eframe, native and web): a view and a pair of hands on an
 //! [`Session`](crate::interactive::Session). It holds no physics: every action goes through
 //! the session's API, and the 3D view draws a snapshot of its state.
+// Drawing only (camera, meshes, zoom): the platform's trigonometry is fine here; the
+// simulation core computes through `crate::math` (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 pub mod camera;
 #[cfg(not(target_arch = "wasm32"))]
@@ -662,15 +665,8 @@ impl QmsApp {
     }
 
     fn export_csv(&mut self) {
-        let record = crate::run::RunRecord {
-            kind: self.session.kind,
-            samples: self.session.history.samples.iter().copied().collect(),
-            events: self.session.state.event_log.clone(),
-            status: self.session.state.plant.status.clone(),
-            control_times_ns: Vec::new(),
-            mixer_model: self.session.sim.mixer_model.clone(),
-        };
-        self.session.message = save_text(&self.export_path, &crate::run::to_csv(&record));
+        let csv = crate::run::samples_to_csv(&self.session.history.samples);
+        self.session.message = save_text(&self.export_path, &csv);
     }
 
     fn controller_panel(&mut self, ui: &mut egui::Ui) {

@@ -1,0 +1,139 @@
+//! A run as CSV: one row per recorded sample, written as the run goes through
+//! [`crate::csvio::Writer`] (numbers in shortest round-trip form: the same run gives the same
+//! bytes, on every platform).
+
+use super::{Recorder, RunRecord, Sample};
+use crate::csvio;
+use crate::simulation::EventRecord;
+use std::io::Write;
+
+/// The CSV column names.
+pub fn csv_columns() -> Vec<String> {
+    let mut cols: Vec<String> = vec!["time_s".into()];
+    let units = ["m", "m", "m", "rad", "rad", "rad", "rad", "rad"];
+    for (c, u) in crate::control::CHANNELS.iter().zip(units) {
+        cols.push(format!("{}_desired_{u}", c.to_lowercase()));
+        cols.push(format!("{}_{u}", c.to_lowercase()));
+    }
+    for (n, u) in [
+        ("ee_x", "m"),
+        ("ee_y", "m"),
+        ("ee_z", "m"),
+        ("gripper_roll", "rad"),
+        ("gripper_pitch", "rad"),
+        ("gripper_yaw", "rad"),
+    ] {
+        cols.push(format!("{n}_desired_{u}"));
+        cols.push(format!("{n}_{u}"));
+    }
+    for i in 1..=4 {
+        cols.push(format!("rotor{i}_speed_rad_s"));
+    }
+    cols.push("thrust_n".into());
+    for n in ["tau_a1_nm", "tau_a2_nm", "tau_a3_nm", "tm1_nm", "tm2_nm"] {
+        cols.push(n.into());
+    }
+    cols.push("payload_kg".into());
+    for n in ["sat_rotors", "sat_joint1", "sat_joint2", "sat_tilt"] {
+        cols.push(n.into());
+    }
+    for c in crate::control::CHANNELS {
+        cols.push(format!("compensation_{}", c.to_lowercase()));
+    }
+    cols
+}
+
+/// The CSV header line (without the line end).
+pub fn csv_header() -> String {
+    csv_columns().join(",")
+}
+
+/// Writes each sample as a CSV row as it comes. The first write error is kept (and the rest of
+/// the run written nowhere); [`CsvRecorder::finish`] returns it.
+#[derive(Debug)]
+pub struct CsvRecorder<W: Write> {
+    out: csvio::Writer<W>,
+    error: Option<std::io::Error>,
+    rows: u64,
+}
+
+impl<W: Write> CsvRecorder<W> {
+    /// A recorder writing the header now.
+    pub fn new(sink: W) -> Self {
+        let mut out = csvio::Writer::new(sink);
+        let error = out.row(csv_columns()).err();
+        Self {
+            out,
+            error,
+            rows: 0,
+        }
+    }
+
+    /// Data rows written.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    fn write_row(&mut self, s: &Sample) -> std::io::Result<()> {
+        let w = &mut self.out;
+        w.number(s.time_s)?;
+        for c in 0..8 {
+            w.number(s.q_desired[c])?;
+            w.number(s.q[c])?;
+        }
+        for c in 0..6 {
+            w.number(s.ee_desired[c])?;
+            w.number(s.ee[c])?;
+        }
+        for v in s.rotor_speeds_rad_s {
+            w.number(v)?;
+        }
+        w.number(s.thrust_n)?;
+        for v in s.moments_nm.into_iter().chain(s.joint_torques_nm) {
+            w.number(v)?;
+        }
+        w.number(s.payload_kg)?;
+        for b in s.saturated {
+            w.integer(i64::from(b))?;
+        }
+        for v in s.compensation {
+            w.number(v)?;
+        }
+        w.end_row()
+    }
+
+    /// Flush; the sink back, or the first error.
+    pub fn finish(self) -> std::io::Result<W> {
+        if let Some(e) = self.error {
+            return Err(e);
+        }
+        self.out.into_inner()
+    }
+}
+
+impl<W: Write> Recorder for CsvRecorder<W> {
+    fn record(&mut self, sample: &Sample, _events: &[EventRecord]) {
+        if self.error.is_some() {
+            return;
+        }
+        match self.write_row(sample) {
+            Ok(()) => self.rows += 1,
+            Err(e) => self.error = Some(e),
+        }
+    }
+}
+
+/// Samples as CSV text (the app's export of its plot window).
+pub fn samples_to_csv<'a>(samples: impl IntoIterator<Item = &'a Sample>) -> String {
+    let mut rec = CsvRecorder::new(Vec::new());
+    for s in samples {
+        rec.record(s, &[]);
+    }
+    let bytes = rec.finish().unwrap_or_default();
+    String::from_utf8(bytes).unwrap_or_default()
+}
+
+/// A recorded run as CSV (deterministic: the same run gives the same bytes).
+pub fn to_csv(record: &RunRecord) -> String {
+    samples_to_csv(&record.samples)
+}
