@@ -2,8 +2,8 @@
 # QMS: every test CI runs. Installs what it needs that is missing (Debian packages, the
 # rustfmt/clippy components, the wasm32 target, wasm-bindgen-cli and trunk, the npm test
 # packages), then: rustfmt, clippy (native and wasm32), the no-GUI-core check, cargo test with
-# and without default features, the web build, the browser tests (WebGPU and WebGL2) and the
-# desktop test. Usage: bash scripts/test.sh
+# and without default features, the web build, the browser tests (WebGPU and WebGL2), the
+# desktop test, and the native-vs-wasm32 trajectory comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
@@ -39,8 +39,9 @@ cargo clippy --all-targets --locked -- -D warnings
 step "clippy, core only (--no-default-features, -D warnings)"
 cargo clippy --all-targets --locked --no-default-features -- -D warnings
 
-step "clippy, wasm32 (the web app, -D warnings)"
+step "clippy, wasm32 (the web app and the wasm core check, -D warnings)"
 cargo clippy --locked --target wasm32-unknown-unknown -- -D warnings
+cargo clippy --locked -p wasm-core --target wasm32-unknown-unknown -- -D warnings
 
 step "the core depends on no GUI crate"
 gui=$(cargo tree --locked --no-default-features -e normal --prefix none | grep -E '^(egui|eframe|wgpu|winit)[ -]' || true)
@@ -66,5 +67,10 @@ node e2e/browser.mjs dist target/e2e webgpu gl
 step "desktop test: the native app under Xvfb, --screenshot (target/e2e/desktop.png)"
 cargo build --release --locked
 node e2e/desktop.mjs target/release/qms target/e2e
+
+step "native vs wasm32: the core in Node flies the paper scenario bit for bit as qms run does"
+cargo build --release --locked -p wasm-core --target wasm32-unknown-unknown
+wasm-bindgen --target nodejs --out-dir target/wasm-core target/wasm32-unknown-unknown/release/wasm_core.wasm
+node e2e/wasm-core.mjs target/wasm-core target/release/qms assets/scenarios/paper.toml target/e2e
 
 step "all checks passed in ${SECONDS} s"
