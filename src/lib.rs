@@ -33,6 +33,7 @@
 pub mod app;
 pub mod control;
 pub mod csvio;
+pub mod disturbance;
 pub mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;

@@ -366,11 +366,11 @@ impl Scenario {
                     );
                 }
             }
-            if file.duration_s / r.plant_dt_s > 1e8 {
+            if file.duration_s / r.plant_dt_s > 1e9 {
                 field(
                     &mut e,
                     "duration_s".into(),
-                    "needs more than 1e8 plant steps: shorten it or enlarge rates.plant_dt_s"
+                    "needs more than 1e9 plant steps: shorten it or enlarge rates.plant_dt_s"
                         .into(),
                 );
             }
