@@ -417,6 +417,27 @@ impl Multibody {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
+        self.forward_dynamics_with_motion(
+            q,
+            dq,
+            |v, _| body_wrench(&v.ang),
+            joint_torques_nm,
+            payload_kg,
+        )
+    }
+
+    /// Forward dynamics with the body wrench (body coordinates, at the body origin) computed
+    /// by `body_wrench` from the body's spatial velocity in body coordinates and
+    /// `world_from_body` (for forces that depend on the airspeed or are given in {E}).
+    #[inline]
+    pub fn forward_dynamics_with_motion(
+        &self,
+        q: &Q,
+        dq: &Q,
+        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+    ) -> Result<Q, DynamicsError> {
         let k = self.kin(q, dq, payload_kg);
         if k.trig.ct.abs() < EULER_SINGULARITY_COS {
             return Err(DynamicsError::EulerSingularity {
@@ -425,7 +446,7 @@ impl Multibody {
         }
         let m = self.crba(&k);
         let c = self.bias_u(&k, dq);
-        let w = body_wrench(&k.v0.ang);
+        let w = body_wrench(&k.v0, &k.r);
         let rhs = [
             w.lin.x - c[0],
             w.lin.y - c[1],

@@ -135,6 +135,29 @@ impl Default for EnvironmentParams {
     }
 }
 
+/// Aerodynamic drag (QMS's addition to the paper's model; MODEL.md, "Air and external
+/// forces"). Used only when a run has air effects configured: the paper's scenario flies
+/// without drag.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AerodynamicsParams {
+    /// Quadratic body drag `C_D` along body x, y, z, N / (m/s)^2. Default (0.01, 0.01, 0.02):
+    /// twice RotorPy's Hummingbird (0.5 kg; 0.005, 0.005, 0.01) for this 1 kg vehicle.
+    pub body_drag_coefficients_n_s2_m2: [f64; 3],
+    /// Rotor drag `k_d`, N / (m/s) per rad/s of rotor speed, summed over the rotors, in the
+    /// rotor plane. Default 8.06e-5 (RotorS' `rotor_drag_coefficient`).
+    pub rotor_drag_coefficient_n_s_m: f64,
+}
+
+impl Default for AerodynamicsParams {
+    fn default() -> Self {
+        Self {
+            body_drag_coefficients_n_s2_m2: [0.01, 0.01, 0.02],
+            rotor_drag_coefficient_n_s_m: 8.06e-5,
+        }
+    }
+}
+
 /// All plant parameters. `Params::default()` is Table 1 plus `MODEL.md`'s assumptions.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -147,6 +170,8 @@ pub struct Params {
     pub arm: ArmParams,
     /// Gravity.
     pub environment: EnvironmentParams,
+    /// Drag (only with air effects).
+    pub aerodynamics: AerodynamicsParams,
 }
 
 /// A parameter (or other input file) error: where and what.
@@ -294,6 +319,19 @@ impl Params {
             &mut e,
             "environment.gravity_m_s2",
             self.environment.gravity_m_s2,
+        );
+        let aero = &self.aerodynamics;
+        for (i, c) in aero.body_drag_coefficients_n_s2_m2.iter().enumerate() {
+            require_non_negative(
+                &mut e,
+                &format!("aerodynamics.body_drag_coefficients_n_s2_m2[{i}]"),
+                *c,
+            );
+        }
+        require_non_negative(
+            &mut e,
+            "aerodynamics.rotor_drag_coefficient_n_s_m",
+            aero.rotor_drag_coefficient_n_s_m,
         );
         e
     }

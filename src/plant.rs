@@ -6,6 +6,7 @@
 //! [`SimStatus::Diverged`]; the vehicle or the arm touching the ground plane Z = 0 stops it in
 //! [`SimStatus::Crashed`]. A stopped state is never advanced again until it is reset.
 
+use crate::disturbance::DragModel;
 use crate::dynamics::{DynamicsError, Multibody};
 use crate::frames::{Pose, Vec3};
 use crate::integrator::rk4_step;
@@ -42,6 +43,32 @@ impl SimStatus {
     /// Whether the simulation still runs.
     pub fn is_running(&self) -> bool {
         matches!(self, SimStatus::Running)
+    }
+}
+
+/// What the air and the world do to the vehicle over a step (MODEL.md, "Air and external
+/// forces"): the wind at the vehicle and an external push at the body origin.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Air {
+    /// The air's velocity in {E} at the vehicle, m/s (acts only through the drag).
+    pub wind_m_s: [f64; 3],
+    /// An external force at the body origin, in {E}, N.
+    pub push_force_world_n: [f64; 3],
+    /// An external moment on the body, in {E}, N m.
+    pub push_moment_world_nm: [f64; 3],
+}
+
+impl Air {
+    /// Still air, no push.
+    pub const CALM: Air = Air {
+        wind_m_s: [0.0; 3],
+        push_force_world_n: [0.0; 3],
+        push_moment_world_nm: [0.0; 3],
+    };
+
+    /// Whether this is [`Air::CALM`].
+    pub fn is_calm(&self) -> bool {
+        *self == Air::CALM
     }
 }
 
@@ -114,6 +141,9 @@ pub mod runaway {
 #[derive(Clone, Debug)]
 pub struct Plant {
     params: Params,
+    /// Drag on the airspeed, when the run has air effects ([`Plant::with_drag`]); `None`
+    /// flies the paper's drag-free model.
+    pub drag: Option<DragModel>,
     /// The multibody model.
     pub multibody: Multibody,
     /// The plant's true rotors.
@@ -130,6 +160,7 @@ impl Plant {
             return Err(errors);
         }
         Ok(Self {
+            drag: None,
             multibody: Multibody::new(&params),
             rotors: RotorModel::new(&params),
             lag: MotorLag::from_params(&params),
@@ -139,6 +170,12 @@ impl Plant {
             ],
             params,
         })
+    }
+
+    /// The same plant with drag on the airspeed (`[aerodynamics]` of its parameters).
+    pub fn with_drag(mut self) -> Self {
+        self.drag = Some(DragModel::new(&self.params.aerodynamics));
+        self
     }
 
     /// The parameters the plant was built from.
@@ -176,21 +213,73 @@ impl Plant {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
-        self.multibody.forward_dynamics_with(
+        self.accelerations_in(
             q,
             dq,
-            |omega_b| self.rotors.body_wrench(rotor_speeds_rad_s, omega_b),
+            rotor_speeds_rad_s,
+            joint_torques_nm,
+            payload_kg,
+            &Air::CALM,
+        )
+    }
+
+    /// `ddq` in `air`: the rotors' wrench, plus drag on the airspeed (if the plant has drag)
+    /// and the external push at the body origin. In calm air without drag this is exactly the
+    /// paper's model (the same operations, the same bits).
+    pub fn accelerations_in(
+        &self,
+        q: &Q,
+        dq: &Q,
+        rotor_speeds_rad_s: &[f64; 4],
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+        air: &Air,
+    ) -> Result<Q, DynamicsError> {
+        if self.drag.is_none() && air.is_calm() {
+            return self.multibody.forward_dynamics_with(
+                q,
+                dq,
+                |omega_b| self.rotors.body_wrench(rotor_speeds_rad_s, omega_b),
+                joint_torques_nm,
+                payload_kg,
+            );
+        }
+        self.multibody.forward_dynamics_with_motion(
+            q,
+            dq,
+            |v, world_from_body| {
+                let mut w = self.rotors.body_wrench(rotor_speeds_rad_s, &v.ang);
+                let body_from_world = world_from_body.transpose();
+                if let Some(drag) = &self.drag {
+                    let airspeed = v.lin - body_from_world * Vec3::from(air.wind_m_s);
+                    w.lin += drag.force_body_n(&airspeed, rotor_speeds_rad_s);
+                }
+                w.lin += body_from_world * Vec3::from(air.push_force_world_n);
+                w.ang += body_from_world * Vec3::from(air.push_moment_world_nm);
+                w
+            },
             joint_torques_nm,
             payload_kg,
         )
     }
 
-    /// Advance `state` by `dt_s` with `input` held. Does nothing to a stopped state. Returns
-    /// which actuators were clamped.
+    /// Advance `state` by `dt_s` with `input` held, in calm air. Does nothing to a stopped
+    /// state. Returns which actuators were clamped.
     pub fn step(
         &self,
         state: &mut PlantState,
         input: &PlantInput,
+        dt_s: f64,
+    ) -> ActuatorSaturation {
+        self.step_in(state, input, &Air::CALM, dt_s)
+    }
+
+    /// [`Plant::step`] in `air` (held over the step).
+    pub fn step_in(
+        &self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        air: &Air,
         dt_s: f64,
     ) -> ActuatorSaturation {
         if !state.status.is_running() {
@@ -229,7 +318,7 @@ impl Plant {
             let q: &Q = s[..8].try_into().expect("8 coordinates");
             let dq: &Q = s[8..16].try_into().expect("8 rates");
             let w: [f64; 4] = s[16..].try_into().expect("4 rotor speeds");
-            let ddq = self.accelerations(q, dq, &w, input.joint_torques_nm, payload)?;
+            let ddq = self.accelerations_in(q, dq, &w, input.joint_torques_nm, payload, air)?;
             let mut d = [0.0; 20];
             d[..8].copy_from_slice(dq);
             d[8..16].copy_from_slice(&ddq);

@@ -1,16 +1,20 @@
-//! Disturbances (MODEL.md, "Air and external forces"): the wind field so far. The air's
+//! Disturbances (MODEL.md, "Air and external forces"): the wind field and the drag so far.
+//! The air's
 //! velocity in {E} is a constant mean wind, plus Dryden turbulence ([`dryden`]) along the mean
 //! wind's direction (u), across it (v) and vertically (w), plus discrete 1-cosine gusts
 //! ([`gust`]). [`WindField`] is the system (no state); [`WindState`] holds the turbulence
 //! filters' states and their random streams (one per axis, from the seed), so a run with the
 //! same seed is bit-identical and a copied state continues exactly.
 //!
-//! Not yet applied to the plant: the drag that turns airspeed into force, pushes, sensor noise
-//! and delay and rotor faults come with the rest of the disturbances work.
+//! The plant takes the wind at the vehicle and a push through [`crate::plant::Air`] and turns
+//! the airspeed into force with [`DragModel`] ([`crate::plant::Plant::with_drag`]). Not yet
+//! there: the closed loop feeding them from a scenario, sensor noise and delay, rotor faults.
 
+pub mod drag;
 pub mod dryden;
 pub mod gust;
 
+pub use drag::DragModel;
 pub use dryden::{DrydenFilter, DrydenScales, DrydenState, Shape};
 pub use gust::Gust;
 
