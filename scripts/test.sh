@@ -68,9 +68,10 @@ step "desktop test: the native app under Xvfb, --screenshot (target/e2e/desktop.
 cargo build --release --locked
 node e2e/desktop.mjs target/release/qms target/e2e
 
-step "native vs wasm32: the core in Node flies the paper scenario bit for bit as qms run does"
+step "native vs wasm32: the core in Node flies the paper scenario, calm and windy, bit for bit as qms run does"
 cargo build --release --locked -p wasm-core --target wasm32-unknown-unknown
 wasm-bindgen --target nodejs --out-dir target/wasm-core target/wasm32-unknown-unknown/release/wasm_core.wasm
-node e2e/wasm-core.mjs target/wasm-core target/release/qms assets/scenarios/paper.toml target/e2e
+node e2e/wasm-core.mjs target/wasm-core target/release/qms target/e2e assets/scenarios/paper.toml \
+  assets/scenarios/paper-windy.toml
 
 step "all checks passed in ${SECONDS} s"

@@ -235,12 +235,117 @@ struct RunArgs {
     /// --json` output, all four rotors); the plant keeps its own.
     #[arg(long, value_name = "FILE")]
     mixer_from: Option<PathBuf>,
+    /// Mean wind in the world frame, m/s, as X,Y,Z (for example `--wind 3,0,0`: towards +X);
+    /// overrides the scenario's `[disturbances.wind] mean_m_s`. Turns drag on.
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    wind: Option<String>,
+    /// Dryden turbulence level (MIL-F-8785C low altitude): none, light, moderate, severe.
+    #[arg(long, value_name = "LEVEL")]
+    turbulence: Option<String>,
+    /// Seed of the turbulence.
+    #[arg(long, value_name = "N")]
+    seed: Option<u64>,
+    /// A 1-cosine gust, START:DURATION:VX,VY,VZ (s, s, peak m/s in the world frame; for example
+    /// `--gust 30:2:0,4,0`). Repeatable; added to the scenario's gusts.
+    #[arg(long, value_name = "T:D:VX,VY,VZ", allow_hyphen_values = true)]
+    gust: Vec<String>,
+    /// A push at the body origin, START:DURATION:FX,FY,FZ (s, s, N in the world frame; for
+    /// example `--push 50:0.2:5,0,0`). Repeatable; added to the scenario's pushes.
+    #[arg(long, value_name = "T:D:FX,FY,FZ", allow_hyphen_values = true)]
+    push: Vec<String>,
+}
+
+/// Three comma-separated numbers.
+fn parse_vec3(flag: &str, text: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let values: Vec<f64> = parts.iter().filter_map(|p| p.parse().ok()).collect();
+    if parts.len() != 3 || values.len() != 3 || values.iter().any(|v| !v.is_finite()) {
+        return Err(format!(
+            "--{flag}: expected three finite numbers X,Y,Z, got `{text}`"
+        ));
+    }
+    Ok([values[0], values[1], values[2]])
+}
+
+/// `START:DURATION:X,Y,Z`.
+fn parse_timed_vec3(flag: &str, text: &str) -> Result<(f64, f64, [f64; 3]), String> {
+    let mut it = text.splitn(3, ':');
+    let (Some(a), Some(b), Some(c)) = (it.next(), it.next(), it.next()) else {
+        return Err(format!(
+            "--{flag}: expected START:DURATION:X,Y,Z, got `{text}`"
+        ));
+    };
+    let num = |s: &str, what: &str| {
+        s.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("--{flag}: {what} must be a number of seconds, got `{s}`"))
+    };
+    Ok((num(a, "START")?, num(b, "DURATION")?, parse_vec3(flag, c)?))
+}
+
+/// The scenario with the command line's disturbance flags applied (checked again).
+fn apply_disturbance_flags(
+    scenario: qms::scenario::Scenario,
+    args: &RunArgs,
+) -> Result<qms::scenario::Scenario, String> {
+    use qms::disturbance::{DisturbancesFile, Gust, Push, WindFile};
+    let any = args.wind.is_some()
+        || args.turbulence.is_some()
+        || args.seed.is_some()
+        || !args.gust.is_empty()
+        || !args.push.is_empty();
+    if !any {
+        return Ok(scenario);
+    }
+    let mut file = scenario.file;
+    let d = file
+        .disturbances
+        .get_or_insert_with(DisturbancesFile::default);
+    if args.wind.is_some() || args.turbulence.is_some() || args.seed.is_some() {
+        let w = d.wind.get_or_insert_with(WindFile::default);
+        if let Some(text) = &args.wind {
+            w.mean_m_s = parse_vec3("wind", text)?;
+        }
+        if let Some(level) = &args.turbulence {
+            w.turbulence = Some(level.clone());
+            w.wind20_m_s = None;
+        }
+        if let Some(seed) = args.seed {
+            w.seed = seed;
+        }
+    }
+    for g in &args.gust {
+        let (start_s, duration_s, peak_m_s) = parse_timed_vec3("gust", g)?;
+        d.gusts.push(Gust {
+            start_s,
+            duration_s,
+            peak_m_s,
+        });
+    }
+    for p in &args.push {
+        let (start_s, duration_s, force_n) = parse_timed_vec3("push", p)?;
+        d.pushes.push(Push {
+            start_s,
+            duration_s,
+            force_n,
+            moment_nm: [0.0; 3],
+        });
+    }
+    qms::scenario::Scenario::check(file).map_err(|e| {
+        format!(
+            "with the command line's disturbances: field `{}`: {}",
+            e.field, e.message
+        )
+    })
 }
 
 fn run_command(args: &RunArgs) -> Result<(), String> {
     use qms::control::ControllerKind;
     use qms::scenario::Scenario;
     let scenario = Scenario::load(&args.scenario).map_err(|e| e.to_string())?;
+    let scenario = apply_disturbance_flags(scenario, args)?;
     let kinds: Vec<ControllerKind> = match args.controller.as_deref() {
         None => vec![scenario.controller],
         Some("all") => ControllerKind::ALL.to_vec(),
@@ -290,7 +395,7 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
             qms::run::run_with(&scenario, kind, &sim, true, &mut acc)
         } else {
             let path = args.out.join(format!("{}.csv", kind.name()));
-            let mut csv = StreamedFile::create(&path)?;
+            let mut csv = StreamedFile::create(&path, scenario.disturbances.is_some())?;
             let mut trace = qms::run::FigureTrace::new(kind, planned);
             let outcome = {
                 let mut fan = qms::run::Fanout {
@@ -349,7 +454,7 @@ struct StreamedFile {
 }
 
 impl StreamedFile {
-    fn create(path: &std::path::Path) -> Result<Self, String> {
+    fn create(path: &std::path::Path, air_columns: bool) -> Result<Self, String> {
         let mut part = path.as_os_str().to_owned();
         part.push(".part");
         let part = PathBuf::from(part);
@@ -357,7 +462,10 @@ impl StreamedFile {
             .map_err(|e| format!("{}: cannot create the file: {e}", part.display()))?;
         Ok(Self {
             path: path.to_owned(),
-            recorder: qms::run::CsvRecorder::new(BufWriter::with_capacity(1 << 16, file)),
+            recorder: qms::run::CsvRecorder::with_air_columns(
+                BufWriter::with_capacity(1 << 16, file),
+                air_columns,
+            ),
             part,
         })
     }

@@ -10,6 +10,7 @@ use crate::control::{
     CHANNELS, CascadeSettings, Controller, ControllerKind, FmrlcConfig, FmrlcGains, RicConfig,
     RicGains,
 };
+use crate::disturbance::{Disturbances, DisturbancesFile};
 use crate::frames::Vec3;
 use crate::kinematics::idx;
 use crate::params::{FieldError, Params, ParamsError, locate_field_error, parse_toml};
@@ -195,6 +196,9 @@ pub struct ScenarioFile {
     /// The mixer's rotor model, when it is not the plant's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mixer: Option<MixerOverride>,
+    /// Wind, turbulence, gusts, pushes (none: the paper's undisturbed flight).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub disturbances: Option<DisturbancesFile>,
 }
 
 fn default_controller() -> String {
@@ -218,6 +222,8 @@ pub struct Scenario {
     pub fmrlc: FmrlcConfig,
     /// Cascade settings.
     pub cascade: CascadeSettings,
+    /// The disturbances, checked (none: the paper's undisturbed flight).
+    pub disturbances: Option<Disturbances>,
 }
 
 fn channel_index(name: &str) -> Option<usize> {
@@ -648,6 +654,15 @@ impl Scenario {
                 return Err(first);
             }
         }
+        let disturbances = match &file.disturbances {
+            None => None,
+            Some(d) => Some(d.check(file.duration_s, file.rates.plant_dt_s).map_err(
+                |(f, message)| FieldError {
+                    field: format!("disturbances.{f}"),
+                    message,
+                },
+            )?),
+        };
         Ok(Scenario {
             file,
             controller,
@@ -656,6 +671,7 @@ impl Scenario {
             ric,
             fmrlc,
             cascade,
+            disturbances,
         })
     }
 
@@ -676,7 +692,10 @@ impl Scenario {
         kind: ControllerKind,
         mixer_override: Option<&MixerOverride>,
     ) -> Simulation {
-        let plant = Plant::new(self.file.params.clone()).expect("checked");
+        let mut plant = Plant::new(self.file.params.clone()).expect("checked");
+        if self.disturbances.is_some() {
+            plant = plant.with_drag();
+        }
         let rates = &self.file.rates;
         let period = match kind {
             ControllerKind::Ric => rates.ric_dt_s,
@@ -708,6 +727,7 @@ impl Scenario {
             events: self.events.clone(),
             plant_dt_s: rates.plant_dt_s,
             control_every: (period / rates.plant_dt_s).round() as u64,
+            disturbances: self.disturbances.clone(),
         }
     }
 

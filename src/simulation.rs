@@ -6,10 +6,11 @@
 //! can go side by side and a run can be replayed from a copied state.
 
 use crate::control::{ControlOutput, Controller, ControllerState, SaturationFeedback, Setpoint};
+use crate::disturbance::{DisturbanceState, Disturbances};
 use crate::frames::wrap_angle;
 use crate::kinematics::{EePose, Q};
 use crate::payload;
-use crate::plant::{ActuatorSaturation, Plant, PlantInput, PlantState};
+use crate::plant::{ActuatorSaturation, Air, Plant, PlantInput, PlantState};
 use crate::rotors::{Mixer, MixerOutput};
 use crate::trajectory::Quintic;
 
@@ -200,6 +201,8 @@ pub struct Simulation {
     pub plant_dt_s: f64,
     /// Plant steps per controller period.
     pub control_every: u64,
+    /// Wind, turbulence, gusts and pushes, if the run has any (the plant then has drag).
+    pub disturbances: Option<Disturbances>,
 }
 
 /// Everything that evolves in a closed-loop run.
@@ -225,6 +228,8 @@ pub struct SimState {
     pub plan_cursor: PlanCursor,
     /// What the payload events did.
     pub event_log: Vec<EventRecord>,
+    /// The disturbances' state (the turbulence), when the run has disturbances.
+    pub disturbance: Option<DisturbanceState>,
 }
 
 impl Simulation {
@@ -241,6 +246,7 @@ impl Simulation {
             next_event: 0,
             plan_cursor: PlanCursor::default(),
             event_log: Vec::new(),
+            disturbance: self.disturbances.as_ref().map(Disturbances::start),
         }
     }
 
@@ -296,7 +302,17 @@ impl Simulation {
             rotor_speed_commands_rad_s: s.mixer_output.speeds_rad_s,
             joint_torques_nm: s.output.joint_torques_nm,
         };
-        s.saturation = self.plant.step(&mut s.plant, &input, self.plant_dt_s);
+        s.saturation = match (&self.disturbances, &mut s.disturbance) {
+            (Some(d), Some(ds)) => {
+                let air = d.air(ds, s.plant.time_s);
+                let sat = self
+                    .plant
+                    .step_in(&mut s.plant, &input, &air, self.plant_dt_s);
+                d.step(ds);
+                sat
+            }
+            _ => self.plant.step(&mut s.plant, &input, self.plant_dt_s),
+        };
         s.steps += 1;
     }
 
@@ -310,6 +326,14 @@ impl Simulation {
             self.control(s);
         }
         self.advance(s);
+    }
+
+    /// What the air and the pushes do now (calm without disturbances).
+    pub fn air(&self, s: &SimState) -> Air {
+        match (&self.disturbances, &s.disturbance) {
+            (Some(d), Some(ds)) => d.air(ds, s.plant.time_s),
+            _ => Air::CALM,
+        }
     }
 
     /// The actual end-effector pose.

@@ -10,10 +10,12 @@
 //! the airspeed into force with [`DragModel`] ([`crate::plant::Plant::with_drag`]). Not yet
 //! there: the closed loop feeding them from a scenario, sensor noise and delay, rotor faults.
 
+pub mod config;
 pub mod drag;
 pub mod dryden;
 pub mod gust;
 
+pub use config::{DisturbanceState, Disturbances, DisturbancesFile, Push, WindFile};
 pub use drag::DragModel;
 pub use dryden::{DrydenFilter, DrydenScales, DrydenState, Shape};
 pub use gust::Gust;

@@ -7,7 +7,17 @@ use crate::csvio;
 use crate::simulation::EventRecord;
 use std::io::Write;
 
-/// The CSV column names.
+/// The columns a run with disturbances adds: the wind at the vehicle and the push, {E}.
+pub const AIR_COLUMNS: [&str; 6] = [
+    "wind_x_m_s",
+    "wind_y_m_s",
+    "wind_z_m_s",
+    "push_x_n",
+    "push_y_n",
+    "push_z_n",
+];
+
+/// The CSV column names of a run without disturbances.
 pub fn csv_columns() -> Vec<String> {
     let mut cols: Vec<String> = vec!["time_s".into()];
     let units = ["m", "m", "m", "rad", "rad", "rad", "rad", "rad"];
@@ -55,17 +65,28 @@ pub struct CsvRecorder<W: Write> {
     out: csvio::Writer<W>,
     error: Option<std::io::Error>,
     rows: u64,
+    air: bool,
 }
 
 impl<W: Write> CsvRecorder<W> {
-    /// A recorder writing the header now.
+    /// A recorder writing the header now (the columns of an undisturbed run).
     pub fn new(sink: W) -> Self {
+        Self::with_air_columns(sink, false)
+    }
+
+    /// A recorder that also writes the [`AIR_COLUMNS`] when `air` (a run with disturbances).
+    pub fn with_air_columns(sink: W, air: bool) -> Self {
         let mut out = csvio::Writer::new(sink);
-        let error = out.row(csv_columns()).err();
+        let mut cols = csv_columns();
+        if air {
+            cols.extend(AIR_COLUMNS.iter().map(|c| (*c).to_owned()));
+        }
+        let error = out.row(cols).err();
         Self {
             out,
             error,
             rows: 0,
+            air,
         }
     }
 
@@ -98,6 +119,11 @@ impl<W: Write> CsvRecorder<W> {
         }
         for v in s.compensation {
             w.number(v)?;
+        }
+        if self.air {
+            for v in s.wind_m_s.into_iter().chain(s.push_force_n) {
+                w.number(v)?;
+            }
         }
         w.end_row()
     }

@@ -4,6 +4,7 @@
 
 use super::{ComputeStats, Recorder, RunRecord, Sample};
 use crate::control::ControllerKind;
+use crate::disturbance::DisturbancesFile;
 use crate::frames::wrap_angle;
 use crate::kinematics::idx;
 use crate::math;
@@ -61,6 +62,9 @@ pub struct RunMetrics {
     pub compute_ns_mean_p99: [f64; 2],
     /// Fraction of samples with any rotor saturated.
     pub rotor_saturation_fraction: f64,
+    /// The disturbances the run flew in, as configured (absent: none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disturbances: Option<DisturbancesFile>,
 }
 
 /// The 5 s window after a payload event: peak |error| and the recovery into the band.
@@ -161,6 +165,7 @@ fn advance<T>(items: &[T], from: usize, done: impl Fn(&T) -> bool) -> usize {
 #[derive(Clone, Debug)]
 pub struct MetricsAccumulator<'a> {
     moves: &'a [Segment],
+    disturbances: Option<&'a DisturbancesFile>,
     move_cursor: usize,
     event_cursor: usize,
     pick_s: Option<f64>,
@@ -181,13 +186,17 @@ pub struct MetricsAccumulator<'a> {
 impl<'a> MetricsAccumulator<'a> {
     /// An accumulator for a run of `scenario`.
     pub fn new(scenario: &'a Scenario) -> Self {
-        Self::for_moves(&scenario.plan.segments)
+        Self {
+            disturbances: scenario.file.disturbances.as_ref(),
+            ..Self::for_moves(&scenario.plan.segments)
+        }
     }
 
     /// An accumulator for a run along these moves (the hold phases are outside them).
     pub fn for_moves(moves: &'a [Segment]) -> Self {
         Self {
             moves,
+            disturbances: None,
             move_cursor: 0,
             event_cursor: 0,
             pick_s: None,
@@ -351,6 +360,7 @@ impl<'a> MetricsAccumulator<'a> {
             hold_ee_position_error_max_m: self.hold_max_m,
             compute_ns_mean_p99: [compute.mean_ns(), compute.quantile_ns(0.99)],
             rotor_saturation_fraction: self.rotor_saturated as f64 / n,
+            disturbances: self.disturbances.cloned(),
         }
     }
 }

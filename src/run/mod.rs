@@ -46,6 +46,10 @@ pub struct Sample {
     pub saturated: [bool; 4],
     /// Each channel's compensation signal (RIC u_k, FMRLC p).
     pub compensation: [f64; 8],
+    /// The wind at the vehicle, {E}, m/s (zero without disturbances).
+    pub wind_m_s: [f64; 3],
+    /// The external push at the body origin, {E}, N (zero without disturbances).
+    pub push_force_n: [f64; 3],
 }
 
 /// The sample of the current state.
@@ -65,6 +69,7 @@ pub fn sample_of(sim: &Simulation, s: &SimState) -> Sample {
     let lim = sim.plant.params().arm.joint1_max_torque_n_m;
     let lim2 = sim.plant.params().arm.joint2_max_torque_n_m;
     let tm = s.output.joint_torques_nm;
+    let air = sim.air(s);
     Sample {
         time_s: s.plant.time_s,
         q_desired: sim.q_desired(s),
@@ -83,6 +88,8 @@ pub fn sample_of(sim: &Simulation, s: &SimState) -> Sample {
             s.output.tilt_limited,
         ],
         compensation: s.output.compensation,
+        wind_m_s: air.wind_m_s,
+        push_force_n: air.push_force_world_n,
     }
 }
 

@@ -49,6 +49,8 @@ fn fill(v: f64) -> Sample {
         payload_kg: v,
         saturated: [false; 4],
         compensation: [v; 8],
+        wind_m_s: [v; 3],
+        push_force_n: [v; 3],
     }
 }
 
@@ -67,7 +69,9 @@ fn zip_numbers(a: &mut Sample, b: &Sample, f: impl Fn(&mut f64, f64)) {
         .chain(a.moments_nm.iter_mut().zip(b.moments_nm))
         .chain(a.joint_torques_nm.iter_mut().zip(b.joint_torques_nm))
         .chain(std::iter::once((&mut a.payload_kg, b.payload_kg)))
-        .chain(a.compensation.iter_mut().zip(b.compensation));
+        .chain(a.compensation.iter_mut().zip(b.compensation))
+        .chain(a.wind_m_s.iter_mut().zip(b.wind_m_s))
+        .chain(a.push_force_n.iter_mut().zip(b.push_force_n));
     for (x, y) in pairs {
         f(x, y);
     }
