@@ -143,10 +143,11 @@ fn spreadsheet_exports_are_read_like_the_plain_file() {
             .map(|(w, f, m)| format!("{w},{f},{m}\n# (a note)\n\n")),
     )
     .collect();
-    let fit_of = |name: &str, text: &str| {
+    // Write `text` as `name` and fit it as rotor 3's data.
+    let identify = |name: &str, text: &str| {
         let path = dir.join(name);
         std::fs::write(&path, text).unwrap();
-        let (ok, stdout, stderr) = qms(&[
+        qms(&[
             "identify",
             "--csv",
             path.to_str().unwrap(),
@@ -154,7 +155,10 @@ fn spreadsheet_exports_are_read_like_the_plain_file() {
             "3",
             "--no-files",
             "--json",
-        ]);
+        ])
+    };
+    let fit_of = |name: &str, text: &str| {
+        let (ok, stdout, stderr) = identify(name, text);
         assert!(ok, "{name}: {stderr}");
         let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
         let r = &v["rotors"][0];
@@ -176,16 +180,7 @@ fn spreadsheet_exports_are_read_like_the_plain_file() {
         assert_eq!(fit_of(name, text), want, "{name}");
     }
     let refused = |name: &str, text: &str| {
-        let path = dir.join(name);
-        std::fs::write(&path, text).unwrap();
-        let (ok, _, stderr) = qms(&[
-            "identify",
-            "--csv",
-            path.to_str().unwrap(),
-            "--rotor",
-            "3",
-            "--no-files",
-        ]);
+        let (ok, _, stderr) = identify(name, text);
         assert!(!ok, "{name} was accepted");
         stderr
     };
