@@ -395,7 +395,7 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
             qms::run::run_with(&scenario, kind, &sim, true, &mut acc)
         } else {
             let path = args.out.join(format!("{}.csv", kind.name()));
-            let mut csv = StreamedFile::create(&path, scenario.disturbances.is_some())?;
+            let mut csv = StreamedFile::create(&path, &scenario)?;
             let mut trace = qms::run::FigureTrace::new(kind, planned);
             let outcome = {
                 let mut fan = qms::run::Fanout {
@@ -454,7 +454,7 @@ struct StreamedFile {
 }
 
 impl StreamedFile {
-    fn create(path: &std::path::Path, air_columns: bool) -> Result<Self, String> {
+    fn create(path: &std::path::Path, scenario: &qms::scenario::Scenario) -> Result<Self, String> {
         let mut part = path.as_os_str().to_owned();
         part.push(".part");
         let part = PathBuf::from(part);
@@ -462,9 +462,9 @@ impl StreamedFile {
             .map_err(|e| format!("{}: cannot create the file: {e}", part.display()))?;
         Ok(Self {
             path: path.to_owned(),
-            recorder: qms::run::CsvRecorder::with_air_columns(
+            recorder: qms::run::CsvRecorder::for_scenario(
                 BufWriter::with_capacity(1 << 16, file),
-                air_columns,
+                scenario,
             ),
             part,
         })

@@ -87,22 +87,12 @@ impl ReferencePlan {
     /// forward by less than a move or two per call (a run), a binary search when it jumps
     /// (a rewind, a new plan). Gives exactly [`ReferencePlan::sample`]'s setpoint.
     pub fn sample_with(&self, t_s: f64, cursor: &mut PlanCursor) -> Setpoint {
-        let n = self.segments.len();
-        let mut started = cursor.started.min(n);
-        let valid_below = started == 0 || self.segments[started - 1].start_s <= t_s;
-        if valid_below {
-            // Walk forward over a few moves; further is a jump.
-            let mut walked = 0;
-            while started < n && self.segments[started].start_s <= t_s && walked < 4 {
-                started += 1;
-                walked += 1;
-            }
-            if started < n && self.segments[started].start_s <= t_s {
-                started = self.segments.partition_point(|g| g.start_s <= t_s);
-            }
-        } else {
-            started = self.segments.partition_point(|g| g.start_s <= t_s);
+        let mut started = cursor.started.min(self.segments.len());
+        if started > 0 && self.segments[started - 1].start_s > t_s {
+            // Time went back: start over (a binary search).
+            started = 0;
         }
+        started = advance_cursor(&self.segments, started, |g| g.start_s <= t_s);
         cursor.started = started;
         self.sample_after(started, t_s)
     }
@@ -122,6 +112,20 @@ impl ReferencePlan {
             Setpoint::rest(seg.to)
         }
     }
+}
+
+/// The first index at or after `from` whose item is not `done` (`done` holds for a prefix of
+/// `items`, as for items ordered in time): a few steps forward, or a binary search when the
+/// cursor has far to go. The cursors over the plan's moves and over the event log use it.
+pub fn advance_cursor<T>(items: &[T], from: usize, done: impl Fn(&T) -> bool) -> usize {
+    let mut i = from.min(items.len());
+    for _ in 0..4 {
+        match items.get(i) {
+            Some(x) if done(x) => i += 1,
+            _ => return i,
+        }
+    }
+    i + items[i..].partition_point(done)
 }
 
 /// Where a run is in its [`ReferencePlan`]: the number of moves started at the last sample.
@@ -352,5 +356,25 @@ impl Simulation {
     pub fn q_desired(&self, s: &SimState) -> Q {
         let [phi_d, theta_d] = s.output.attitude_desired_rad;
         s.setpoint.full_q(phi_d, theta_d)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::advance_cursor;
+
+    #[test]
+    fn the_cursor_finds_the_first_item_not_done() {
+        let items: Vec<u32> = (0..100).collect();
+        for from in [0, 3, 50, 99, 100, 1000] {
+            for limit in [0, 1, 4, 5, 6, 60, 100] {
+                let want = limit.max(from.min(100) as u32) as usize;
+                assert_eq!(
+                    advance_cursor(&items, from, |&x| x < limit),
+                    want,
+                    "{from} {limit}"
+                );
+            }
+        }
     }
 }

@@ -74,6 +74,11 @@ impl<W: Write> CsvRecorder<W> {
         Self::with_air_columns(sink, false)
     }
 
+    /// A recorder for runs of `scenario`: with the [`AIR_COLUMNS`] when it has disturbances.
+    pub fn for_scenario(sink: W, scenario: &crate::scenario::Scenario) -> Self {
+        Self::with_air_columns(sink, scenario.disturbances.is_some())
+    }
+
     /// A recorder that also writes the [`AIR_COLUMNS`] when `air` (a run with disturbances).
     pub fn with_air_columns(sink: W, air: bool) -> Self {
         let mut out = csvio::Writer::new(sink);

@@ -10,7 +10,7 @@ use crate::kinematics::idx;
 use crate::math;
 use crate::plant::SimStatus;
 use crate::scenario::Scenario;
-use crate::simulation::{EventRecord, MixerModel, PayloadAction, Segment};
+use crate::simulation::{EventRecord, MixerModel, PayloadAction, Segment, advance_cursor};
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -146,19 +146,6 @@ fn channel_error(s: &Sample, c: usize) -> f64 {
     }
 }
 
-/// The first index at or after `from` whose item is not `done` (`done` holds for a prefix of
-/// `items`): a few steps forward, or a binary search when the cursor has far to go.
-fn advance<T>(items: &[T], from: usize, done: impl Fn(&T) -> bool) -> usize {
-    let mut i = from.min(items.len());
-    for _ in 0..4 {
-        match items.get(i) {
-            Some(x) if done(x) => i += 1,
-            _ => return i,
-        }
-    }
-    i + items[i.min(items.len())..].partition_point(done)
-}
-
 /// The metrics of a run, computed online as its samples come: memory does not grow with the
 /// run (two cursors over the plan's moves and the event log replace the scans over them).
 /// [`metrics`] feeds it a stored run; `qms run` feeds it while running.
@@ -237,7 +224,7 @@ impl<'a> MetricsAccumulator<'a> {
         // The moves are ordered and do not overlap, so their ends are ordered too: skip the
         // ones whose settling ended; the next is in progress if it has started.
         let settled = |g: &Segment| !(t_s < g.end_s + 2.0);
-        self.move_cursor = advance(self.moves, self.move_cursor, settled);
+        self.move_cursor = advance_cursor(self.moves, self.move_cursor, settled);
         self.moves
             .get(self.move_cursor)
             .is_some_and(|g| t_s >= g.start_s)
@@ -246,7 +233,7 @@ impl<'a> MetricsAccumulator<'a> {
     /// Whether `t_s` is within 5 s after a payload event; times only grow.
     fn near_event(&mut self, t_s: f64, events: &[EventRecord]) -> bool {
         let over = |e: &EventRecord| !(t_s < e.time_s + EVENT_WINDOW_S);
-        self.event_cursor = advance(events, self.event_cursor, over);
+        self.event_cursor = advance_cursor(events, self.event_cursor, over);
         events
             .get(self.event_cursor)
             .is_some_and(|e| t_s >= e.time_s)
@@ -459,24 +446,4 @@ pub fn metrics_markdown(scenario_name: &str, all: &[RunMetrics]) -> String {
         }
     }
     s
-}
-
-#[cfg(test)]
-mod tests {
-    use super::advance;
-
-    #[test]
-    fn the_cursor_finds_the_first_item_not_done() {
-        let items: Vec<u32> = (0..100).collect();
-        for from in [0, 3, 50, 99, 100, 1000] {
-            for limit in [0, 1, 4, 5, 6, 60, 100] {
-                let want = limit.max(from.min(100) as u32) as usize;
-                assert_eq!(
-                    advance(&items, from, |&x| x < limit),
-                    want,
-                    "{from} {limit}"
-                );
-            }
-        }
-    }
 }

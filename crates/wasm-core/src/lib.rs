@@ -27,7 +27,7 @@ mod exports {
         let kind = ControllerKind::parse(controller)
             .ok_or_else(|| format!("unknown controller `{controller}`"))?;
         let sim = sc.simulation(kind, None);
-        let mut csv = CsvRecorder::with_air_columns(Vec::new(), sc.disturbances.is_some());
+        let mut csv = CsvRecorder::for_scenario(Vec::new(), &sc);
         run_with(&sc, kind, &sim, false, &mut csv);
         let bytes = csv.finish().map_err(|e| e.to_string())?;
         String::from_utf8(bytes).map_err(|e| e.to_string())
