@@ -130,12 +130,25 @@ async function runBackend(backend, port) {
       const buf = await page.screenshot({ path: join(outDir, `browser-${backend}-${name}.png`) });
       return decodePng(buf);
     };
-    // Click a widget where the last frame drew it (a fresh read: layouts move).
+    // Click a widget where the last frame drew it (a fresh read: layouts move), as a hand
+    // does: move there, let a frame see the pointer over it, press, hold for a frame, release.
+    // (At the software renderers' 3-4 fps a bare mouse.click() puts the move, the press and
+    // the release in one frame; a layout that settles in that frame loses the click.)
     const click = async (widget) => {
       const r = (await state()).widgets[widget];
       if (!check.that(Array.isArray(r), `widget ${widget} is published`)) throw new Error(`no widget ${widget}`);
       const [x, y] = centre(r);
-      await page.mouse.click(x, y);
+      await page.mouse.move(x, y);
+      await sleep(350);
+      const again = (await state()).widgets[widget];
+      if (Array.isArray(again) && (again[0] !== r[0] || again[1] !== r[1])) {
+        const [x2, y2] = centre(again);
+        await page.mouse.move(x2, y2);
+        await sleep(350);
+      }
+      await page.mouse.down();
+      await sleep(150);
+      await page.mouse.up();
     };
     // Type a value into a number field: a click turns it into a text edit; select all, type, Enter.
     const typeInto = async (widget, text) => {
