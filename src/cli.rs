@@ -253,6 +253,64 @@ struct RunArgs {
     /// example `--push 50:0.2:5,0,0`). Repeatable; added to the scenario's pushes.
     #[arg(long, value_name = "T:D:FX,FY,FZ", allow_hyphen_values = true)]
     push: Vec<String>,
+    /// A push at the end effector (the gripper's point), START:DURATION:FX,FY,FZ as for
+    /// `--push`. Repeatable.
+    #[arg(long, value_name = "T:D:FX,FY,FZ", allow_hyphen_values = true)]
+    push_ee: Vec<String>,
+    /// A rotor fault, ROTOR:EFFECTIVENESS@START (rotor 1-4, the fraction of thrust and drag
+    /// moment left in [0, 1], from START s; for example `--fault 2:0.8@40`, or `--fault 3:0@20`
+    /// for a total failure). Repeatable; added to the scenario's faults.
+    #[arg(long, value_name = "R:E@T")]
+    fault: Vec<String>,
+    /// Sensor noise on what the controller sees: a preset (`none`, `mocap`: RotorPy's motion
+    /// capture, 3.5 mm and 0.2 deg at 100 Hz) optionally scaled, `mocap*2`.
+    #[arg(long, value_name = "PRESET[*SCALE]")]
+    noise: Option<String>,
+    /// Seed of the sensor noise.
+    #[arg(long, value_name = "N")]
+    noise_seed: Option<u64>,
+    /// Measurement delay, ms (a whole number of plant steps).
+    #[arg(long, value_name = "MS")]
+    delay_ms: Option<f64>,
+    /// The payload mass the controller assumes while carrying (adds its weight to the Z
+    /// feed-forward), kg.
+    #[arg(long, value_name = "KG")]
+    controller_payload_kg: Option<f64>,
+    /// The plant's true masses over the nominal ones the controller uses.
+    #[arg(long, value_name = "K")]
+    mass_scale: Option<f64>,
+    /// The plant's true body inertia over the nominal one.
+    #[arg(long, value_name = "K")]
+    inertia_scale: Option<f64>,
+}
+
+/// `ROTOR:EFFECTIVENESS@START`.
+fn parse_fault(text: &str) -> Result<qms::disturbance::RotorFault, String> {
+    let bad = || {
+        format!("--fault: expected ROTOR:EFFECTIVENESS@START (for example 2:0.8@40), got `{text}`")
+    };
+    let (rotor, rest) = text.split_once(':').ok_or_else(bad)?;
+    let (e, t) = rest.split_once('@').ok_or_else(bad)?;
+    Ok(qms::disturbance::RotorFault {
+        rotor: rotor.trim().parse().map_err(|_| bad())?,
+        effectiveness: e.trim().parse().map_err(|_| bad())?,
+        start_s: t.trim().parse().map_err(|_| bad())?,
+    })
+}
+
+/// `PRESET` or `PRESET*SCALE`.
+fn parse_noise(text: &str) -> Result<(String, Option<f64>), String> {
+    match text.split_once('*') {
+        None => Ok((text.trim().to_owned(), None)),
+        Some((p, k)) => {
+            let k: f64 = k.trim().parse().map_err(|_| {
+                format!(
+                    "--noise: expected PRESET or PRESET*SCALE (for example mocap*2), got `{text}`"
+                )
+            })?;
+            Ok((p.trim().to_owned(), Some(k)))
+        }
+    }
 }
 
 /// Three comma-separated numbers.
@@ -290,12 +348,22 @@ fn apply_disturbance_flags(
     scenario: qms::scenario::Scenario,
     args: &RunArgs,
 ) -> Result<qms::scenario::Scenario, String> {
-    use qms::disturbance::{DisturbancesFile, Gust, Push, WindFile};
+    use qms::disturbance::{
+        DisturbancesFile, Gust, NoiseFile, Push, PushPoint, Uncertainty, WindFile,
+    };
     let any = args.wind.is_some()
         || args.turbulence.is_some()
         || args.seed.is_some()
         || !args.gust.is_empty()
-        || !args.push.is_empty();
+        || !args.push.is_empty()
+        || !args.push_ee.is_empty()
+        || !args.fault.is_empty()
+        || args.noise.is_some()
+        || args.noise_seed.is_some()
+        || args.delay_ms.is_some()
+        || args.controller_payload_kg.is_some()
+        || args.mass_scale.is_some()
+        || args.inertia_scale.is_some();
     if !any {
         return Ok(scenario);
     }
@@ -324,14 +392,52 @@ fn apply_disturbance_flags(
             peak_m_s,
         });
     }
-    for p in &args.push {
-        let (start_s, duration_s, force_n) = parse_timed_vec3("push", p)?;
-        d.pushes.push(Push {
-            start_s,
-            duration_s,
-            force_n,
-            moment_nm: [0.0; 3],
-        });
+    for (flag, texts, at) in [
+        ("push", &args.push, PushPoint::Body),
+        ("push-ee", &args.push_ee, PushPoint::EndEffector),
+    ] {
+        for p in texts {
+            let (start_s, duration_s, force_n) = parse_timed_vec3(flag, p)?;
+            d.pushes.push(Push {
+                start_s,
+                duration_s,
+                force_n,
+                moment_nm: [0.0; 3],
+                at,
+            });
+        }
+    }
+    for f in &args.fault {
+        d.faults.push(parse_fault(f)?);
+    }
+    if args.noise.is_some() || args.noise_seed.is_some() {
+        let n = d.noise.get_or_insert_with(NoiseFile::default);
+        if let Some(text) = &args.noise {
+            let (preset, scale) = parse_noise(text)?;
+            n.preset = Some(preset);
+            n.scale = scale;
+        }
+        if let Some(seed) = args.noise_seed {
+            n.seed = seed;
+        }
+    }
+    if let Some(ms) = args.delay_ms {
+        d.delay_ms = Some(ms);
+    }
+    if args.controller_payload_kg.is_some()
+        || args.mass_scale.is_some()
+        || args.inertia_scale.is_some()
+    {
+        let u = d.uncertainty.get_or_insert_with(Uncertainty::default);
+        if let Some(v) = args.controller_payload_kg {
+            u.controller_payload_kg = v;
+        }
+        if let Some(v) = args.mass_scale {
+            u.mass_scale = v;
+        }
+        if let Some(v) = args.inertia_scale {
+            u.inertia_scale = v;
+        }
     }
     qms::scenario::Scenario::check(file).map_err(|e| {
         format!(

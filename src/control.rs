@@ -109,6 +109,15 @@ pub struct CascadeSettings {
     pub gravity_m_s2: f64,
 }
 
+impl CascadeSettings {
+    /// The thrust that holds up `mass_kg` more at the attitude of `q`: `m g / (cos phi cos
+    /// theta)`, the tilt compensation of the Z law (the cosine product kept above 0.5).
+    pub fn weight_feedforward_n(&self, q: &crate::kinematics::Q, mass_kg: f64) -> f64 {
+        let tilt_cos = (math::cos(q[idx::PHI]) * math::cos(q[idx::THETA])).max(0.5);
+        mass_kg * self.gravity_m_s2 / tilt_cos
+    }
+}
+
 impl Default for CascadeSettings {
     fn default() -> Self {
         Self {

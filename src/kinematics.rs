@@ -152,6 +152,20 @@ impl ArmGeometry {
         ]
     }
 
+    /// The gripper's point in {B} and its partial derivatives with respect to theta1 and
+    /// theta2 (the columns of the arm's translational Jacobian in {B}).
+    pub fn ee_point_and_partials(&self, theta1_rad: f64, theta2_rad: f64) -> (Vec3, Vec3, Vec3) {
+        let (s1, c1) = math::sin_cos(theta1_rad);
+        let (s2, c2) = math::sin_cos(theta2_rad);
+        let reach = self.l1_m + self.l2_m * c2;
+        let l2 = self.l2_m;
+        (
+            Vec3::new(l2 * s2, -c1 * reach, -self.l0_m - s1 * reach),
+            Vec3::new(0.0, s1 * reach, -c1 * reach),
+            Vec3::new(l2 * c2, c1 * l2 * s2, s1 * l2 * s2),
+        )
+    }
+
     /// Forward kinematics (eqs. 11-13), full (phi, theta included).
     pub fn forward(&self, q: &Q) -> EePose {
         EePose::from_rotation(self.link_poses(q).world_from_ee)
@@ -514,5 +528,24 @@ mod tests {
             g.inverse(&Vec3::new(f64::NAN, 0.0, 0.0), &Mat3::identity(), None),
             Err(IkError::NonFinite("position"))
         ));
+    }
+}
+
+#[cfg(test)]
+mod partials_tests {
+    use super::*;
+
+    #[test]
+    fn the_gripper_partials_are_the_body_points_derivatives() {
+        let g = ArmGeometry::default();
+        let h = 1e-6;
+        for (t1, t2) in [(0.7, -1.1), (1.5, 0.0), (2.3, 0.9)] {
+            let (p, d1, d2) = g.ee_point_and_partials(t1, t2);
+            assert!((p - g.body_points(t1, t2)[2]).norm() < 1e-15);
+            let fd1 = (g.body_points(t1 + h, t2)[2] - g.body_points(t1 - h, t2)[2]) / (2.0 * h);
+            let fd2 = (g.body_points(t1, t2 + h)[2] - g.body_points(t1, t2 - h)[2]) / (2.0 * h);
+            assert!((d1 - fd1).norm() < 1e-8, "{d1:?} {fd1:?}");
+            assert!((d2 - fd2).norm() < 1e-8, "{d2:?} {fd2:?}");
+        }
     }
 }

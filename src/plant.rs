@@ -46,9 +46,10 @@ impl SimStatus {
     }
 }
 
-/// What the air and the world do to the vehicle over a step (MODEL.md, "Air and external
-/// forces"): the wind at the vehicle and an external push at the body origin.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// What the world does to the vehicle over a step besides gravity (MODEL.md, "Air and
+/// external forces", "Rotor faults"): the wind at the vehicle, external pushes at the body
+/// origin and at the end effector, and each rotor's effectiveness.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Air {
     /// The air's velocity in {E} at the vehicle, m/s (acts only through the drag).
     pub wind_m_s: [f64; 3],
@@ -56,19 +57,36 @@ pub struct Air {
     pub push_force_world_n: [f64; 3],
     /// An external moment on the body, in {E}, N m.
     pub push_moment_world_nm: [f64; 3],
+    /// An external force at the end effector (the gripper's point), in {E}, N.
+    pub push_ee_force_world_n: [f64; 3],
+    /// Each rotor's fraction of thrust and drag moment, in [0, 1] (1: healthy).
+    pub rotor_effectiveness: [f64; 4],
+}
+
+impl Default for Air {
+    fn default() -> Self {
+        Air::CALM
+    }
 }
 
 impl Air {
-    /// Still air, no push.
+    /// Still air, no push, healthy rotors.
     pub const CALM: Air = Air {
         wind_m_s: [0.0; 3],
         push_force_world_n: [0.0; 3],
         push_moment_world_nm: [0.0; 3],
+        push_ee_force_world_n: [0.0; 3],
+        rotor_effectiveness: [1.0; 4],
     };
 
     /// Whether this is [`Air::CALM`].
     pub fn is_calm(&self) -> bool {
         *self == Air::CALM
+    }
+
+    /// The total external force (both pushes), {E}, N.
+    pub fn total_push_n(&self) -> [f64; 3] {
+        std::array::from_fn(|k| self.push_force_world_n[k] + self.push_ee_force_world_n[k])
     }
 }
 
@@ -244,11 +262,32 @@ impl Plant {
                 payload_kg,
             );
         }
+        // A push at the end effector: the generalized force J_ee^T F in the dynamics' velocity
+        // coordinates u = (v_B, omega_B, dtheta1, dtheta2): F and p x F on the body, and
+        // (dp/dtheta_i) . F on joint i (p: the gripper's point in {B}).
+        let mut joint_torques = joint_torques_nm;
+        let mut ee_wrench = None;
+        if air.push_ee_force_world_n != [0.0; 3] {
+            let r =
+                crate::frames::world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+            let f_b = r.transpose() * Vec3::from(air.push_ee_force_world_n);
+            let (p, dp1, dp2) = self
+                .multibody
+                .geometry
+                .ee_point_and_partials(q[idx::THETA1], q[idx::THETA2]);
+            joint_torques[0] += dp1.dot(&f_b);
+            joint_torques[1] += dp2.dot(&f_b);
+            ee_wrench = Some((f_b, p.cross(&f_b)));
+        }
         self.multibody.forward_dynamics_with_motion(
             q,
             dq,
             |v, world_from_body| {
-                let mut w = self.rotors.body_wrench(rotor_speeds_rad_s, &v.ang);
+                let mut w = self.rotors.body_wrench_scaled(
+                    rotor_speeds_rad_s,
+                    &air.rotor_effectiveness,
+                    &v.ang,
+                );
                 let body_from_world = world_from_body.transpose();
                 if let Some(drag) = &self.drag {
                     let airspeed = v.lin - body_from_world * Vec3::from(air.wind_m_s);
@@ -256,9 +295,13 @@ impl Plant {
                 }
                 w.lin += body_from_world * Vec3::from(air.push_force_world_n);
                 w.ang += body_from_world * Vec3::from(air.push_moment_world_nm);
+                if let Some((f_ee, m_ee)) = ee_wrench {
+                    w.lin += f_ee;
+                    w.ang += m_ee;
+                }
                 w
             },
-            joint_torques_nm,
+            joint_torques,
             payload_kg,
         )
     }

@@ -73,6 +73,46 @@ impl RotorModel {
         }
     }
 
+    /// [`RotorModel::thrust_moments`] with each rotor's thrust and drag moment scaled by its
+    /// effectiveness (a rotor fault; 1 = healthy: the same bits as unscaled).
+    #[inline]
+    pub fn thrust_moments_scaled(
+        &self,
+        speeds_rad_s: &[f64; 4],
+        effectiveness: &[f64; 4],
+    ) -> ThrustMoments {
+        let w2: [f64; 4] = std::array::from_fn(|i| speeds_rad_s[i] * speeds_rad_s[i]);
+        let f: [f64; 4] = std::array::from_fn(|i| effectiveness[i] * (self.kf[i] * w2[i]));
+        let m: [f64; 4] = std::array::from_fn(|i| effectiveness[i] * (self.km[i] * w2[i]));
+        let d = self.arm_length_m;
+        ThrustMoments {
+            thrust_n: f[0] + f[1] + f[2] + f[3],
+            moments_nm: [
+                d * (f[3] - f[1]),
+                d * (f[2] - f[0]),
+                -m[0] + m[1] - m[2] + m[3],
+            ],
+        }
+    }
+
+    /// [`RotorModel::body_wrench`] with faulty rotors: thrust and drag moment scaled by the
+    /// effectiveness, the gyroscopic term (the rotors' speeds) unchanged.
+    #[inline]
+    pub fn body_wrench_scaled(
+        &self,
+        speeds_rad_s: &[f64; 4],
+        effectiveness: &[f64; 4],
+        omega_body_rad_s: &Vec3,
+    ) -> Force {
+        let tm = self.thrust_moments_scaled(speeds_rad_s, effectiveness);
+        let w_bar = speeds_rad_s[0] - speeds_rad_s[1] + speeds_rad_s[2] - speeds_rad_s[3];
+        let gyro = -omega_body_rad_s.cross(&Vec3::new(0.0, 0.0, self.rotor_inertia_kg_m2 * w_bar));
+        Force {
+            ang: Vec3::new(tm.moments_nm[0], tm.moments_nm[1], tm.moments_nm[2]) + gyro,
+            lin: Vec3::new(0.0, 0.0, tm.thrust_n),
+        }
+    }
+
     /// The wrench on the body in body coordinates: thrust along z_B, the moments of eqs.
     /// (39)-(41) and the gyroscopic moment `-omega_B x (0, 0, Ir Wbar)` with
     /// `Wbar = W1 - W2 + W3 - W4` (eq. 42; the `Ir` terms of eqs. 33-34).

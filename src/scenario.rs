@@ -663,7 +663,7 @@ impl Scenario {
                 },
             )?),
         };
-        Ok(Scenario {
+        let scenario = Scenario {
             file,
             controller,
             plan,
@@ -672,7 +672,17 @@ impl Scenario {
             fmrlc,
             cascade,
             disturbances,
-        })
+        };
+        if let Some(first) = scenario.plant_params().validate().into_iter().next() {
+            return Err(FieldError {
+                field: "disturbances.uncertainty".into(),
+                message: format!(
+                    "the scaled plant is not valid: {}: {}",
+                    first.field, first.message
+                ),
+            });
+        }
+        Ok(scenario)
     }
 
     /// The start state of the plant.
@@ -692,7 +702,7 @@ impl Scenario {
         kind: ControllerKind,
         mixer_override: Option<&MixerOverride>,
     ) -> Simulation {
-        let mut plant = Plant::new(self.file.params.clone()).expect("checked");
+        let mut plant = Plant::new(self.plant_params()).expect("checked");
         if self.disturbances.is_some() {
             plant = plant.with_drag();
         }
@@ -729,6 +739,27 @@ impl Scenario {
             control_every: (period / rates.plant_dt_s).round() as u64,
             disturbances: self.disturbances.clone(),
         }
+    }
+
+    /// The plant's true parameters: the file's, with the masses and the body inertia scaled
+    /// by `[disturbances.uncertainty]` (the controller keeps the file's nominal ones).
+    pub fn plant_params(&self) -> crate::params::Params {
+        let mut p = self.file.params.clone();
+        if let Some(d) = &self.disturbances {
+            let u = d.uncertainty;
+            if u.mass_scale != 1.0 {
+                p.quadrotor.mass_kg *= u.mass_scale;
+                p.arm.link0_mass_kg *= u.mass_scale;
+                p.arm.link1_mass_kg *= u.mass_scale;
+                p.arm.link2_mass_kg *= u.mass_scale;
+            }
+            if u.inertia_scale != 1.0 {
+                p.quadrotor.inertia_xx_kg_m2 *= u.inertia_scale;
+                p.quadrotor.inertia_yy_kg_m2 *= u.inertia_scale;
+                p.quadrotor.inertia_zz_kg_m2 *= u.inertia_scale;
+            }
+        }
+        p
     }
 
     /// Plant steps in the run.

@@ -240,7 +240,6 @@ impl Simulation {
     /// A fresh closed-loop state around a plant state.
     pub fn initial_state(&self, plant: PlantState) -> SimState {
         SimState {
-            plant,
             controller: self.controller.initial_state(),
             output: ControlOutput::default(),
             mixer_output: MixerOutput::default(),
@@ -250,7 +249,11 @@ impl Simulation {
             next_event: 0,
             plan_cursor: PlanCursor::default(),
             event_log: Vec::new(),
-            disturbance: self.disturbances.as_ref().map(Disturbances::start),
+            disturbance: self
+                .disturbances
+                .as_ref()
+                .map(|d| d.start(&plant.q, &plant.dq)),
+            plant,
         }
     }
 
@@ -290,13 +293,22 @@ impl Simulation {
             joints: s.saturation.joints,
             tilt: s.output.tilt_limited,
         };
-        s.output = self.controller.step(
-            &mut s.controller,
-            &s.setpoint,
-            &s.plant.q,
-            &s.plant.dq,
-            feedback,
-        );
+        // What the controller sees: the true state, or the sensors' noisy delayed one.
+        let (q, dq) = match (&self.disturbances, &mut s.disturbance) {
+            (Some(d), Some(ds)) => d.measure(ds, &s.plant.q, &s.plant.dq),
+            _ => (s.plant.q, s.plant.dq),
+        };
+        s.output = self
+            .controller
+            .step(&mut s.controller, &s.setpoint, &q, &dq, feedback);
+        if let Some(d) = &self.disturbances {
+            // Model uncertainty: a controller told the payload's (assumed) mass adds its
+            // weight to the Z feed-forward while the gripper holds something.
+            let assumed_kg = d.uncertainty.controller_payload_kg;
+            if assumed_kg > 0.0 && s.plant.payload_kg > 0.0 {
+                s.output.thrust_n += self.controller.cascade.weight_feedforward_n(&q, assumed_kg);
+            }
+        }
         s.mixer_output = self.mixer.mix(s.output.thrust_n, s.output.moments_nm);
     }
 
@@ -312,7 +324,7 @@ impl Simulation {
                 let sat = self
                     .plant
                     .step_in(&mut s.plant, &input, &air, self.plant_dt_s);
-                d.step(ds);
+                d.step(ds, &s.plant.q, &s.plant.dq);
                 sat
             }
             _ => self.plant.step(&mut s.plant, &input, self.plant_dt_s),
@@ -337,6 +349,14 @@ impl Simulation {
         match (&self.disturbances, &s.disturbance) {
             (Some(d), Some(ds)) => d.air(ds, s.plant.time_s),
             _ => Air::CALM,
+        }
+    }
+
+    /// What the controller saw at its last step (the true state without sensors).
+    pub fn measured(&self, s: &SimState) -> (Q, Q) {
+        match s.disturbance.as_ref().and_then(|d| d.sensors.as_ref()) {
+            Some(ms) => ms.last,
+            None => (s.plant.q, s.plant.dq),
         }
     }
 

@@ -103,7 +103,14 @@ fn turbulence_is_reproducible_from_its_seed() {
             .lines()
             .next()
             .unwrap()
-            .ends_with(",push_x_n,push_y_n,push_z_n")
+            .contains(",push_x_n,push_y_n,push_z_n,rotor1_effectiveness,")
+    );
+    assert!(
+        first
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with(",theta1_measured_rad,theta2_measured_rad")
     );
 }
 

@@ -16,14 +16,38 @@
 //! duration_s = 2.0
 //! peak_m_s = [0.0, 4.0, 0.0]
 //!
-//! [[disturbances.pushes]]       # a force (and moment) at the body origin, in {E}
+//! [[disturbances.pushes]]       # a force (and moment) in {E}
 //! start_s = 50.0
 //! duration_s = 0.2
 //! force_n = [5.0, 0.0, 0.0]
-//! moment_nm = [0.0, 0.0, 0.0]
+//! moment_nm = [0.0, 0.0, 0.0]   # on the body (only with at = "body")
+//! at = "body"                   # or "end_effector" (the gripper's point)
+//!
+//! [[disturbances.faults]]       # rotor 2 keeps 80% of its thrust from 40 s on
+//! rotor = 2
+//! effectiveness = 0.8
+//! start_s = 40.0
+//!
+//! [disturbances.noise]          # what the controller sees
+//! preset = "mocap"              # "none" or "mocap"; the levels below override it
+//! scale = 1.0                   # multiplies every level
+//! position_m = 0.0035           # standard deviations: position_m, attitude_rad,
+//!                               # velocity_m_s, angular_rate_rad_s, joint_rad, joint_rate_rad_s
+//! bias = { position_m = [0.0, 0.0, 0.01] }   # also attitude_rad (3), joint_rad (2)
+//! seed = 1
+//!
+//! delay_ms = 20.0               # (in [disturbances]) measurement delay, whole plant steps
+//!
+//! [disturbances.uncertainty]
+//! controller_payload_kg = 0.15  # the payload mass the controller assumes while carrying
+//! mass_scale = 1.1              # the plant's true masses / the nominal ones
+//! inertia_scale = 1.2           # the plant's true body inertia / the nominal one
 //! ```
 
+use super::faults::{RotorFault, effectiveness_at};
+use super::sensors::{Biases, NoiseLevels, SensorState, Sensors};
 use super::{Gust, Turbulence, TurbulenceLevel, WindConfig, WindField, WindState};
+use crate::kinematics::Q;
 use crate::plant::Air;
 use serde::{Deserialize, Serialize};
 
@@ -52,7 +76,18 @@ pub struct WindFile {
     pub seed: u64,
 }
 
-/// `[[disturbances.pushes]]`: a force and moment at the body origin, in {E}, over a window.
+/// Where a push acts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PushPoint {
+    /// At the body origin (force and moment).
+    #[default]
+    Body,
+    /// At the gripper's point (a force).
+    EndEffector,
+}
+
+/// `[[disturbances.pushes]]`: a force and moment in {E}, over a window.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Push {
@@ -63,9 +98,12 @@ pub struct Push {
     /// Force in {E}, N.
     #[serde(default)]
     pub force_n: [f64; 3],
-    /// Moment in {E}, N m.
+    /// Moment in {E}, N m (on the body).
     #[serde(default)]
     pub moment_nm: [f64; 3],
+    /// Where the force acts.
+    #[serde(default)]
+    pub at: PushPoint,
 }
 
 impl Push {
@@ -88,6 +126,79 @@ pub struct DisturbancesFile {
     /// Pushes.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub pushes: Vec<Push>,
+    /// Rotor faults.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub faults: Vec<RotorFault>,
+    /// Sensor noise and bias.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<NoiseFile>,
+    /// Measurement delay, ms (a whole number of plant steps).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delay_ms: Option<f64>,
+    /// Model uncertainty.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<Uncertainty>,
+}
+
+/// `[disturbances.noise]`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseFile {
+    /// `none` or `mocap` (the default when no level is given: `mocap`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
+    /// Multiplies every level (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<f64>,
+    /// Position, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub position_m: Option<f64>,
+    /// Roll, pitch, yaw, rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attitude_rad: Option<f64>,
+    /// Linear velocity, m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_m_s: Option<f64>,
+    /// Euler angle rates, rad/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angular_rate_rad_s: Option<f64>,
+    /// Joint angles, rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_rad: Option<f64>,
+    /// Joint rates, rad/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_rate_rad_s: Option<f64>,
+    /// Constant biases.
+    #[serde(default)]
+    pub bias: Biases,
+    /// The noise's seed.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// `[disturbances.uncertainty]`: where the controller's model and the plant differ (the rotor
+/// coefficients: `[mixer]` or `qms run --mixer-from`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Uncertainty {
+    /// The payload mass the controller adds to its weight feed-forward while carrying, kg
+    /// (0: the paper's controller, which does not know the payload).
+    pub controller_payload_kg: f64,
+    /// The plant's true quadrotor and link masses over the nominal ones (the controller keeps
+    /// the nominal mass).
+    pub mass_scale: f64,
+    /// The plant's true body inertia over the nominal one.
+    pub inertia_scale: f64,
+}
+
+impl Default for Uncertainty {
+    fn default() -> Self {
+        Self {
+            controller_payload_kg: 0.0,
+            mass_scale: 1.0,
+            inertia_scale: 1.0,
+        }
+    }
 }
 
 /// The disturbances of a run (a system: no state).
@@ -97,6 +208,12 @@ pub struct Disturbances {
     pub wind: WindField,
     /// The pushes.
     pub pushes: Vec<Push>,
+    /// The rotor faults.
+    pub faults: Vec<RotorFault>,
+    /// What the controller sees, when it is not the true state.
+    pub sensors: Option<Sensors>,
+    /// The model uncertainty.
+    pub uncertainty: Uncertainty,
 }
 
 /// The disturbances' evolving part.
@@ -104,34 +221,73 @@ pub struct Disturbances {
 pub struct DisturbanceState {
     /// The turbulence.
     pub wind: WindState,
+    /// The sensors' history and noise streams, when there are sensors.
+    pub sensors: Option<SensorState>,
+    /// A push the user applies now (the app's spring), on top of the scenario's.
+    pub live_push: Air,
 }
 
 impl Disturbances {
-    /// The state at the start of a run.
-    pub fn start(&self) -> DisturbanceState {
-        DisturbanceState {
-            wind: self.wind.start(),
+    /// Nothing: calm air, no push, healthy rotors, true measurements, no uncertainty (the
+    /// app's starting point for live disturbances).
+    pub fn none(dt_s: f64) -> Self {
+        Self {
+            wind: WindField::new(WindConfig::default(), dt_s),
+            pushes: Vec::new(),
+            faults: Vec::new(),
+            sensors: None,
+            uncertainty: Uncertainty::default(),
         }
     }
 
-    /// What the air and the pushes do at `t_s`.
+    /// The state at the start of a run whose plant starts at `(q, dq)`.
+    pub fn start(&self, q: &Q, dq: &Q) -> DisturbanceState {
+        DisturbanceState {
+            wind: self.wind.start(),
+            sensors: self.sensors.as_ref().map(|s| s.start(q, dq)),
+            live_push: Air::CALM,
+        }
+    }
+
+    /// What the air, the pushes and the faults do at `t_s`.
     pub fn air(&self, s: &DisturbanceState, t_s: f64) -> Air {
         let mut air = Air {
             wind_m_s: self.wind.velocity_m_s(&s.wind, t_s),
+            rotor_effectiveness: effectiveness_at(&self.faults, t_s),
             ..Air::CALM
         };
         for p in self.pushes.iter().filter(|p| p.active(t_s)) {
             for k in 0..3 {
-                air.push_force_world_n[k] += p.force_n[k];
+                match p.at {
+                    PushPoint::Body => air.push_force_world_n[k] += p.force_n[k],
+                    PushPoint::EndEffector => air.push_ee_force_world_n[k] += p.force_n[k],
+                }
                 air.push_moment_world_nm[k] += p.moment_nm[k];
             }
+        }
+        let live = &s.live_push;
+        for k in 0..3 {
+            air.push_force_world_n[k] += live.push_force_world_n[k];
+            air.push_ee_force_world_n[k] += live.push_ee_force_world_n[k];
+            air.push_moment_world_nm[k] += live.push_moment_world_nm[k];
         }
         air
     }
 
-    /// Advance the turbulence by one step.
-    pub fn step(&self, s: &mut DisturbanceState) {
+    /// Advance the turbulence by one step and remember the plant's new true state.
+    pub fn step(&self, s: &mut DisturbanceState, q: &Q, dq: &Q) {
         self.wind.step(&mut s.wind);
+        if let (Some(m), Some(ms)) = (&self.sensors, &mut s.sensors) {
+            m.record(ms, q, dq);
+        }
+    }
+
+    /// What the controller sees now of the true `(q, dq)`.
+    pub fn measure(&self, s: &mut DisturbanceState, q: &Q, dq: &Q) -> (Q, Q) {
+        match (&self.sensors, &mut s.sensors) {
+            (Some(m), Some(ms)) => m.measure(ms),
+            _ => (*q, *dq),
+        }
     }
 }
 
@@ -248,10 +404,131 @@ impl DisturbancesFile {
                     format!("each component must be in [-20, 20] N m, got {v}"),
                 );
             }
+            if p.at == PushPoint::EndEffector && p.moment_nm != [0.0; 3] {
+                return err(
+                    format!("pushes[{i}].moment_nm"),
+                    "a push at the end effector is a force only (a moment acts on the body: \
+                     at = \"body\")"
+                        .into(),
+                );
+            }
+        }
+        for (i, f) in self.faults.iter().enumerate() {
+            f.check(duration_s)
+                .map_err(|(field, m)| (format!("faults[{i}].{field}"), m))?;
+        }
+        let delay_steps = match self.delay_ms {
+            None => 0,
+            Some(ms) => {
+                if !finite_in(ms, 0.0, 1000.0) {
+                    return err(
+                        "delay_ms".into(),
+                        format!("must be in [0, 1000] ms, got {ms}"),
+                    );
+                }
+                let steps = (ms * 1e-3 / dt_s).round();
+                if (steps * dt_s * 1e3 - ms).abs() > 1e-9 * ms.max(1.0) {
+                    return err(
+                        "delay_ms".into(),
+                        format!(
+                            "must be a whole number of plant steps ({} ms), got {ms}",
+                            dt_s * 1e3
+                        ),
+                    );
+                }
+                steps as usize
+            }
+        };
+        let (noise, bias, seed) = match &self.noise {
+            None => (NoiseLevels::NONE, Biases::default(), 0),
+            Some(n) => (n.levels()?, n.bias, n.seed),
+        };
+        for (name, values, limit) in [
+            ("position_m", &bias.position_m[..], 1.0),
+            ("attitude_rad", &bias.attitude_rad[..], 0.5),
+            ("joint_rad", &bias.joint_rad[..], 0.5),
+        ] {
+            if let Some(v) = values.iter().find(|v| !finite_in(**v, -limit, limit)) {
+                return err(
+                    format!("noise.bias.{name}"),
+                    format!("each component must be in [-{limit}, {limit}], got {v}"),
+                );
+            }
+        }
+        let sensors = (self.noise.is_some() || delay_steps > 0)
+            .then(|| Sensors::new(noise, bias, delay_steps, dt_s, seed));
+        let uncertainty = self.uncertainty.unwrap_or_default();
+        if !finite_in(uncertainty.controller_payload_kg, 0.0, 2.0) {
+            return err(
+                "uncertainty.controller_payload_kg".into(),
+                format!(
+                    "must be in [0, 2] kg, got {}",
+                    uncertainty.controller_payload_kg
+                ),
+            );
+        }
+        for (name, v) in [
+            ("mass_scale", uncertainty.mass_scale),
+            ("inertia_scale", uncertainty.inertia_scale),
+        ] {
+            if !finite_in(v, 0.25, 4.0) {
+                return err(
+                    format!("uncertainty.{name}"),
+                    format!("must be in [0.25, 4], got {v}"),
+                );
+            }
         }
         Ok(Disturbances {
             wind: WindField::new(config, dt_s),
             pushes: self.pushes.clone(),
+            faults: self.faults.clone(),
+            sensors,
+            uncertainty,
         })
+    }
+}
+
+impl NoiseFile {
+    /// The levels: the preset (`mocap` unless given or unless every level is given), each
+    /// given level instead of the preset's, times the scale; or the problem.
+    pub fn levels(&self) -> Result<NoiseLevels, ConfigError> {
+        let mut l = match self.preset.as_deref() {
+            None => NoiseLevels::MOCAP,
+            Some(name) => NoiseLevels::preset(name).ok_or_else(|| {
+                (
+                    "noise.preset".to_owned(),
+                    format!("unknown preset `{name}` (allowed: none, mocap)"),
+                )
+            })?,
+        };
+        for (slot, given) in [
+            (&mut l.position_m, self.position_m),
+            (&mut l.attitude_rad, self.attitude_rad),
+            (&mut l.velocity_m_s, self.velocity_m_s),
+            (&mut l.angular_rate_rad_s, self.angular_rate_rad_s),
+            (&mut l.joint_rad, self.joint_rad),
+            (&mut l.joint_rate_rad_s, self.joint_rate_rad_s),
+        ] {
+            if let Some(v) = given {
+                *slot = v;
+            }
+        }
+        let scale = self.scale.unwrap_or(1.0);
+        if !finite_in(scale, 0.0, 100.0) {
+            return Err((
+                "noise.scale".into(),
+                format!("must be in [0, 100], got {scale}"),
+            ));
+        }
+        let l = l.scaled(scale);
+        for (name, v, hi) in l.fields() {
+            if !finite_in(v, 0.0, hi) {
+                return Err((
+                    format!("noise.{name}"),
+                    format!("must be a standard deviation in [0, {hi}] (after the scale), got {v}"),
+                ));
+            }
+        }
+        Ok(l)
     }
 }

@@ -1,4 +1,6 @@
-//! Disturbances (MODEL.md, "Air and external forces"): the wind field and the drag so far.
+//! Disturbances and uncertainties (MODEL.md, "Air and external forces", "Rotor faults",
+//! "Sensor noise and delay"): the wind field and the drag, pushes, rotor faults ([`faults`]),
+//! what the controller sees ([`sensors`]) and the model uncertainty ([`config::Uncertainty`]).
 //! The air's
 //! velocity in {E} is a constant mean wind, plus Dryden turbulence ([`dryden`]) along the mean
 //! wind's direction (u), across it (v) and vertically (w), plus discrete 1-cosine gusts
@@ -7,18 +9,24 @@
 //! same seed is bit-identical and a copied state continues exactly.
 //!
 //! The plant takes the wind at the vehicle and a push through [`crate::plant::Air`] and turns
-//! the airspeed into force with [`DragModel`] ([`crate::plant::Plant::with_drag`]). Not yet
-//! there: the closed loop feeding them from a scenario, sensor noise and delay, rotor faults.
+//! the airspeed into force with [`DragModel`] ([`crate::plant::Plant::with_drag`]).
 
 pub mod config;
 pub mod drag;
 pub mod dryden;
+pub mod faults;
 pub mod gust;
+pub mod sensors;
 
-pub use config::{DisturbanceState, Disturbances, DisturbancesFile, Push, WindFile};
+pub use config::{
+    DisturbanceState, Disturbances, DisturbancesFile, NoiseFile, Push, PushPoint, Uncertainty,
+    WindFile,
+};
 pub use drag::DragModel;
 pub use dryden::{DrydenFilter, DrydenScales, DrydenState, Shape};
+pub use faults::RotorFault;
 pub use gust::Gust;
+pub use sensors::{Biases, NoiseLevels, SensorState, Sensors};
 
 use crate::random::{Rng, Stream};
 

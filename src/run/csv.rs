@@ -7,14 +7,27 @@ use crate::csvio;
 use crate::simulation::EventRecord;
 use std::io::Write;
 
-/// The columns a run with disturbances adds: the wind at the vehicle and the push, {E}.
-pub const AIR_COLUMNS: [&str; 6] = [
+/// The columns a run with disturbances adds: the wind at the vehicle and the pushes' total
+/// force, {E}; each rotor's effectiveness; the `q` the controller saw (noisy, delayed).
+pub const AIR_COLUMNS: [&str; 18] = [
     "wind_x_m_s",
     "wind_y_m_s",
     "wind_z_m_s",
     "push_x_n",
     "push_y_n",
     "push_z_n",
+    "rotor1_effectiveness",
+    "rotor2_effectiveness",
+    "rotor3_effectiveness",
+    "rotor4_effectiveness",
+    "x_measured_m",
+    "y_measured_m",
+    "z_measured_m",
+    "phi_measured_rad",
+    "theta_measured_rad",
+    "psi_measured_rad",
+    "theta1_measured_rad",
+    "theta2_measured_rad",
 ];
 
 /// The CSV column names of a run without disturbances.
@@ -127,6 +140,9 @@ impl<W: Write> CsvRecorder<W> {
         }
         if self.air {
             for v in s.wind_m_s.into_iter().chain(s.push_force_n) {
+                w.number(v)?;
+            }
+            for v in s.rotor_effectiveness.into_iter().chain(s.q_measured) {
                 w.number(v)?;
             }
         }

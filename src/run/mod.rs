@@ -48,8 +48,13 @@ pub struct Sample {
     pub compensation: [f64; 8],
     /// The wind at the vehicle, {E}, m/s (zero without disturbances).
     pub wind_m_s: [f64; 3],
-    /// The external push at the body origin, {E}, N (zero without disturbances).
+    /// The external pushes' total force (at the body and at the end effector), {E}, N (zero
+    /// without disturbances).
     pub push_force_n: [f64; 3],
+    /// Each rotor's effectiveness (1: healthy).
+    pub rotor_effectiveness: [f64; 4],
+    /// The `q` the controller saw at its last step (noisy, delayed; `q` without sensors).
+    pub q_measured: [f64; 8],
 }
 
 /// The sample of the current state.
@@ -89,7 +94,9 @@ pub fn sample_of(sim: &Simulation, s: &SimState) -> Sample {
         ],
         compensation: s.output.compensation,
         wind_m_s: air.wind_m_s,
-        push_force_n: air.push_force_world_n,
+        push_force_n: air.total_push_n(),
+        rotor_effectiveness: air.rotor_effectiveness,
+        q_measured: sim.measured(s).0,
     }
 }
 

@@ -51,6 +51,8 @@ fn fill(v: f64) -> Sample {
         compensation: [v; 8],
         wind_m_s: [v; 3],
         push_force_n: [v; 3],
+        rotor_effectiveness: [v; 4],
+        q_measured: [v; 8],
     }
 }
 
@@ -71,7 +73,9 @@ fn zip_numbers(a: &mut Sample, b: &Sample, f: impl Fn(&mut f64, f64)) {
         .chain(std::iter::once((&mut a.payload_kg, b.payload_kg)))
         .chain(a.compensation.iter_mut().zip(b.compensation))
         .chain(a.wind_m_s.iter_mut().zip(b.wind_m_s))
-        .chain(a.push_force_n.iter_mut().zip(b.push_force_n));
+        .chain(a.push_force_n.iter_mut().zip(b.push_force_n))
+        .chain(a.rotor_effectiveness.iter_mut().zip(b.rotor_effectiveness))
+        .chain(a.q_measured.iter_mut().zip(b.q_measured));
     for (x, y) in pairs {
         f(x, y);
     }
