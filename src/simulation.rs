@@ -320,7 +320,7 @@ impl Simulation {
         };
         s.saturation = match (&self.disturbances, &mut s.disturbance) {
             (Some(d), Some(ds)) => {
-                let air = d.air(ds, s.plant.time_s);
+                let air = d.air_on(ds, &self.plant, &s.plant);
                 let sat = self
                     .plant
                     .step_in(&mut s.plant, &input, &air, self.plant_dt_s);
@@ -347,7 +347,7 @@ impl Simulation {
     /// What the air and the pushes do now (calm without disturbances).
     pub fn air(&self, s: &SimState) -> Air {
         match (&self.disturbances, &s.disturbance) {
-            (Some(d), Some(ds)) => d.air(ds, s.plant.time_s),
+            (Some(d), Some(ds)) => d.air_on(ds, &self.plant, &s.plant),
             _ => Air::CALM,
         }
     }

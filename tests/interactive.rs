@@ -146,3 +146,58 @@ fn gains_are_validated_and_a_crash_is_a_clear_stopped_state() {
     s.reset();
     assert!(s.state.plant.status.is_running());
 }
+
+/// The live disturbances of the app's panel: wind blows the vehicle downwind, a weak rotor is
+/// made up for, noise and delay reach the controller only, a push by hand pulls the vehicle
+/// towards the cursor and lets go on release, and a reset returns to the scenario's calm.
+#[test]
+fn live_disturbances_act_and_reset_with_the_scenario() {
+    use qms::disturbance::PushPoint;
+    let mut s = Session::new(Scenario::paper());
+    for _ in 0..1000 {
+        s.step_once();
+    }
+    let x0 = s.state.plant.q[0];
+    s.set_wind([4.0, 0.0, 0.0]).unwrap();
+    assert!(s.sim.plant.drag.is_some());
+    for _ in 0..2000 {
+        s.step_once();
+    }
+    assert!(
+        s.state.plant.q[0] > x0 + 0.01,
+        "blown downwind: {}",
+        s.state.plant.q[0] - x0
+    );
+    assert!(s.set_wind([f64::NAN, 0.0, 0.0]).is_err());
+    s.set_turbulence(Some(7.7)).unwrap();
+    s.gust_now();
+    s.set_rotor_effectiveness(2, 0.7).unwrap();
+    assert_eq!(s.rotor_effectiveness(), [1.0, 0.7, 1.0, 1.0]);
+    assert!(s.set_rotor_effectiveness(5, 0.7).is_err());
+    s.set_noise_scale(0.5).unwrap();
+    s.set_delay_ms(2.0).unwrap();
+    assert!((s.delay_ms() - 2.0).abs() < 1e-12 && (s.noise_scale() - 0.5).abs() < 1e-12);
+    for _ in 0..1000 {
+        s.step_once();
+    }
+    assert!(
+        s.state.plant.status.is_running(),
+        "{:?}",
+        s.state.plant.status
+    );
+    // A push by hand: the body pulled 0.3 m towards -Y.
+    let q = s.state.plant.q;
+    s.hold_push(PushPoint::Body, [q[0], q[1] - 0.3, q[2]]);
+    let f = s.applied_force_n();
+    assert!(f[1] < -2.0, "pulled towards -Y: {f:?}");
+    for _ in 0..500 {
+        s.step_once();
+    }
+    assert!(s.state.plant.q[1] < q[1] - 0.02, "moved towards the cursor");
+    s.release_push();
+    assert!(s.held_push().is_none() && s.applied_force_n() == [0.0; 3]);
+    // Back to the scenario: no disturbances at all (the paper's model).
+    s.reset();
+    assert!(s.sim.disturbances.is_none() && s.sim.plant.drag.is_none());
+    assert_eq!(s.wind_mean_m_s(), [0.0; 3]);
+}

@@ -46,6 +46,7 @@
 
 use super::faults::{RotorFault, effectiveness_at};
 use super::sensors::{Biases, NoiseLevels, SensorState, Sensors};
+use super::spring::SpringPush;
 use super::{Gust, Turbulence, TurbulenceLevel, WindConfig, WindField, WindState};
 use crate::kinematics::Q;
 use crate::plant::Air;
@@ -224,7 +225,7 @@ pub struct DisturbanceState {
     /// The sensors' history and noise streams, when there are sensors.
     pub sensors: Option<SensorState>,
     /// A push the user applies now (the app's spring), on top of the scenario's.
-    pub live_push: Air,
+    pub spring: Option<SpringPush>,
 }
 
 impl Disturbances {
@@ -245,7 +246,7 @@ impl Disturbances {
         DisturbanceState {
             wind: self.wind.start(),
             sensors: self.sensors.as_ref().map(|s| s.start(q, dq)),
-            live_push: Air::CALM,
+            spring: None,
         }
     }
 
@@ -265,11 +266,26 @@ impl Disturbances {
                 air.push_moment_world_nm[k] += p.moment_nm[k];
             }
         }
-        let live = &s.live_push;
-        for k in 0..3 {
-            air.push_force_world_n[k] += live.push_force_world_n[k];
-            air.push_ee_force_world_n[k] += live.push_ee_force_world_n[k];
-            air.push_moment_world_nm[k] += live.push_moment_world_nm[k];
+        air
+    }
+
+    /// [`Disturbances::air`] plus the user's spring on the plant's state `plant_state`.
+    pub fn air_on(
+        &self,
+        s: &DisturbanceState,
+        plant: &crate::plant::Plant,
+        plant_state: &crate::plant::PlantState,
+    ) -> Air {
+        let mut air = self.air(s, plant_state.time_s);
+        if let Some(spring) = &s.spring {
+            let f = spring.force_n(plant, plant_state);
+            let slot = match spring.at {
+                PushPoint::Body => &mut air.push_force_world_n,
+                PushPoint::EndEffector => &mut air.push_ee_force_world_n,
+            };
+            for k in 0..3 {
+                slot[k] += f[k];
+            }
         }
         air
     }

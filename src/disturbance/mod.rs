@@ -17,6 +17,7 @@ pub mod dryden;
 pub mod faults;
 pub mod gust;
 pub mod sensors;
+pub mod spring;
 
 pub use config::{
     DisturbanceState, Disturbances, DisturbancesFile, NoiseFile, Push, PushPoint, Uncertainty,
@@ -27,6 +28,7 @@ pub use dryden::{DrydenFilter, DrydenScales, DrydenState, Shape};
 pub use faults::RotorFault;
 pub use gust::Gust;
 pub use sensors::{Biases, NoiseLevels, SensorState, Sensors};
+pub use spring::SpringPush;
 
 use crate::random::{Rng, Stream};
 

@@ -199,7 +199,7 @@ impl Sensors {
 
     /// Remember the true state after a plant step.
     pub fn record(&self, s: &mut SensorState, q: &Q, dq: &Q) {
-        if s.history.len() > self.delay_steps {
+        while s.history.len() > self.delay_steps {
             s.history.pop_front();
         }
         s.history.push_back((*q, *dq));

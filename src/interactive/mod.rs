@@ -17,6 +17,9 @@ use crate::scenario::Scenario;
 use crate::simulation::{PayloadAction, SimState, Simulation};
 use std::collections::VecDeque;
 
+mod disturbances;
+pub use disturbances::LIVE_GUST;
+
 /// Where the user wants the end effector, and what the inverse kinematics says of it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Target {

@@ -1,0 +1,236 @@
+//! The session's live disturbances: what the app's Disturbances panel and the Ctrl-drag push
+//! change while the simulation runs. Everything acts through the core's
+//! [`crate::disturbance::Disturbances`] (the app only sets and shows); a reset returns to the
+//! scenario's own disturbances.
+
+use super::Session;
+use crate::disturbance::{
+    DisturbanceState, Disturbances, Gust, NoiseLevels, PushPoint, RotorFault, Sensors, SpringPush,
+    Turbulence, WindField,
+};
+use crate::kinematics::Q;
+
+/// The "gust now" button's gust: a 1-cosine of this peak speed, m/s, and duration, s, across
+/// the mean wind (along +Y in still air).
+pub const LIVE_GUST: (f64, f64) = (3.0, 2.0);
+
+impl Session {
+    /// The disturbances and their state, created (calm, the plant given drag) if the scenario
+    /// had none.
+    fn disturbances_mut(&mut self) -> (&mut Disturbances, &mut DisturbanceState) {
+        if self.sim.disturbances.is_none() || self.state.disturbance.is_none() {
+            let d = Disturbances::none(self.sim.plant_dt_s);
+            self.state.disturbance = Some(d.start(&self.state.plant.q, &self.state.plant.dq));
+            self.sim.disturbances = Some(d);
+        }
+        if self.sim.plant.drag.is_none() {
+            self.sim.plant = self.sim.plant.clone().with_drag();
+        }
+        match (&mut self.sim.disturbances, &mut self.state.disturbance) {
+            (Some(d), Some(s)) => (d, s),
+            _ => unreachable!("both set above"),
+        }
+    }
+
+    /// The mean wind, {E}, m/s.
+    pub fn wind_mean_m_s(&self) -> [f64; 3] {
+        self.sim
+            .disturbances
+            .as_ref()
+            .map_or([0.0; 3], |d| d.wind.config.mean_m_s)
+    }
+
+    /// The turbulence's intensity as the 20 ft wind speed, m/s (`None`: no turbulence).
+    pub fn turbulence_wind20_m_s(&self) -> Option<f64> {
+        self.sim
+            .disturbances
+            .as_ref()
+            .and_then(|d| d.wind.config.turbulence.map(|t| t.wind20_m_s))
+    }
+
+    fn rebuild_wind(&mut self, edit: impl FnOnce(&mut crate::disturbance::WindConfig)) {
+        let dt = self.sim.plant_dt_s;
+        let (d, s) = self.disturbances_mut();
+        let mut config = d.wind.config.clone();
+        edit(&mut config);
+        let had = d.wind.filters.is_some();
+        d.wind = WindField::new(config, dt);
+        if had != d.wind.filters.is_some() {
+            s.wind = d.wind.start();
+        }
+    }
+
+    /// Set the mean wind, {E}, m/s (each component within +-30 m/s).
+    pub fn set_wind(&mut self, mean_m_s: [f64; 3]) -> Result<(), String> {
+        if let Some(v) = mean_m_s
+            .iter()
+            .find(|v| !(v.is_finite() && v.abs() <= 30.0))
+        {
+            return Err(format!(
+                "wind: each component must be in [-30, 30] m/s, got {v}"
+            ));
+        }
+        self.rebuild_wind(|c| c.mean_m_s = mean_m_s);
+        let [x, y, z] = mean_m_s;
+        self.message = format!("wind {x:.1}, {y:.1}, {z:.1} m/s");
+        Ok(())
+    }
+
+    /// Set the Dryden turbulence by its 20 ft wind speed, m/s (`None`: off). The scales are
+    /// the scenario's (or 10 ft and the mean wind's speed, at least 1 m/s, as advection).
+    pub fn set_turbulence(&mut self, wind20_m_s: Option<f64>) -> Result<(), String> {
+        if let Some(w) = wind20_m_s
+            && !(w.is_finite() && (0.0..=60.0).contains(&w))
+        {
+            return Err(format!(
+                "turbulence: must be in [0, 60] m/s at 20 ft, got {w}"
+            ));
+        }
+        self.rebuild_wind(|c| {
+            let [mx, my, _] = c.mean_m_s;
+            let previous = c.turbulence;
+            c.turbulence = wind20_m_s.map(|wind20_m_s| Turbulence {
+                wind20_m_s,
+                altitude_m: previous.map_or(3.048, |t| t.altitude_m),
+                advection_m_s: previous
+                    .map_or((mx * mx + my * my).sqrt().max(1.0), |t| t.advection_m_s),
+                seed: previous.map_or(0, |t| t.seed),
+            });
+        });
+        self.message = match wind20_m_s {
+            Some(w) => format!("turbulence of a {w:.1} m/s wind at 20 ft"),
+            None => "turbulence off".into(),
+        };
+        Ok(())
+    }
+
+    /// A 1-cosine gust starting now ([`LIVE_GUST`]).
+    pub fn gust_now(&mut self) {
+        let now = self.state.plant.time_s;
+        let [mx, my, _] = self.wind_mean_m_s();
+        let h = (mx * mx + my * my).sqrt();
+        let across = if h > 1e-9 {
+            [-my / h, mx / h, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let (peak, duration_s) = LIVE_GUST;
+        self.rebuild_wind(|c| {
+            c.gusts.push(Gust {
+                start_s: now,
+                duration_s,
+                peak_m_s: across.map(|a| a * peak),
+            })
+        });
+        self.message = format!("gust of {peak} m/s for {duration_s} s at t = {now:.2} s");
+    }
+
+    /// The sensors, if the controller does not see the true state.
+    pub fn sensors(&self) -> Option<&Sensors> {
+        self.sim.disturbances.as_ref()?.sensors.as_ref()
+    }
+
+    /// The noise as a multiple of the `mocap` preset (0: none).
+    pub fn noise_scale(&self) -> f64 {
+        self.sensors().map_or(0.0, |s| {
+            let m = NoiseLevels::MOCAP.position_m;
+            s.noise.position_m / m
+        })
+    }
+
+    /// The measurement delay, ms.
+    pub fn delay_ms(&self) -> f64 {
+        self.sensors().map_or(0.0, |s| s.delay_s() * 1e3)
+    }
+
+    fn rebuild_sensors(&mut self, noise: NoiseLevels, delay_steps: usize) {
+        let dt = self.sim.plant_dt_s;
+        let (q, dq): (Q, Q) = (self.state.plant.q, self.state.plant.dq);
+        let (d, s) = self.disturbances_mut();
+        let (bias, seed) = d
+            .sensors
+            .as_ref()
+            .map_or((Default::default(), 0), |m| (m.bias, m.seed));
+        if noise == NoiseLevels::NONE && delay_steps == 0 && bias == Default::default() {
+            d.sensors = None;
+            s.sensors = None;
+            return;
+        }
+        let m = Sensors::new(noise, bias, delay_steps, dt, seed);
+        if s.sensors.is_none() {
+            s.sensors = Some(m.start(&q, &dq));
+        }
+        d.sensors = Some(m);
+    }
+
+    /// Sensor noise as a multiple of the `mocap` preset, in [0, 10].
+    pub fn set_noise_scale(&mut self, k: f64) -> Result<(), String> {
+        if !(k.is_finite() && (0.0..=10.0).contains(&k)) {
+            return Err(format!("noise: the scale must be in [0, 10], got {k}"));
+        }
+        let delay = self.sensors().map_or(0, |s| s.delay_steps);
+        self.rebuild_sensors(NoiseLevels::MOCAP.scaled(k), delay);
+        self.message = format!("sensor noise {k:.2} x mocap");
+        Ok(())
+    }
+
+    /// The measurement delay, ms, in [0, 200] (rounded to whole plant steps).
+    pub fn set_delay_ms(&mut self, ms: f64) -> Result<(), String> {
+        if !(ms.is_finite() && (0.0..=200.0).contains(&ms)) {
+            return Err(format!("delay: must be in [0, 200] ms, got {ms}"));
+        }
+        let steps = (ms * 1e-3 / self.sim.plant_dt_s).round() as usize;
+        let noise = self.sensors().map_or(NoiseLevels::NONE, |s| s.noise);
+        self.rebuild_sensors(noise, steps);
+        self.message = format!("measurement delay {:.0} ms", self.delay_ms());
+        Ok(())
+    }
+
+    /// Each rotor's effectiveness now.
+    pub fn rotor_effectiveness(&self) -> [f64; 4] {
+        self.sim.air(&self.state).rotor_effectiveness
+    }
+
+    /// Rotor `rotor` (1 to 4) at `effectiveness` in [0, 1] from now on.
+    pub fn set_rotor_effectiveness(&mut self, rotor: u8, effectiveness: f64) -> Result<(), String> {
+        let fault = RotorFault {
+            rotor,
+            effectiveness,
+            start_s: self.state.plant.time_s,
+        };
+        fault
+            .check(f64::INFINITY)
+            .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
+        let (d, _) = self.disturbances_mut();
+        d.faults.push(fault);
+        self.message = format!("rotor {rotor} at {:.0}% from now", effectiveness * 100.0);
+        Ok(())
+    }
+
+    /// Start (or move) a push by hand: a spring from the vehicle's point `at` to
+    /// `anchor_world_m` ([`crate::disturbance::spring`]).
+    pub fn hold_push(&mut self, at: PushPoint, anchor_world_m: [f64; 3]) {
+        if anchor_world_m.iter().any(|v| !v.is_finite()) {
+            return;
+        }
+        let (_, s) = self.disturbances_mut();
+        s.spring = Some(SpringPush { at, anchor_world_m });
+    }
+
+    /// Let go of the push.
+    pub fn release_push(&mut self) {
+        if let Some(s) = &mut self.state.disturbance {
+            s.spring = None;
+        }
+    }
+
+    /// The push held by hand, if any.
+    pub fn held_push(&self) -> Option<&SpringPush> {
+        self.state.disturbance.as_ref()?.spring.as_ref()
+    }
+
+    /// The total external force the pushes apply now, {E}, N.
+    pub fn applied_force_n(&self) -> [f64; 3] {
+        self.sim.air(&self.state).total_push_n()
+    }
+}
