@@ -339,3 +339,116 @@ fn destabilizing_gains_crash_and_reset_with_defaults_recovers() {
         s.state.plant.status
     );
 }
+
+fn flying_app() -> QmsApp {
+    let mut session = Session::new(Scenario::paper());
+    session.playing = true;
+    QmsApp::with_session(session, false)
+}
+
+/// The Disturbances panel: a 4 m/s wind and rotor 2 at 70% set from its sliders reach the
+/// session, the vehicle is blown downwind (against the same flight in calm air), and reset
+/// brings back the scenario's calm.
+#[test]
+fn wind_and_a_fault_from_the_panel_move_the_vehicle() {
+    let mut calm = harness(flying_app());
+    let mut h = harness(flying_app());
+    h.run_steps(2);
+    h.get_by_label("Disturbances").click();
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::Slider, "wind (m/s)")
+        .set_value_accesskit(4.0);
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::Slider, "rotor 2")
+        .set_value_accesskit(0.7);
+    h.run_steps(2);
+    let s = &h.state().session;
+    assert!(
+        (s.wind_mean_m_s()[0] - 4.0).abs() < 1e-9,
+        "{:?}",
+        s.wind_mean_m_s()
+    );
+    assert_eq!(s.rotor_effectiveness(), [1.0, 0.7, 1.0, 1.0]);
+    assert!(
+        h.query_by_label_contains("air at the vehicle 4.0")
+            .is_some()
+    );
+    for _ in 0..100 {
+        calm.step();
+        h.step();
+    }
+    let (x_calm, x_windy) = (
+        calm.state().session.state.plant.q[0],
+        h.state().session.state.plant.q[0],
+    );
+    assert!(h.state().session.state.plant.status.is_running());
+    assert!(
+        x_windy > x_calm + 0.01,
+        "downwind: {x_windy} vs calm {x_calm}"
+    );
+    let hook = h.state().state_json();
+    assert_eq!(hook["disturbances"]["wind_mean_m_s"][0], 4.0);
+    assert_eq!(hook["disturbances"]["rotor_effectiveness"][1], 0.7);
+    h.state_mut().session.reset();
+    h.run_steps(2);
+    assert!(h.state().session.sim.disturbances.is_none());
+}
+
+/// Ctrl + drag on the vehicle pulls it with the spring towards the cursor, the status line
+/// shows the force in newtons, and letting go drops the force.
+#[test]
+fn ctrl_drag_on_the_vehicle_pushes_it() {
+    use eframe::egui::{Event, Modifiers, PointerButton, Pos2, vec2};
+    let mut h = harness(flying_app());
+    h.run_steps(2);
+    let body = h.state().body_screen.expect("the body is on screen");
+    let yaw0 = h.state().camera.yaw_rad;
+    let ctrl = Modifiers {
+        ctrl: true,
+        ..Modifiers::NONE
+    };
+    // Ctrl held down (as a backend reports it), then the press on the body.
+    h.event(Event::ModifiersChanged(ctrl));
+    h.event(Event::PointerMoved(body));
+    h.event(Event::PointerButton {
+        pos: body,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: ctrl,
+    });
+    h.step();
+    let to = body + vec2(-80.0, 0.0);
+    for k in 1..=8 {
+        h.event(Event::PointerMoved(body + vec2(-10.0 * k as f32, 0.0)));
+        h.step();
+    }
+    let s = &h.state().session;
+    let held = s.held_push().expect("a push is held");
+    assert_eq!(held.at, qms::disturbance::PushPoint::Body);
+    let f = s.applied_force_n();
+    let n = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+    assert!(n > 0.5, "force {f:?}");
+    assert!(h.query_by_label_contains("pushing the body").is_some());
+    let y0 = h.state().session.state.plant.q;
+    for _ in 0..20 {
+        h.step();
+    }
+    let moved = h.state().session.state.plant.q;
+    let dmoved = Vec3::new(moved[0] - y0[0], moved[1] - y0[1], moved[2] - y0[2]);
+    assert!(
+        dmoved.dot(&Vec3::new(f[0], f[1], f[2])) > 0.0,
+        "moved {dmoved:?} along the force {f:?}"
+    );
+    h.event(Event::PointerButton {
+        pos: Pos2::new(to.x, to.y),
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: ctrl,
+    });
+    h.step();
+    h.step();
+    assert!(h.state().session.held_push().is_none());
+    assert_eq!(h.state().session.applied_force_n(), [0.0; 3]);
+    // The drag pushed; it did not orbit the camera.
+    assert_eq!(h.state().camera.yaw_rad, yaw0);
+}

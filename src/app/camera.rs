@@ -50,7 +50,25 @@ impl Ray {
     }
 }
 
+impl Ray {
+    /// Where the ray meets the plane through `point` with normal `normal`, if in front of the
+    /// camera.
+    pub fn hit_plane(&self, point: &Vector3<f64>, normal: &Vector3<f64>) -> Option<Vector3<f64>> {
+        let d = self.dir.dot(normal);
+        if d.abs() < 1e-9 {
+            return None;
+        }
+        let t = (point - self.origin).dot(normal) / d;
+        (t > 0.0).then(|| self.origin + self.dir * t)
+    }
+}
+
 impl OrbitCamera {
+    /// The unit direction the camera looks along, world.
+    pub fn forward(&self) -> Vector3<f64> {
+        (Vector3::from(self.target) - self.eye()).normalize()
+    }
+
     /// Camera position, world.
     pub fn eye(&self) -> Vector3<f64> {
         let (sy, cy) = self.yaw_rad.sin_cos();

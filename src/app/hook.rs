@@ -88,6 +88,29 @@ impl QmsApp {
                 "body": pos(self.body_screen),
             },
             "widgets": widgets,
+            "disturbances": self.disturbances_json(),
+        })
+    }
+
+    /// The live disturbance settings and what they do now.
+    fn disturbances_json(&self) -> Value {
+        let s = &self.session;
+        let air = s.sim.air(&s.state);
+        json!({
+            "active": s.sim.disturbances.is_some(),
+            "drag": s.sim.plant.drag.is_some(),
+            "wind_mean_m_s": s.wind_mean_m_s(),
+            "wind_at_vehicle_m_s": air.wind_m_s,
+            "turbulence_wind20_m_s": s.turbulence_wind20_m_s(),
+            "noise_scale": s.noise_scale(),
+            "delay_ms": s.delay_ms(),
+            "rotor_effectiveness": air.rotor_effectiveness,
+            "applied_force_n": air.total_push_n(),
+            "held_push": s.held_push().map(|p| json!({
+                "at": p.at,
+                "anchor_world_m": p.anchor_world_m,
+            })),
+            "ee_screen": pos(self.ee_screen),
         })
     }
 }

@@ -8,7 +8,9 @@
 pub mod camera;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod capture;
+mod disturbances_panel;
 mod hook;
+pub mod push;
 pub mod render;
 pub mod scene;
 
@@ -130,6 +132,10 @@ pub struct QmsApp {
     pub follow: bool,
     visuals: Visuals,
     dragging_target: bool,
+    /// The push held by Ctrl-drag, if any.
+    push_grab: Option<push::Grab>,
+    /// The wind direction the panel shows (kept while the wind is calm), degrees.
+    wind_heading_deg: f64,
     plot_vars: [bool; PLOT_VARS.len()],
     plots_paused: bool,
     frozen: Option<Vec<crate::run::Sample>>,
@@ -150,6 +156,8 @@ pub struct QmsApp {
     pub target_screen: Option<egui::Pos2>,
     /// Where the vehicle's body centre was drawn last frame.
     pub body_screen: Option<egui::Pos2>,
+    /// Where the gripper was drawn last frame.
+    pub ee_screen: Option<egui::Pos2>,
     /// Frames drawn so far.
     pub frames: u64,
     /// Rectangles of the widgets end-to-end tests press, by name ("controller/fmrlc",
@@ -224,6 +232,9 @@ impl QmsApp {
             follow: false,
             visuals: Visuals::default(),
             dragging_target: false,
+            push_grab: None,
+            wind_heading_deg: 0.0,
+            ee_screen: None,
             plot_vars,
             plots_paused: false,
             frozen: None,
@@ -348,6 +359,20 @@ impl QmsApp {
                 self.session.kind.name().to_uppercase()
             ));
             ui.separator();
+            if let Some(held) = self.session.held_push() {
+                let f = self.session.applied_force_n();
+                let n = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+                let at = match held.at {
+                    crate::disturbance::PushPoint::Body => "the body",
+                    crate::disturbance::PushPoint::EndEffector => "the gripper",
+                };
+                ui.label(
+                    RichText::new(format!("pushing {at}: {n:.1} N"))
+                        .color(Color32::from_rgb(230, 120, 20))
+                        .strong(),
+                );
+                ui.separator();
+            }
             let stopped = match &st.status {
                 SimStatus::Running => None,
                 SimStatus::Crashed { time_s, reason } => Some(("CRASHED", *time_s, reason.clone())),
@@ -489,6 +514,12 @@ impl QmsApp {
             self.widgets.insert("button/pick".into(), pick.rect);
             self.widgets.insert("button/place".into(), place.rect);
         });
+        ui.separator();
+        let header = egui::CollapsingHeader::new(RichText::new("Disturbances").heading())
+            .id_salt("disturbances")
+            .show(ui, |ui| self.disturbances_panel(ui));
+        self.widgets
+            .insert("disturbance/header".into(), header.header_response.rect);
         ui.separator();
         ui.heading("Files");
         ui.horizontal(|ui| {
@@ -842,6 +873,9 @@ impl QmsApp {
             .map(on_screen);
         let q = self.session.state.plant.q;
         self.body_screen = self.camera.project([q[0], q[1], q[2]], size).map(on_screen);
+        let ee = self.session.sim.ee_actual(&self.session.state).position;
+        self.ee_screen = self.camera.project(ee, size).map(on_screen);
+        let pushing = self.push_by_mouse(ui, &response, rect, size);
         // Start dragging the target when the press lands on its marker.
         // Hit-test where the button went down, not where the pointer is once the drag is
         // recognized (it may have moved past the marker by then at a low frame rate).
@@ -849,6 +883,7 @@ impl QmsApp {
             .input(|i| i.pointer.press_origin())
             .or(response.interact_pointer_pos());
         if response.drag_started_by(egui::PointerButton::Primary)
+            && !pushing
             && let (Some(pos), Some(marker)) = (press, self.target_screen)
         {
             self.dragging_target = pos.distance(marker) < 18.0;
@@ -869,7 +904,7 @@ impl QmsApp {
             }
             let rpy = self.session.target.gripper_rpy_rad;
             self.session.preview_target(p, rpy);
-        } else if response.dragged_by(egui::PointerButton::Primary) {
+        } else if response.dragged_by(egui::PointerButton::Primary) && !pushing {
             let d = response.drag_delta();
             self.camera.orbit(f64::from(d.x), f64::from(d.y));
         }
@@ -931,7 +966,8 @@ impl QmsApp {
                 Color32::RED,
             );
         }
-        let hint = "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   P: pick   L: place   Space: pause";
+        self.disturbance_overlays(&painter, rect, size);
+        let hint = "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause";
         painter.text(
             rect.left_bottom() + egui::vec2(8.0, -8.0),
             egui::Align2::LEFT_BOTTOM,
