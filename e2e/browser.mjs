@@ -253,7 +253,44 @@ async function runBackend(backend, port) {
     check.that(s.status === "running", `flying again after the reset (t = ${s.time_s.toFixed(2)} s)`);
     checkVehicle(await shot("after-reset"), s, `${backend} after the reset`);
 
-    // 9. Files in the browser: the recorded run downloads as CSV; a scenario file opens from
+    // 9. Disturbances: open the panel, set the wind by clicking its slider, push the vehicle
+    //    with Ctrl + drag (a spring to the cursor while held), let go, close the panel.
+    await click("disturbance/header");
+    s = await waitState("the Disturbances panel", (s) => Array.isArray(s.widgets["disturbance/wind_speed"]), 10);
+    const slider = s.widgets["disturbance/wind_speed"];
+    await page.mouse.move(slider[0] + 0.3 * (slider[2] - slider[0]), (slider[1] + slider[3]) / 2);
+    await sleep(350);
+    await page.mouse.down();
+    await sleep(150);
+    await page.mouse.up();
+    s = await waitState("the wind", (s) => Math.hypot(...s.disturbances.wind_mean_m_s) > 1, 10);
+    const windSpeed = Math.hypot(...s.disturbances.wind_mean_m_s);
+    check.that(s.disturbances.drag, `wind slider: ${windSpeed.toFixed(1)} m/s mean wind, drag on`);
+    const tWind = s.time_s;
+    s = await waitState("2 s in the wind", (s) => s.time_s > tWind + 2, 30);
+    check.that(s.status === "running" && Math.hypot(...s.disturbances.wind_at_vehicle_m_s) > 1, `flying in ${Math.hypot(...s.disturbances.wind_at_vehicle_m_s).toFixed(1)} m/s of wind`);
+    await shot("wind");
+    const [bx, by] = s.screen.body;
+    await page.keyboard.down("Control");
+    await page.mouse.move(bx, by);
+    await sleep(350);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) {
+      await page.mouse.move(bx - 12 * k, by);
+      await sleep(80);
+    }
+    s = await waitState("the push", (s) => s.disturbances.held_push !== null, 10);
+    const force = Math.hypot(...s.disturbances.applied_force_n);
+    check.that(s.disturbances.held_push.at === "body" && force > 0.5, `Ctrl + drag pushes the body with ${force.toFixed(1)} N`);
+    await shot("push");
+    await page.mouse.up();
+    await page.keyboard.up("Control");
+    s = await waitState("the push let go", (s) => s.disturbances.held_push === null, 10);
+    check.that(Math.hypot(...s.disturbances.applied_force_n) === 0 && s.status === "running", "released: no force, still flying");
+    await click("disturbance/header");
+    s = await waitState("the panel closed", (s) => !s.widgets["disturbance/wind_speed"], 10);
+
+    // 10. Files in the browser: the recorded run downloads as CSV; a scenario file opens from
     //    the file picker; a bad one is refused with its line and field.
     const [download] = await Promise.all([page.waitForEvent("download"), click("button/export")]);
     const csv = await readFile(await download.path(), "utf8");
@@ -284,7 +321,7 @@ async function runBackend(backend, port) {
     s = await waitState("the refusal", (s) => /bad\.toml/.test(s.message), 10);
     check.that(/^bad\.toml:\d+: field `duration_s`/.test(s.message) && s.scenario === "browser test: start elsewhere", `bad.toml refused, the open scenario kept: "${s.message}"`);
 
-    // 10. No panic, no error.
+    // 11. No panic, no error.
     check.that(s.crash === null, `no panic caught in a frame (${s.crash})`);
     check.that(errors.length === 0, `no console or page error${errors.length ? ": " + errors.join(" | ") : ""}`);
     check.measured.frames = s.frames;

@@ -246,7 +246,6 @@ fn rod_along(m: f64, axis: Vec3, length: f64) -> Inertia {
 
 /// Everything the recursions compute once per state.
 struct Kin {
-    trig: EulerTrig,
     r: Mat3,
     x1: Xform,
     x2: Xform,
@@ -313,27 +312,48 @@ impl Multibody {
     }
 
     #[inline]
-    fn kin(&self, q: &Q, dq: &Q, payload_kg: f64) -> Kin {
+    fn kin(&self, q: &Q, dq: &Q, payload_kg: f64) -> (EulerTrig, Kin) {
         let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
         let r = trig.world_from_body();
         let omega_b = trig.body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
         let v_b = r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z]));
+        let k = self.kin_body(
+            r,
+            omega_b,
+            v_b,
+            [q[idx::THETA1], q[idx::THETA2]],
+            [dq[idx::THETA1], dq[idx::THETA2]],
+            payload_kg,
+        );
+        (trig, k)
+    }
+
+    /// [`Kin`] from the base's rotation and body-frame velocities (no Euler angles).
+    #[inline]
+    fn kin_body(
+        &self,
+        r: Mat3,
+        omega_b: Vec3,
+        v_b: Vec3,
+        theta: [f64; 2],
+        dtheta: [f64; 2],
+        payload_kg: f64,
+    ) -> Kin {
         let x1 = Xform {
-            e: rot_z_transpose_mul(q[idx::THETA1], &self.tree1_rotation_t),
+            e: rot_z_transpose_mul(theta[0], &self.tree1_rotation_t),
             r: self.tree1_origin,
         };
         let x2 = Xform {
-            e: rot_z_transpose_mul(q[idx::THETA2], &self.tree2_rotation_t),
+            e: rot_z_transpose_mul(theta[1], &self.tree2_rotation_t),
             r: self.tree2_origin,
         };
         let v0 = Motion {
             ang: omega_b,
             lin: v_b,
         };
-        let v1 = x1.apply_motion(&v0) + Motion::about_z(dq[idx::THETA1]);
-        let v2 = x2.apply_motion(&v1) + Motion::about_z(dq[idx::THETA2]);
+        let v1 = x1.apply_motion(&v0) + Motion::about_z(dtheta[0]);
+        let v2 = x2.apply_motion(&v1) + Motion::about_z(dtheta[1]);
         Kin {
-            trig,
             r,
             x1,
             x2,
@@ -369,14 +389,14 @@ impl Multibody {
 
     /// `C_u` (recursive Newton-Euler with zero acceleration, gravity as base acceleration).
     #[inline(always)]
-    fn bias_u(&self, k: &Kin, dq: &Q) -> [f64; 8] {
+    fn bias_u(&self, k: &Kin, dtheta: [f64; 2]) -> [f64; 8] {
         let g0 = k.r.tr_mul(&Vec3::new(0.0, 0.0, -self.gravity_m_s2));
         let a0 = Motion {
             ang: Vec3::zeros(),
             lin: -g0,
         };
-        let a1 = k.x1.apply_motion(&a0) + k.v1.cross_motion(&Motion::about_z(dq[idx::THETA1]));
-        let a2 = k.x2.apply_motion(&a1) + k.v2.cross_motion(&Motion::about_z(dq[idx::THETA2]));
+        let a1 = k.x1.apply_motion(&a0) + k.v1.cross_motion(&Motion::about_z(dtheta[0]));
+        let a2 = k.x2.apply_motion(&a1) + k.v2.cross_motion(&Motion::about_z(dtheta[1]));
         let f0 = self.base_inertia.mul_motion(&a0)
             + k.v0.cross_force(&self.base_inertia.mul_motion(&k.v0));
         let f1 = self.link1_inertia.mul_motion(&a1)
@@ -438,14 +458,40 @@ impl Multibody {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
-        let k = self.kin(q, dq, payload_kg);
-        if k.trig.ct.abs() < EULER_SINGULARITY_COS {
+        let (trig, k) = self.kin(q, dq, payload_kg);
+        if trig.ct.abs() < EULER_SINGULARITY_COS {
             return Err(DynamicsError::EulerSingularity {
                 theta_rad: q[idx::THETA],
             });
         }
-        let m = self.crba(&k);
-        let c = self.bias_u(&k, dq);
+        let du = self.solve_u(
+            &k,
+            [dq[idx::THETA1], dq[idx::THETA2]],
+            body_wrench,
+            joint_torques_nm,
+        )?;
+        let dv = Vec3::new(du[0], du[1], du[2]);
+        let domega = Vec3::new(du[3], du[4], du[5]);
+        let dd_pos = k.r * (dv + k.v0.ang.cross(&k.v0.lin));
+        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let dd_eta = trig.euler_acceleration(&deta, &domega);
+        Ok([
+            dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
+        ])
+    }
+
+    /// `M_u du = (w; tau) - C_u`: the accelerations in `u` order (the body's linear and
+    /// angular acceleration in body coordinates, the joints').
+    #[inline(always)]
+    fn solve_u(
+        &self,
+        k: &Kin,
+        dtheta: [f64; 2],
+        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        joint_torques_nm: [f64; 2],
+    ) -> Result<[f64; 8], DynamicsError> {
+        let m = self.crba(k);
+        let c = self.bias_u(k, dtheta);
         let w = body_wrench(&k.v0, &k.r);
         let rhs = [
             w.lin.x - c[0],
@@ -457,15 +503,54 @@ impl Multibody {
             joint_torques_nm[0] - c[6],
             joint_torques_nm[1] - c[7],
         ];
-        let du = m.solve(&rhs).ok_or(DynamicsError::NotPositiveDefinite)?;
-        let dv = Vec3::new(du[0], du[1], du[2]);
-        let domega = Vec3::new(du[3], du[4], du[5]);
-        let dd_pos = k.r * (dv + k.v0.ang.cross(&k.v0.lin));
-        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
-        let dd_eta = k.trig.euler_acceleration(&deta, &domega);
-        Ok([
-            dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
-        ])
+        m.solve(&rhs).ok_or(DynamicsError::NotPositiveDefinite)
+    }
+
+    /// Forward dynamics in the body's own coordinates, for any attitude (no Euler angles, so
+    /// no singularity): from `world_from_body`, the joint angles and
+    /// `u = (v_B, omega_B, dtheta1, dtheta2)` (the body's velocity and angular velocity in
+    /// {B}), the derivative `du/dt` in the same order. The floating base on SO(3)
+    /// ([`crate::plant`]) integrates with it.
+    #[inline]
+    pub fn forward_dynamics_body(
+        &self,
+        world_from_body: &Mat3,
+        theta: [f64; 2],
+        u: &[f64; 8],
+        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+    ) -> Result<[f64; 8], DynamicsError> {
+        let k = self.kin_body(
+            *world_from_body,
+            Vec3::new(u[3], u[4], u[5]),
+            Vec3::new(u[0], u[1], u[2]),
+            theta,
+            [u[6], u[7]],
+            payload_kg,
+        );
+        self.solve_u(&k, [u[6], u[7]], body_wrench, joint_torques_nm)
+    }
+
+    /// [`Multibody::invariants`] of a state given by the base's pose, the joint angles and
+    /// `u` (as [`Multibody::forward_dynamics_body`] takes it).
+    pub fn invariants_body(
+        &self,
+        world_from_body: &Mat3,
+        position_m: &Vec3,
+        theta: [f64; 2],
+        u: &[f64; 8],
+        payload_kg: f64,
+    ) -> Invariants {
+        let k = self.kin_body(
+            *world_from_body,
+            Vec3::new(u[3], u[4], u[5]),
+            Vec3::new(u[0], u[1], u[2]),
+            theta,
+            [u[6], u[7]],
+            payload_kg,
+        );
+        self.invariants_of(&self.bodies_of(&k, *position_m))
     }
 
     /// `S(q) = blockdiag(R^T, Jv, I_2)`, so that `u = S dq`.
@@ -487,7 +572,7 @@ impl Multibody {
 
     /// The generalized mass matrix `M(q)` in `ddq` (`M(q) ddq + h(q, dq) = tau`).
     pub fn mass_matrix(&self, q: &Q, payload_kg: f64) -> Mat8 {
-        let k = self.kin(q, &[0.0; 8], payload_kg);
+        let (_, k) = self.kin(q, &[0.0; 8], payload_kg);
         let s = Self::velocity_map(q);
         s.transpose() * self.crba(&k).assemble() * s
     }
@@ -499,8 +584,11 @@ impl Multibody {
 
     /// Pose, velocity and inertia of the three bodies (base, link 1, link 2 with payload).
     pub fn body_states(&self, q: &Q, dq: &Q, payload_kg: f64) -> [BodyState; 3] {
-        let k = self.kin(q, dq, payload_kg);
-        let p0 = Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]);
+        let (_, k) = self.kin(q, dq, payload_kg);
+        self.bodies_of(&k, Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]))
+    }
+
+    fn bodies_of(&self, k: &Kin, p0: Vec3) -> [BodyState; 3] {
         let r1 = k.r * k.x1.e.transpose();
         let p1 = k.r * k.x1.r + p0;
         let r2 = r1 * k.x2.e.transpose();
@@ -529,7 +617,10 @@ impl Multibody {
 
     /// Energy, momentum and centre of mass.
     pub fn invariants(&self, q: &Q, dq: &Q, payload_kg: f64) -> Invariants {
-        let bodies = self.body_states(q, dq, payload_kg);
+        self.invariants_of(&self.body_states(q, dq, payload_kg))
+    }
+
+    fn invariants_of(&self, bodies: &[BodyState; 3]) -> Invariants {
         let mut out = Invariants {
             kinetic_j: 0.0,
             potential_j: 0.0,
@@ -538,7 +629,7 @@ impl Multibody {
             com_world_m: Vec3::zeros(),
             mass_kg: 0.0,
         };
-        for b in &bodies {
+        for b in bodies {
             let i = &b.inertia;
             let v = &b.velocity;
             let momentum = i.mul_motion(v);

@@ -378,3 +378,117 @@ mod tests {
         assert!((wrap_angle(7.0) - (7.0 - 2.0 * std::f64::consts::PI)).abs() < 1e-12);
     }
 }
+
+/// A unit quaternion `[w, x, y, z]` of a rotation (Shepperd's method: the largest of the four
+/// square roots, so it is accurate for every rotation).
+pub fn quat_from_rotation(r: &Mat3) -> [f64; 4] {
+    let (m00, m11, m22) = (r[(0, 0)], r[(1, 1)], r[(2, 2)]);
+    let trace = m00 + m11 + m22;
+    let q = if trace >= m00.max(m11).max(m22) {
+        let s = (1.0 + trace).sqrt() * 2.0;
+        [
+            0.25 * s,
+            (r[(2, 1)] - r[(1, 2)]) / s,
+            (r[(0, 2)] - r[(2, 0)]) / s,
+            (r[(1, 0)] - r[(0, 1)]) / s,
+        ]
+    } else if m00 >= m11 && m00 >= m22 {
+        let s = (1.0 + m00 - m11 - m22).sqrt() * 2.0;
+        [
+            (r[(2, 1)] - r[(1, 2)]) / s,
+            0.25 * s,
+            (r[(0, 1)] + r[(1, 0)]) / s,
+            (r[(0, 2)] + r[(2, 0)]) / s,
+        ]
+    } else if m11 >= m22 {
+        let s = (1.0 + m11 - m00 - m22).sqrt() * 2.0;
+        [
+            (r[(0, 2)] - r[(2, 0)]) / s,
+            (r[(0, 1)] + r[(1, 0)]) / s,
+            0.25 * s,
+            (r[(1, 2)] + r[(2, 1)]) / s,
+        ]
+    } else {
+        let s = (1.0 + m22 - m00 - m11).sqrt() * 2.0;
+        [
+            (r[(1, 0)] - r[(0, 1)]) / s,
+            (r[(0, 2)] + r[(2, 0)]) / s,
+            (r[(1, 2)] + r[(2, 1)]) / s,
+            0.25 * s,
+        ]
+    };
+    quat_normalized(&q)
+}
+
+/// The quaternion scaled to unit length.
+pub fn quat_normalized(q: &[f64; 4]) -> [f64; 4] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    q.map(|c| c / n)
+}
+
+/// The rotation of a unit quaternion `[w, x, y, z]` (`world_from_body` for the base's).
+pub fn rotation_from_quat(q: &[f64; 4]) -> Mat3 {
+    let [w, x, y, z] = *q;
+    Mat3::new(
+        1.0 - 2.0 * (y * y + z * z),
+        2.0 * (x * y - w * z),
+        2.0 * (x * z + w * y),
+        2.0 * (x * y + w * z),
+        1.0 - 2.0 * (x * x + z * z),
+        2.0 * (y * z - w * x),
+        2.0 * (x * z - w * y),
+        2.0 * (y * z + w * x),
+        1.0 - 2.0 * (x * x + y * y),
+    )
+}
+
+/// `dq/dt = q (0, omega_B) / 2`: the quaternion's rate for the body angular velocity
+/// `omega_B` (in body coordinates).
+pub fn quat_rate(q: &[f64; 4], omega_body: &Vec3) -> [f64; 4] {
+    let [w, x, y, z] = *q;
+    let (p, r, s) = (omega_body.x, omega_body.y, omega_body.z);
+    [
+        0.5 * (-x * p - y * r - z * s),
+        0.5 * (w * p + y * s - z * r),
+        0.5 * (w * r + z * p - x * s),
+        0.5 * (w * s + x * r - y * p),
+    ]
+}
+
+#[cfg(test)]
+mod quat_tests {
+    use super::*;
+
+    #[test]
+    fn quaternions_round_trip_every_rotation() {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        for (phi, theta, psi) in [
+            (0.0, 0.0, 0.0),
+            (0.3, -1.2, 2.9),
+            (3.0, FRAC_PI_2 - 1e-4, -3.1),
+            (-2.0, 0.1, PI - 1e-5),
+            (1.0, -FRAC_PI_2 + 1e-7, 0.5),
+        ] {
+            let r = world_from_body_rotation(phi, theta, psi);
+            let q = quat_from_rotation(&r);
+            assert!(
+                (rotation_from_quat(&q) - r).abs().max() < 1e-14,
+                "{phi} {theta} {psi}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_quaternion_rate_is_the_rotation_rate() {
+        // d/dt R = R [omega]x; compare a small step of each.
+        let r = world_from_body_rotation(0.4, -0.7, 1.1);
+        let q = quat_from_rotation(&r);
+        let omega = Vec3::new(0.3, -1.1, 0.7);
+        let h = 1e-7;
+        let dq = quat_rate(&q, &omega);
+        let stepped = std::array::from_fn(|i| q[i] + h * dq[i]);
+        let from_q = (rotation_from_quat(&stepped) - r) / h;
+        let want = r * skew(&omega);
+        assert!((from_q - want).abs().max() < 1e-6, "{from_q} {want}");
+    }
+}

@@ -35,6 +35,9 @@ pub enum PayloadError {
     /// The state is stopped.
     #[error("the simulation is stopped ({0})")]
     Stopped(String),
+    /// The vehicle is tipped over (its attitude on SO(3)): no grasp.
+    #[error("the vehicle is tipped over (pitch {0:.1} deg): no pick while tumbling")]
+    Tumbling(f64),
     /// The mass matrix could not be factored (non-finite state).
     #[error("the mass matrix is singular at this state")]
     Singular,
@@ -50,6 +53,9 @@ pub fn attach(mb: &Multibody, state: &mut PlantState, mass_kg: f64) -> Result<()
     }
     if !(mass_kg.is_finite() && mass_kg > 0.0) {
         return Err(PayloadError::BadMass(mass_kg));
+    }
+    if state.so3.is_some() {
+        return Err(PayloadError::Tumbling(state.q[4].to_degrees()));
     }
     let p_before = mb.generalized_momentum(&state.q, &state.dq, 0.0);
     let m_after = mb.mass_matrix(&state.q, mass_kg);

@@ -8,7 +8,7 @@
 
 use crate::disturbance::DragModel;
 use crate::dynamics::{DynamicsError, Multibody};
-use crate::frames::{Pose, Vec3};
+use crate::frames::{Mat3, Pose, Vec3};
 use crate::integrator::rk4_step;
 use crate::kinematics::{Q, idx};
 use crate::math;
@@ -105,6 +105,60 @@ pub struct PlantState {
     pub payload_kg: f64,
     /// Running, diverged or crashed.
     pub status: SimStatus,
+    /// The floating base's attitude on SO(3) while the vehicle is tilted far ([`So3Base`]);
+    /// `None` in the Euler chart (every flight of the paper).
+    pub so3: Option<So3Base>,
+}
+
+/// The base's attitude as a unit quaternion and its body angular velocity: the state of the
+/// attitude while the pitch is beyond the Euler chart's good region (MODEL.md, "Tumbles").
+/// `q` and `dq` then carry the Euler angles and rates read from it (the output, the
+/// controller's view, the files); near pitch +-90 degrees the Euler rates grow without bound
+/// while this stays regular.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct So3Base {
+    /// `world_from_body` as `[w, x, y, z]`.
+    pub quat_wxyz: [f64; 4],
+    /// Body angular velocity in {B}, rad/s.
+    pub omega_body_rad_s: [f64; 3],
+}
+
+/// The plant leaves the Euler chart for SO(3) when `|cos theta|` falls below this (pitch
+/// beyond 60 degrees)...
+pub const SO3_ENTER_COS: f64 = 0.5;
+/// ...and returns when it rises above this (pitch within 45 degrees).
+pub const SO3_LEAVE_COS: f64 = 0.707;
+
+impl So3Base {
+    /// The attitude of Euler angles and rates (exact wherever `Jv` is regular).
+    pub fn from_euler(q: &Q, dq: &Q) -> Self {
+        let trig = crate::frames::EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let omega = trig.body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
+        Self {
+            quat_wxyz: crate::frames::quat_from_rotation(&trig.world_from_body()),
+            omega_body_rad_s: [omega.x, omega.y, omega.z],
+        }
+    }
+
+    /// Write the Euler angles and rates of this attitude into `q` and `dq`, `phi` and `psi`
+    /// continued from their previous values (no jump of 2 pi).
+    pub fn write_euler(&self, q: &mut Q, dq: &mut Q) {
+        let r = crate::frames::rotation_from_quat(&self.quat_wxyz);
+        let eta = crate::frames::euler_zyx_from_rotation(&r);
+        let phi = q[idx::PHI] + crate::frames::wrap_angle(eta.x - q[idx::PHI]);
+        let psi = q[idx::PSI] + crate::frames::wrap_angle(eta.z - q[idx::PSI]);
+        q[idx::PHI] = phi;
+        q[idx::THETA] = eta.y;
+        q[idx::PSI] = psi;
+        let trig = crate::frames::EulerTrig::new(phi, eta.y, psi);
+        if trig.ct.abs() > 1e-9 {
+            let [wx, wy, wz] = self.omega_body_rad_s;
+            let deta = trig.jv_inverse() * Vec3::new(wx, wy, wz);
+            dq[idx::PHI] = deta.x;
+            dq[idx::THETA] = deta.y;
+            dq[idx::PSI] = deta.z;
+        }
+    }
 }
 
 impl PlantState {
@@ -117,6 +171,7 @@ impl PlantState {
             rotor_speeds_rad_s: [0.0; 4],
             payload_kg: 0.0,
             status: SimStatus::Running,
+            so3: None,
         }
     }
 
@@ -262,48 +317,181 @@ impl Plant {
                 payload_kg,
             );
         }
-        // A push at the end effector: the generalized force J_ee^T F in the dynamics' velocity
-        // coordinates u = (v_B, omega_B, dtheta1, dtheta2): F and p x F on the body, and
-        // (dp/dtheta_i) . F on joint i (p: the gripper's point in {B}).
-        let mut joint_torques = joint_torques_nm;
-        let mut ee_wrench = None;
-        if air.push_ee_force_world_n != [0.0; 3] {
+        let (joint_torques, ee_wrench) = if air.push_ee_force_world_n == [0.0; 3] {
+            ([0.0; 2], None)
+        } else {
             let r =
                 crate::frames::world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
-            let f_b = r.transpose() * Vec3::from(air.push_ee_force_world_n);
-            let (p, dp1, dp2) = self
-                .multibody
-                .geometry
-                .ee_point_and_partials(q[idx::THETA1], q[idx::THETA2]);
-            joint_torques[0] += dp1.dot(&f_b);
-            joint_torques[1] += dp2.dot(&f_b);
-            ee_wrench = Some((f_b, p.cross(&f_b)));
-        }
+            self.ee_push(&r, [q[idx::THETA1], q[idx::THETA2]], air)
+        };
+        let joint_torques = [
+            joint_torques_nm[0] + joint_torques[0],
+            joint_torques_nm[1] + joint_torques[1],
+        ];
         self.multibody.forward_dynamics_with_motion(
             q,
             dq,
             |v, world_from_body| {
-                let mut w = self.rotors.body_wrench_scaled(
-                    rotor_speeds_rad_s,
-                    &air.rotor_effectiveness,
-                    &v.ang,
-                );
-                let body_from_world = world_from_body.transpose();
-                if let Some(drag) = &self.drag {
-                    let airspeed = v.lin - body_from_world * Vec3::from(air.wind_m_s);
-                    w.lin += drag.force_body_n(&airspeed, rotor_speeds_rad_s);
-                }
-                w.lin += body_from_world * Vec3::from(air.push_force_world_n);
-                w.ang += body_from_world * Vec3::from(air.push_moment_world_nm);
-                if let Some((f_ee, m_ee)) = ee_wrench {
-                    w.lin += f_ee;
-                    w.ang += m_ee;
-                }
-                w
+                self.wrench_in(rotor_speeds_rad_s, air, ee_wrench, v, world_from_body)
             },
             joint_torques,
             payload_kg,
         )
+    }
+
+    /// A push at the end effector as the generalized force `J_ee^T F` in the dynamics'
+    /// velocity coordinates `u = (v_B, omega_B, dtheta1, dtheta2)`: the joint torques
+    /// `(dp/dtheta_i) . F`, and `F` and `p x F` on the body (`p`: the gripper's point in
+    /// {B}, `F` in {B}).
+    fn ee_push(
+        &self,
+        world_from_body: &Mat3,
+        theta: [f64; 2],
+        air: &Air,
+    ) -> ([f64; 2], Option<(Vec3, Vec3)>) {
+        if air.push_ee_force_world_n == [0.0; 3] {
+            return ([0.0; 2], None);
+        }
+        let f_b = world_from_body.transpose() * Vec3::from(air.push_ee_force_world_n);
+        let (p, dp1, dp2) = self
+            .multibody
+            .geometry
+            .ee_point_and_partials(theta[0], theta[1]);
+        ([dp1.dot(&f_b), dp2.dot(&f_b)], Some((f_b, p.cross(&f_b))))
+    }
+
+    /// The wrench on the body (body coordinates, at its origin) in `air`: the rotors (with
+    /// their effectiveness), drag on the airspeed, the pushes.
+    fn wrench_in(
+        &self,
+        rotor_speeds_rad_s: &[f64; 4],
+        air: &Air,
+        ee_wrench: Option<(Vec3, Vec3)>,
+        v: &crate::spatial::Motion,
+        world_from_body: &Mat3,
+    ) -> crate::spatial::Force {
+        let mut w =
+            self.rotors
+                .body_wrench_scaled(rotor_speeds_rad_s, &air.rotor_effectiveness, &v.ang);
+        let body_from_world = world_from_body.transpose();
+        if let Some(drag) = &self.drag {
+            let airspeed = v.lin - body_from_world * Vec3::from(air.wind_m_s);
+            w.lin += drag.force_body_n(&airspeed, rotor_speeds_rad_s);
+        }
+        w.lin += body_from_world * Vec3::from(air.push_force_world_n);
+        w.ang += body_from_world * Vec3::from(air.push_moment_world_nm);
+        if let Some((f_ee, m_ee)) = ee_wrench {
+            w.lin += f_ee;
+            w.ang += m_ee;
+        }
+        w
+    }
+
+    /// Energy, momentum and centre of mass of a state (from its SO(3) attitude when it has
+    /// one).
+    pub fn invariants(&self, s: &PlantState) -> crate::dynamics::Invariants {
+        match &s.so3 {
+            None => self.multibody.invariants(&s.q, &s.dq, s.payload_kg),
+            Some(b) => {
+                let r = crate::frames::rotation_from_quat(&b.quat_wxyz);
+                let v_b = r.transpose() * Vec3::new(s.dq[idx::X], s.dq[idx::Y], s.dq[idx::Z]);
+                let [wx, wy, wz] = b.omega_body_rad_s;
+                let u = [
+                    v_b.x,
+                    v_b.y,
+                    v_b.z,
+                    wx,
+                    wy,
+                    wz,
+                    s.dq[idx::THETA1],
+                    s.dq[idx::THETA2],
+                ];
+                self.multibody.invariants_body(
+                    &r,
+                    &Vec3::new(s.q[idx::X], s.q[idx::Y], s.q[idx::Z]),
+                    [s.q[idx::THETA1], s.q[idx::THETA2]],
+                    &u,
+                    s.payload_kg,
+                )
+            }
+        }
+    }
+
+    /// One RK4 step with the attitude on SO(3): `y = (p, quaternion, theta, v_world,
+    /// omega_B, dtheta, rotor speeds)`; the quaternion renormalized after the step.
+    fn step_so3(
+        &self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        air: &Air,
+        dt_s: f64,
+    ) -> Result<(), DynamicsError> {
+        let base = state
+            .so3
+            .unwrap_or_else(|| So3Base::from_euler(&state.q, &state.dq));
+        let cmd = input.rotor_speed_commands_rad_s;
+        let mut y = [0.0; 21];
+        y[..3].copy_from_slice(&state.q[..3]);
+        y[3..7].copy_from_slice(&base.quat_wxyz);
+        y[7..9].copy_from_slice(&state.q[6..8]);
+        y[9..12].copy_from_slice(&state.dq[..3]);
+        y[12..15].copy_from_slice(&base.omega_body_rad_s);
+        y[15..17].copy_from_slice(&state.dq[6..8]);
+        match self.lag {
+            Some(_) => y[17..].copy_from_slice(&state.rotor_speeds_rad_s),
+            None => y[17..].copy_from_slice(&cmd),
+        }
+        let payload = state.payload_kg;
+        rk4_step(&mut y, dt_s, |s: &[f64; 21]| {
+            let quat = crate::frames::quat_normalized(&[s[3], s[4], s[5], s[6]]);
+            let r = crate::frames::rotation_from_quat(&quat);
+            let theta = [s[7], s[8]];
+            let v_world = Vec3::new(s[9], s[10], s[11]);
+            let omega = Vec3::new(s[12], s[13], s[14]);
+            let v_b = r.transpose() * v_world;
+            let u = [v_b.x, v_b.y, v_b.z, omega.x, omega.y, omega.z, s[15], s[16]];
+            let w: [f64; 4] = s[17..].try_into().expect("4 rotor speeds");
+            let (extra, ee_wrench) = self.ee_push(&r, theta, air);
+            let torques = [
+                input.joint_torques_nm[0] + extra[0],
+                input.joint_torques_nm[1] + extra[1],
+            ];
+            let du = self.multibody.forward_dynamics_body(
+                &r,
+                theta,
+                &u,
+                |v, world_from_body| self.wrench_in(&w, air, ee_wrench, v, world_from_body),
+                torques,
+                payload,
+            )?;
+            let dv_world = r * (Vec3::new(du[0], du[1], du[2]) + omega.cross(&v_b));
+            let dquat = crate::frames::quat_rate(&[s[3], s[4], s[5], s[6]], &omega);
+            let mut d = [0.0; 21];
+            d[..3].copy_from_slice(&s[9..12]);
+            d[3..7].copy_from_slice(&dquat);
+            d[7..9].copy_from_slice(&s[15..17]);
+            d[9..12].copy_from_slice(&[dv_world.x, dv_world.y, dv_world.z]);
+            d[12..15].copy_from_slice(&du[3..6]);
+            d[15..17].copy_from_slice(&du[6..8]);
+            if let Some(lag) = &self.lag {
+                for i in 0..4 {
+                    d[17 + i] = lag.rate(cmd[i], w[i]);
+                }
+            }
+            Ok::<_, DynamicsError>(d)
+        })?;
+        let base = So3Base {
+            quat_wxyz: crate::frames::quat_normalized(&[y[3], y[4], y[5], y[6]]),
+            omega_body_rad_s: [y[12], y[13], y[14]],
+        };
+        state.q[..3].copy_from_slice(&y[..3]);
+        state.q[6..8].copy_from_slice(&y[7..9]);
+        state.dq[..3].copy_from_slice(&y[9..12]);
+        state.dq[6..8].copy_from_slice(&y[15..17]);
+        state.rotor_speeds_rad_s.copy_from_slice(&y[17..]);
+        base.write_euler(&mut state.q, &mut state.dq);
+        state.so3 = (math::cos(state.q[idx::THETA]).abs() < SO3_LEAVE_COS).then_some(base);
+        Ok(())
     }
 
     /// Advance `state` by `dt_s` with `input` held, in calm air. Does nothing to a stopped
@@ -348,6 +536,19 @@ impl Plant {
             return ActuatorSaturation::default();
         }
         let (input, sat) = self.saturate(input);
+        if state.so3.is_some() || math::cos(state.q[idx::THETA]).abs() < SO3_ENTER_COS {
+            // Tilted far: the attitude on SO(3) (no Euler singularity on the way over).
+            if let Err(e) = self.step_so3(state, &input, air, dt_s) {
+                state.status = SimStatus::Diverged {
+                    time_s: state.time_s,
+                    reason: e.to_string(),
+                };
+                return sat;
+            }
+            state.time_s += dt_s;
+            self.check_stop(state);
+            return sat;
+        }
         let payload = state.payload_kg;
         let cmd = input.rotor_speed_commands_rad_s;
         let mut y = [0.0; 20];
@@ -383,6 +584,12 @@ impl Plant {
         state.dq.copy_from_slice(&y[8..16]);
         state.rotor_speeds_rad_s.copy_from_slice(&y[16..]);
         state.time_s += dt_s;
+        self.check_stop(state);
+        sat
+    }
+
+    /// Stop a state that ran away or touched the ground.
+    fn check_stop(&self, state: &mut PlantState) {
         if let Some(reason) = runaway_reason(state) {
             state.status = SimStatus::Diverged {
                 time_s: state.time_s,
@@ -394,7 +601,6 @@ impl Plant {
                 reason,
             };
         }
-        sat
     }
 
     /// The points that can touch the ground, in world coordinates: body centre, four rotor
@@ -475,9 +681,23 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             ));
         }
     }
+    if let Some(w) = state.so3.as_ref().and_then(|b| {
+        b.omega_body_rad_s
+            .iter()
+            .copied()
+            .find(|w| !(w.abs() <= runaway::RATE_RAD_S))
+    }) {
+        return Some(format!(
+            "the body's angular velocity ({w:.3e} rad/s) ran beyond +-{:.0e} rad/s",
+            runaway::RATE_RAD_S
+        ));
+    }
     let cos_theta = math::cos(state.q[idx::THETA]).abs();
     let near_gimbal_lock = cos_theta < 0.1;
-    for i in 3..8 {
+    // On SO(3) the Euler rates of phi and psi may be as large as the chart makes them (they
+    // are outputs); the body rates above are the state.
+    let first = if state.so3.is_some() { 6 } else { 3 };
+    for i in first..8 {
         if state.dq[i].abs() > runaway::RATE_RAD_S {
             if near_gimbal_lock && (i == idx::PHI || i == idx::PSI) {
                 return Some(format!(
@@ -496,7 +716,7 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
             ));
         }
     }
-    if cos_theta < 1e-3 {
+    if cos_theta < 1e-3 && state.so3.is_none() {
         return Some(format!(
             "pitch theta = {:.4} rad reached the Z-Y-X Euler singularity at +-pi/2 (the vehicle flipped over)",
             state.q[idx::THETA]
