@@ -527,10 +527,12 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
         let write = |file: &str, bytes: &[u8]| write_out(&args.out, file, bytes);
         write("metrics.md", markdown.as_bytes())?;
         write("metrics.json", json.as_bytes())?;
-        qms::figures::write_figures(&args.out, &name, &traces)?;
+        let disturbed = scenario.disturbances.is_some();
+        qms::figures::write_figures(&args.out, &name, &traces, disturbed)?;
         eprintln!(
-            "qms: wrote {} (CSV per controller, fig3/fig4 PNG and SVG, metrics.md, metrics.json)",
-            args.out.display()
+            "qms: wrote {} (CSV per controller, fig3/fig4{} PNG and SVG, metrics.md, metrics.json)",
+            args.out.display(),
+            if disturbed { "/disturbances" } else { "" }
         );
     }
     if args.json {

@@ -48,11 +48,14 @@ fn ensure_font() -> Result<(), String> {
 }
 
 /// One panel: a title, a unit, and how to read desired and actual values from a sample.
+/// A shared panel shows what every compared run met (the wind, the pushes, the faults: the
+/// same in each run), drawn once in black, without a desired line.
 struct Panel {
     title: &'static str,
     unit: &'static str,
     desired: fn(&Sample) -> f64,
     actual: fn(&Sample) -> f64,
+    shared: bool,
 }
 
 const COLOURS: [RGBColor; 3] = [
@@ -68,48 +71,56 @@ fn fig3_panels() -> Vec<Panel> {
             unit: "m",
             desired: |s| s.q_desired[0],
             actual: |s| s.q[0],
+            shared: false,
         },
         Panel {
             title: "b) Y",
             unit: "m",
             desired: |s| s.q_desired[1],
             actual: |s| s.q[1],
+            shared: false,
         },
         Panel {
             title: "c) Z",
             unit: "m",
             desired: |s| s.q_desired[2],
             actual: |s| s.q[2],
+            shared: false,
         },
         Panel {
             title: "d) psi",
             unit: "rad",
             desired: |s| s.q_desired[5],
             actual: |s| s.q[5],
+            shared: false,
         },
         Panel {
             title: "e) theta1",
             unit: "rad",
             desired: |s| s.q_desired[6],
             actual: |s| s.q[6],
+            shared: false,
         },
         Panel {
             title: "f) theta2",
             unit: "rad",
             desired: |s| s.q_desired[7],
             actual: |s| s.q[7],
+            shared: false,
         },
         Panel {
             title: "g) phi",
             unit: "rad",
             desired: |s| s.q_desired[3],
             actual: |s| s.q[3],
+            shared: false,
         },
         Panel {
             title: "h) theta",
             unit: "rad",
             desired: |s| s.q_desired[4],
             actual: |s| s.q[4],
+            shared: false,
         },
     ]
 }
@@ -121,37 +132,68 @@ fn fig4_panels() -> Vec<Panel> {
             unit: "m",
             desired: |s| s.ee_desired[0],
             actual: |s| s.ee[0],
+            shared: false,
         },
         Panel {
             title: "b) end-effector y",
             unit: "m",
             desired: |s| s.ee_desired[1],
             actual: |s| s.ee[1],
+            shared: false,
         },
         Panel {
             title: "c) end-effector z",
             unit: "m",
             desired: |s| s.ee_desired[2],
             actual: |s| s.ee[2],
+            shared: false,
         },
         Panel {
             title: "d) gripper roll",
             unit: "rad",
             desired: |s| s.ee_desired[3],
             actual: |s| s.ee[3],
+            shared: false,
         },
         Panel {
             title: "e) gripper pitch",
             unit: "rad",
             desired: |s| s.ee_desired[4],
             actual: |s| s.ee[4],
+            shared: false,
         },
         Panel {
             title: "f) gripper yaw",
             unit: "rad",
             desired: |s| s.ee_desired[5],
             actual: |s| s.ee[5],
+            shared: false,
         },
+    ]
+}
+
+/// The disturbances' figure: the wind at the vehicle, the external force (the pushes), the
+/// weakest rotor's effectiveness.
+fn disturbance_panels() -> Vec<Panel> {
+    fn shared(title: &'static str, unit: &'static str, read: fn(&Sample) -> f64) -> Panel {
+        Panel {
+            title,
+            unit,
+            desired: read,
+            actual: read,
+            shared: true,
+        }
+    }
+    vec![
+        shared("a) wind x", "m/s", |s| s.wind_m_s[0]),
+        shared("b) wind y", "m/s", |s| s.wind_m_s[1]),
+        shared("c) wind z", "m/s", |s| s.wind_m_s[2]),
+        shared("d) external force x", "N", |s| s.push_force_n[0]),
+        shared("e) external force y", "N", |s| s.push_force_n[1]),
+        shared("f) external force z", "N", |s| s.push_force_n[2]),
+        shared("g) weakest rotor's effectiveness", "1", |s| {
+            s.rotor_effectiveness.iter().copied().fold(1.0, f64::min)
+        }),
     ]
 }
 
@@ -222,6 +264,17 @@ where
             )))?;
         }
     }
+    if panel.shared {
+        if let Some(r) = runs.first() {
+            let pts: Vec<(f64, f64)> = r
+                .samples
+                .iter()
+                .map(|s| (s.time_s, (panel.actual)(s)))
+                .collect();
+            chart.draw_series(LineSeries::new(pts, BLACK.stroke_width(2)))?;
+        }
+        return Ok(());
+    }
     for (k, r) in runs.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         let pts: Vec<(f64, f64)> = r
@@ -272,6 +325,19 @@ where
     root.fill(&WHITE)?;
     let (head, body) = root.split_vertically(64);
     head.draw(&Text::new(title, (20, 8), ("sans-serif", 24)))?;
+    if panels.iter().all(|p| p.shared) {
+        head.draw(&Text::new(
+            "what every compared controller met (one realization of the scenario's seeds); grey: payload pick / place",
+            (20, 40),
+            ("sans-serif", 16),
+        ))?;
+        let rows = panels.len().div_ceil(cols);
+        for (area, panel) in body.split_evenly((rows, cols)).iter().zip(panels) {
+            draw_panel(area, panel, runs)?;
+        }
+        root.present()?;
+        return Ok(());
+    }
     // The legend, once for all panels.
     let mut x = 20;
     for (k, r) in runs.iter().enumerate() {
@@ -317,11 +383,13 @@ where
     Ok(())
 }
 
-/// Write `fig3.png`, `fig3.svg`, `fig4.png`, `fig4.svg` into `dir`. Returns the paths.
+/// Write `fig3.png`, `fig3.svg`, `fig4.png`, `fig4.svg` into `dir`, and with `disturbed`
+/// (the run had disturbances) `disturbances.png` and `disturbances.svg`. Returns the paths.
 pub fn write_figures(
     dir: &Path,
     scenario_name: &str,
     runs: &[FigureTrace],
+    disturbed: bool,
 ) -> Result<Vec<PathBuf>, String> {
     ensure_font()?;
     let mut written = Vec::new();
@@ -345,7 +413,13 @@ pub fn write_figures(
             size: (1400, 1400),
         },
     ];
-    for job in jobs {
+    let extra = disturbed.then(|| Job {
+        stem: "disturbances",
+        title: format!("Disturbances: {scenario_name}"),
+        panels: disturbance_panels(),
+        size: (1400, 1400),
+    });
+    for job in jobs.into_iter().chain(extra) {
         let png = dir.join(format!("{}.png", job.stem));
         let svg = dir.join(format!("{}.svg", job.stem));
         draw_figure(

@@ -71,6 +71,8 @@ fn a_run_writes_csv_figures_and_metrics() {
         let text = std::fs::read_to_string(dir.join(f)).unwrap();
         assert!(text.contains("<svg") && text.contains("time (s)"));
     }
+    // No disturbance, no disturbance figure.
+    assert!(!dir.join("disturbances.png").exists());
     assert!(
         std::fs::read_to_string(dir.join("metrics.md"))
             .unwrap()
@@ -122,4 +124,48 @@ fn the_screenshot_flags_are_checked_before_any_window_opens() {
     assert!(!ok);
     assert!(out.is_empty(), "{out}");
     assert!(err.contains("--screenshot is for the app"), "{err}");
+}
+
+/// A disturbed run also draws the wind, the external force and the rotors over time.
+#[test]
+fn a_disturbed_run_writes_the_disturbance_figure() {
+    let dir = std::env::temp_dir().join(format!("qms-disturbed-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("windy.toml");
+    std::fs::write(
+        &file,
+        "duration_s = 6.0\n[disturbances.wind]\nmean_m_s = [2.0, 0.0, 0.0]\nturbulence = \"light\"\n\
+         [[disturbances.pushes]]\nstart_s = 2.0\nduration_s = 0.5\nforce_n = [0.0, 1.5, 0.0]\n\
+         [[disturbances.faults]]\nrotor = 4\neffectiveness = 0.9\nstart_s = 3.0\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let (ok, _, stderr) = qms(&[
+        "run",
+        file.to_str().unwrap(),
+        "--controller",
+        "ric",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    let bytes = std::fs::read(out.join("disturbances.png")).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let svg = std::fs::read_to_string(out.join("disturbances.svg")).unwrap();
+    for label in ["wind x", "external force y", "weakest rotor"] {
+        assert!(svg.contains(label), "{label}");
+    }
+    let csv = std::fs::read_to_string(out.join("ric.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|c| *c == name).unwrap();
+    let (push_y, rotor4) = (col("push_y_n"), col("rotor4_effectiveness"));
+    for line in csv.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let t = v[0];
+        let pushing = (2.0..2.5).contains(&t);
+        assert_eq!(v[push_y], if pushing { 1.5 } else { 0.0 }, "t = {t}");
+        assert_eq!(v[rotor4], if t >= 3.0 { 0.9 } else { 1.0 }, "t = {t}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
