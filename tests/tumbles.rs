@@ -109,3 +109,47 @@ fn a_tumble_ends_when_the_vehicle_hits_the_ground() {
         other => panic!("{other:?}"),
     }
 }
+
+/// Where both charts are regular, the SO(3) step and the Euler step integrate the same
+/// equations: a flight with thrust, gyroscopic moments, moving joints, wind with drag, a push
+/// at the end effector and a weak rotor, integrated for 1 s on SO(3) (forced at every step)
+/// and in Euler angles, agree to RK4's truncation error.
+#[test]
+fn on_so3_and_in_euler_angles_the_same_flight() {
+    use qms::plant::{Air, So3Base};
+    use qms::rotors::Mixer;
+    let plant = Plant::new(Params::default()).unwrap().with_drag();
+    let mixer = Mixer::new(&plant.rotors).unwrap();
+    let input = PlantInput {
+        rotor_speed_commands_rad_s: mixer.mix(13.5, [0.02, -0.01, 0.005]).speeds_rad_s,
+        joint_torques_nm: [0.05, -0.02],
+    };
+    let air = Air {
+        wind_m_s: [2.0, -1.0, 0.3],
+        push_ee_force_world_n: [0.5, 0.8, -0.3],
+        rotor_effectiveness: [1.0, 0.9, 1.0, 1.0],
+        ..Air::CALM
+    };
+    let mut euler = PlantState::at_rest([0.1, 0.2, 5.0, 0.2, -0.3, 0.7, 1.2, 0.3]);
+    euler.dq = [0.4, -0.2, 0.1, 0.3, 0.5, -0.4, 0.6, -0.9];
+    let mut so3 = euler.clone();
+    for _ in 0..1000 {
+        plant.step_in(&mut euler, &input, &air, 1e-3);
+        so3.so3 = Some(So3Base::from_euler(&so3.q, &so3.dq));
+        plant.step_in(&mut so3, &input, &air, 1e-3);
+    }
+    assert!(euler.status.is_running() && so3.status.is_running());
+    assert!(euler.so3.is_none(), "the Euler run stayed in its chart");
+    for i in 0..8 {
+        assert!(
+            (euler.q[i] - so3.q[i]).abs() < 1e-9 && (euler.dq[i] - so3.dq[i]).abs() < 1e-8,
+            "coordinate {i}: q {} vs {}, dq {} vs {}",
+            euler.q[i],
+            so3.q[i],
+            euler.dq[i],
+            so3.dq[i]
+        );
+    }
+    // And they moved: this is not a state at rest.
+    assert!((euler.q[5] - 0.7).abs() > 0.1);
+}
