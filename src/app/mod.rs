@@ -30,7 +30,7 @@ struct PlotVar {
     read: fn(&crate::run::Sample) -> (Option<f64>, f64),
 }
 
-const PLOT_VARS: [PlotVar; 22] = [
+const PLOT_VARS: [PlotVar; 29] = [
     PlotVar {
         label: "X (m)",
         read: |s| (Some(s.q_desired[0]), s.q[0]),
@@ -118,6 +118,34 @@ const PLOT_VARS: [PlotVar; 22] = [
     PlotVar {
         label: "payload (kg)",
         read: |s| (None, s.payload_kg),
+    },
+    PlotVar {
+        label: "wind x (m/s)",
+        read: |s| (None, s.wind_m_s[0]),
+    },
+    PlotVar {
+        label: "wind y (m/s)",
+        read: |s| (None, s.wind_m_s[1]),
+    },
+    PlotVar {
+        label: "wind z (m/s)",
+        read: |s| (None, s.wind_m_s[2]),
+    },
+    PlotVar {
+        label: "push x (N)",
+        read: |s| (None, s.push_force_n[0]),
+    },
+    PlotVar {
+        label: "push y (N)",
+        read: |s| (None, s.push_force_n[1]),
+    },
+    PlotVar {
+        label: "push z (N)",
+        read: |s| (None, s.push_force_n[2]),
+    },
+    PlotVar {
+        label: "Z seen by the controller (m)",
+        read: |s| (None, s.q_measured[2]),
     },
 ];
 
