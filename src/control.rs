@@ -649,6 +649,16 @@ impl ControllerKind {
     pub fn parse(s: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|k| k.name() == s)
     }
+
+    /// The colour it is drawn in everywhere (figures, plots, the 3D view, the scoreboard):
+    /// RIC blue, FMRLC red, the direct fuzzy controller green (matplotlib's first three).
+    pub const fn colour_rgb(self) -> [u8; 3] {
+        match self {
+            ControllerKind::Ric => [31, 119, 180],
+            ControllerKind::Fmrlc => [214, 39, 40],
+            ControllerKind::Dflc => [44, 160, 44],
+        }
+    }
 }
 
 /// A controller system: its kind, gains and sample period. Holds no state.

@@ -58,11 +58,18 @@ struct Panel {
     shared: bool,
 }
 
+/// The identification figure's colours (the first three of matplotlib's).
 const COLOURS: [RGBColor; 3] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
 ];
+
+/// A run's colour: its controller's ([`crate::control::ControllerKind::colour_rgb`]).
+fn colour_of(run: &FigureTrace) -> RGBColor {
+    let [r, g, b] = run.kind.colour_rgb();
+    RGBColor(r, g, b)
+}
 
 fn fig3_panels() -> Vec<Panel> {
     vec![
@@ -276,7 +283,7 @@ where
         return Ok(());
     }
     for (k, r) in runs.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
+        let colour = colour_of(r);
         let pts: Vec<(f64, f64)> = r
             .samples
             .iter()
@@ -340,8 +347,8 @@ where
     }
     // The legend, once for all panels.
     let mut x = 20;
-    for (k, r) in runs.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
+    for r in runs {
+        let colour = colour_of(r);
         head.draw(&PathElement::new(
             vec![(x, 48), (x + 30, 48)],
             colour.stroke_width(3),

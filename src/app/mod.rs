@@ -166,7 +166,7 @@ pub struct QmsApp {
     wind_heading_deg: f64,
     plot_vars: [bool; PLOT_VARS.len()],
     plots_paused: bool,
-    frozen: Option<Vec<crate::run::Sample>>,
+    frozen: Option<Vec<(ControllerKind, Vec<crate::run::Sample>)>>,
     gain_channel: usize,
     view_channel: usize,
     has_renderer: bool,
@@ -829,23 +829,27 @@ impl QmsApp {
                 .clicked()
             {
                 self.plots_paused = !self.plots_paused;
-                self.frozen = self
-                    .plots_paused
-                    .then(|| self.session.history.samples.iter().copied().collect());
+                self.frozen = self.plots_paused.then(|| {
+                    self.session
+                        .vehicles
+                        .iter()
+                        .map(|v| (v.kind, v.history.samples.iter().copied().collect()))
+                        .collect()
+                });
             }
-            ui.add(
-                egui::Slider::new(&mut self.session.history.window_s, 5.0..=120.0)
-                    .text("window (s)"),
-            );
+            let mut window = self.session.history.window_s;
+            if ui
+                .add(egui::Slider::new(&mut window, 5.0..=120.0).text("window (s)"))
+                .changed()
+            {
+                for v in &mut self.session.vehicles {
+                    v.history.window_s = window;
+                }
+            }
             for (k, v) in PLOT_VARS.iter().enumerate() {
                 ui.checkbox(&mut self.plot_vars[k], v.label);
             }
         });
-        // The live history is read in place (no per-frame copy); a paused plot shows its copy.
-        let samples: &[crate::run::Sample] = match &self.frozen {
-            Some(f) => f,
-            None => self.session.history.samples.make_contiguous(),
-        };
         let events: Vec<f64> = self
             .session
             .state
@@ -853,26 +857,56 @@ impl QmsApp {
             .iter()
             .map(|e| e.time_s)
             .collect();
+        let comparing = self.session.comparing();
+        // The live histories are read in place (no per-frame copy); a paused plot shows its
+        // copy. One series per vehicle, in its controller's colour when comparing.
+        let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &self.frozen {
+            Some(f) => f.iter().map(|(k, v)| (*k, v.as_slice())).collect(),
+            None => self
+                .session
+                .vehicles
+                .iter_mut()
+                .map(|v| (v.kind, &*v.history.samples.make_contiguous()))
+                .collect(),
+        };
+        let plot_vars = &self.plot_vars;
         Plot::new("live plots")
             .legend(Legend::default())
             .x_axis_label("time (s)")
             .show(ui, |p| {
                 for (k, v) in PLOT_VARS.iter().enumerate() {
-                    if !self.plot_vars[k] {
+                    if !plot_vars[k] {
                         continue;
                     }
-                    let actual: PlotPoints =
-                        samples.iter().map(|s| [s.time_s, (v.read)(s).1]).collect();
-                    p.line(Line::new(v.label, actual));
-                    if samples.first().is_some_and(|s| (v.read)(s).0.is_some()) {
-                        let desired: PlotPoints = samples
-                            .iter()
-                            .map(|s| [s.time_s, (v.read)(s).0.unwrap_or(f64::NAN)])
-                            .collect();
-                        p.line(
-                            Line::new(format!("{} desired", v.label), desired)
-                                .style(LineStyle::dashed_loose()),
-                        );
+                    for (kind, samples) in &series {
+                        let (name, colour) = if comparing {
+                            let [r, g, b] = kind.colour_rgb();
+                            (
+                                format!("{} {}", v.label, kind.name().to_uppercase()),
+                                Some(Color32::from_rgb(r, g, b)),
+                            )
+                        } else {
+                            (v.label.to_owned(), None)
+                        };
+                        let actual: PlotPoints =
+                            samples.iter().map(|s| [s.time_s, (v.read)(s).1]).collect();
+                        let mut line = Line::new(name.clone(), actual);
+                        if let Some(c) = colour {
+                            line = line.color(c);
+                        }
+                        p.line(line);
+                        if samples.first().is_some_and(|s| (v.read)(s).0.is_some()) {
+                            let desired: PlotPoints = samples
+                                .iter()
+                                .map(|s| [s.time_s, (v.read)(s).0.unwrap_or(f64::NAN)])
+                                .collect();
+                            let mut line = Line::new(format!("{name} desired"), desired)
+                                .style(LineStyle::dashed_loose());
+                            if let Some(c) = colour {
+                                line = line.color(c.gamma_multiply(0.6));
+                            }
+                            p.line(line);
+                        }
                     }
                 }
                 for t in &events {

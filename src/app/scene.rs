@@ -4,7 +4,7 @@
 
 use super::camera::OrbitCamera;
 use crate::frames::{Mat3, Pose, Vec3};
-use crate::interactive::Session;
+use crate::interactive::{Session, Vehicle};
 use crate::kinematics::Q;
 
 /// Uniforms of a frame.
@@ -176,22 +176,82 @@ pub mod colors {
     pub const GHOST: [f32; 4] = [0.10, 0.75, 0.85, 0.9];
 }
 
+/// How a vehicle is drawn: its own colours, or tinted with its controller's colour (compare
+/// mode), opaque or translucent (the vehicles not in focus).
+#[derive(Clone, Copy, Debug)]
+pub struct Look {
+    /// The tint of the body, frame and links, if any.
+    pub tint: Option<[f32; 4]>,
+    /// Opacity, 0 to 1.
+    pub alpha: f32,
+}
+
+impl Look {
+    /// The vehicle's own colours, opaque.
+    pub const OWN: Look = Look {
+        tint: None,
+        alpha: 1.0,
+    };
+
+    fn apply(&self, base: [f32; 4], tint_share: f32) -> [f32; 4] {
+        let mut c = match self.tint {
+            Some(t) => std::array::from_fn(|i| {
+                if i < 3 {
+                    base[i] * (1.0 - tint_share) + t[i] * tint_share
+                } else {
+                    base[3]
+                }
+            }),
+            None => base,
+        };
+        c[3] *= self.alpha;
+        c
+    }
+}
+
+/// The RGBA of a controller's colour.
+pub fn controller_rgba(kind: crate::control::ControllerKind) -> [f32; 4] {
+    let [r, g, b] = kind.colour_rgb();
+    [
+        f32::from(r) / 255.0,
+        f32::from(g) / 255.0,
+        f32::from(b) / 255.0,
+        1.0,
+    ]
+}
+
 /// Draw the vehicle and arm at `q` as solid meshes.
 fn draw_vehicle(
     frame: &mut SceneFrame,
-    session: &Session,
+    vehicle: &Vehicle,
     q: &Q,
     rotor_speeds: &[f64; 4],
     visuals: &Visuals,
+    look: Look,
 ) {
-    let g = &session.sim.plant.multibody.geometry;
+    let g = &vehicle.sim.plant.multibody.geometry;
     let poses = g.link_poses(q);
     let b: &Pose = &poses.world_from_body;
     let r = &b.rotation;
-    let d = session.sim.plant.rotors.arm_length_m;
-    frame.cube(r, &b.translation, [0.11, 0.11, 0.05], colors::BODY);
-    frame.cube(r, &b.translation, [2.0 * d, 0.022, 0.018], colors::ARM);
-    frame.cube(r, &b.translation, [0.022, 2.0 * d, 0.018], colors::ARM);
+    let d = vehicle.sim.plant.rotors.arm_length_m;
+    frame.cube(
+        r,
+        &b.translation,
+        [0.11, 0.11, 0.05],
+        look.apply(colors::BODY, 0.85),
+    );
+    frame.cube(
+        r,
+        &b.translation,
+        [2.0 * d, 0.022, 0.018],
+        look.apply(colors::ARM, 0.6),
+    );
+    frame.cube(
+        r,
+        &b.translation,
+        [0.022, 2.0 * d, 0.018],
+        look.apply(colors::ARM, 0.6),
+    );
     let hubs = [
         Vec3::new(d, 0.0, 0.0),
         Vec3::new(0.0, -d, 0.0),
@@ -206,37 +266,48 @@ fn draw_vehicle(
             colors::ROTOR_B
         };
         // The disc (swept area) fades in with speed; the blade turns with it.
-        let speed = rotor_speeds[i] / session.sim.plant.rotors.max_speed_rad_s;
+        let speed = rotor_speeds[i] / vehicle.sim.plant.rotors.max_speed_rad_s;
         let mut disc = color;
         disc[3] = 0.25 + 0.35 * speed.clamp(0.0, 1.0) as f32;
-        frame.disc(r, &c, 0.1, 0.004, disc);
+        frame.disc(r, &c, 0.1, 0.004, look.apply(disc, 0.0));
         let blade = r * crate::frames::rot_z(visuals.rotor_phase_rad[i]);
         frame.cube(
             &blade,
             &(c + r.column(2) * 0.004),
             [0.2, 0.018, 0.004],
-            colors::GRIPPER,
+            look.apply(colors::GRIPPER, 0.0),
         );
-        frame.rod(&b.transform_point(hub), &c, 0.008, colors::ARM);
+        frame.rod(
+            &b.transform_point(hub),
+            &c,
+            0.008,
+            look.apply(colors::ARM, 0.6),
+        );
     }
     let j1 = poses.world_from_frame0.translation;
     let j2 = poses.world_from_frame1.translation;
     let ee = poses.world_from_ee.translation;
-    frame.rod(&b.translation, &j1, 0.007, colors::ARM);
-    frame.rod(&j1, &j2, 0.009, colors::LINK);
-    frame.rod(&j2, &ee, 0.008, colors::LINK);
-    frame.sphere(&j1, 0.014, colors::GRIPPER);
-    frame.sphere(&j2, 0.013, colors::GRIPPER);
+    frame.rod(&b.translation, &j1, 0.007, look.apply(colors::ARM, 0.6));
+    frame.rod(&j1, &j2, 0.009, look.apply(colors::LINK, 0.7));
+    frame.rod(&j2, &ee, 0.008, look.apply(colors::LINK, 0.7));
+    frame.sphere(&j1, 0.014, look.apply(colors::GRIPPER, 0.0));
+    frame.sphere(&j2, 0.013, look.apply(colors::GRIPPER, 0.0));
     let e = &poses.world_from_ee.rotation;
     // Gripper: two fingers along the link direction (x_ee), spread along z_ee.
     for side in [-1.0, 1.0] {
         let c = ee + e.column(0) * 0.012 + e.column(2) * (side * 0.012);
-        frame.cube(e, &c, [0.028, 0.01, 0.006], colors::GRIPPER);
+        frame.cube(
+            e,
+            &c,
+            [0.028, 0.01, 0.006],
+            look.apply(colors::GRIPPER, 0.0),
+        );
     }
 }
 
 /// Draw the vehicle at `q` as lines (the IK ghost).
 fn draw_ghost(frame: &mut SceneFrame, session: &Session, q: &Q) {
+    let session: &Vehicle = session;
     let g = &session.sim.plant.multibody.geometry;
     let poses = g.link_poses(q);
     let b = &poses.world_from_body;
@@ -288,25 +359,41 @@ pub fn build_scene(
     frame.line(&o, &(o + Vec3::x()), [0.9, 0.1, 0.1, 1.0]);
     frame.line(&o, &(o + Vec3::y()), [0.1, 0.7, 0.1, 1.0]);
     frame.line(&o, &(o + Vec3::z()), [0.1, 0.2, 0.9, 1.0]);
-    let st = &session.state.plant;
-    draw_vehicle(&mut frame, session, &st.q, &st.rotor_speeds_rad_s, visuals);
-    // Payload.
-    let pm = session
-        .payload
-        .current_position(&session.sim.plant.multibody, st);
-    let pm = if session.payload.carried {
-        let e = session
-            .sim
-            .plant
-            .multibody
-            .geometry
-            .link_poses(&st.q)
-            .world_from_ee;
-        pm + e.rotation.column(0) * 0.03
-    } else {
-        pm
-    };
-    frame.sphere(&pm, 0.03, colors::PAYLOAD);
+    let comparing = session.comparing();
+    for (i, v) in session.vehicles.iter().enumerate() {
+        let look = if comparing {
+            Look {
+                tint: Some(controller_rgba(v.kind)),
+                alpha: if i == session.focus { 1.0 } else { 0.45 },
+            }
+        } else {
+            Look::OWN
+        };
+        let st = &v.state.plant;
+        draw_vehicle(&mut frame, v, &st.q, &st.rotor_speeds_rad_s, visuals, look);
+        // Its payload.
+        let mb = &v.sim.plant.multibody;
+        let pm = v.payload.current_position(mb, st);
+        let pm = if v.payload.carried {
+            let e = mb.geometry.link_poses(&st.q).world_from_ee;
+            pm + e.rotation.column(0) * 0.03
+        } else {
+            pm
+        };
+        frame.sphere(&pm, 0.03, look.apply(colors::PAYLOAD, 0.0));
+        // Its fading trail.
+        let trail_colour = if comparing {
+            controller_rgba(v.kind)
+        } else {
+            [0.85, 0.30, 0.60, 1.0]
+        };
+        let n = v.trail.len();
+        for (k, w) in v.trail.iter().zip(v.trail.iter().skip(1)).enumerate() {
+            let mut c = trail_colour;
+            c[3] = (k + 1) as f32 / n.max(1) as f32;
+            frame.line(&Vec3::from(*w.0), &Vec3::from(*w.1), c);
+        }
+    }
     // Target marker, the gripper's target orientation, the IK ghost.
     let t = Vec3::from(session.target.position_m);
     let ok = session.target.solution.is_some();
@@ -326,21 +413,6 @@ pub fn build_scene(
     frame.line(&t, &Vec3::new(t.x, t.y, 0.0), [0.3, 0.3, 0.3, 0.5]);
     if let Some(sol) = &session.target.solution {
         draw_ghost(&mut frame, session, &sol.full_q());
-    }
-    // Fading trail of the end effector.
-    let n = session.trail.len();
-    for (i, w) in session
-        .trail
-        .iter()
-        .zip(session.trail.iter().skip(1))
-        .enumerate()
-    {
-        let alpha = (i + 1) as f32 / n.max(1) as f32;
-        frame.line(
-            &Vec3::from(*w.0),
-            &Vec3::from(*w.1),
-            [0.85, 0.30, 0.60, alpha],
-        );
     }
     frame
 }

@@ -226,6 +226,9 @@ pub struct DisturbanceState {
     pub sensors: Option<SensorState>,
     /// A push the user applies now (the app's spring), on top of the scenario's.
     pub spring: Option<SpringPush>,
+    /// A force the user applies now at a point, {E}, N (the spring's force on another
+    /// vehicle: compared vehicles feel the same push), when there is no spring.
+    pub hand_force: Option<(PushPoint, [f64; 3])>,
 }
 
 impl Disturbances {
@@ -247,6 +250,7 @@ impl Disturbances {
             wind: self.wind.start(),
             sensors: self.sensors.as_ref().map(|s| s.start(q, dq)),
             spring: None,
+            hand_force: None,
         }
     }
 
@@ -277,9 +281,12 @@ impl Disturbances {
         plant_state: &crate::plant::PlantState,
     ) -> Air {
         let mut air = self.air(s, plant_state.time_s);
-        if let Some(spring) = &s.spring {
-            let f = spring.force_n(plant, plant_state);
-            let slot = match spring.at {
+        let hand = match &s.spring {
+            Some(spring) => Some((spring.at, spring.force_n(plant, plant_state))),
+            None => s.hand_force,
+        };
+        if let Some((at, f)) = hand {
+            let slot = match at {
                 PushPoint::Body => &mut air.push_force_world_n,
                 PushPoint::EndEffector => &mut air.push_ee_force_world_n,
             };

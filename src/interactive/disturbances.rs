@@ -3,7 +3,7 @@
 //! [`crate::disturbance::Disturbances`] (the app only sets and shows); a reset returns to the
 //! scenario's own disturbances.
 
-use super::Session;
+use super::{Session, Vehicle};
 use crate::disturbance::{
     DisturbanceState, Disturbances, Gust, NoiseLevels, PushPoint, RotorFault, Sensors, SpringPush,
     Turbulence, WindField,
@@ -14,24 +14,56 @@ use crate::kinematics::Q;
 /// the mean wind (along +Y in still air).
 pub const LIVE_GUST: (f64, f64) = (3.0, 2.0);
 
-impl Session {
-    /// The disturbances and their state, created (calm, the plant given drag) if the scenario
-    /// had none.
-    fn disturbances_mut(&mut self) -> (&mut Disturbances, &mut DisturbanceState) {
-        if self.sim.disturbances.is_none() || self.state.disturbance.is_none() {
-            let d = Disturbances::none(self.sim.plant_dt_s);
-            self.state.disturbance = Some(d.start(&self.state.plant.q, &self.state.plant.dq));
-            self.sim.disturbances = Some(d);
-        }
-        if self.sim.plant.drag.is_none() {
-            self.sim.plant = self.sim.plant.clone().with_drag();
-        }
-        match (&mut self.sim.disturbances, &mut self.state.disturbance) {
-            (Some(d), Some(s)) => (d, s),
-            _ => unreachable!("both set above"),
-        }
+/// The disturbances of a vehicle and their state, created (calm, the plant given drag) if
+/// the scenario had none.
+fn disturbances_mut(v: &mut Vehicle) -> (&mut Disturbances, &mut DisturbanceState) {
+    if v.sim.disturbances.is_none() || v.state.disturbance.is_none() {
+        let d = Disturbances::none(v.sim.plant_dt_s);
+        v.state.disturbance = Some(d.start(&v.state.plant.q, &v.state.plant.dq));
+        v.sim.disturbances = Some(d);
     }
+    if v.sim.plant.drag.is_none() {
+        v.sim.plant = v.sim.plant.clone().with_drag();
+    }
+    match (&mut v.sim.disturbances, &mut v.state.disturbance) {
+        (Some(d), Some(s)) => (d, s),
+        _ => unreachable!("both set above"),
+    }
+}
 
+fn rebuild_wind(v: &mut Vehicle, edit: &dyn Fn(&mut crate::disturbance::WindConfig)) {
+    let dt = v.sim.plant_dt_s;
+    let (d, s) = disturbances_mut(v);
+    let mut config = d.wind.config.clone();
+    edit(&mut config);
+    let had = d.wind.filters.is_some();
+    d.wind = WindField::new(config, dt);
+    if had != d.wind.filters.is_some() {
+        s.wind = d.wind.start();
+    }
+}
+
+fn rebuild_sensors(v: &mut Vehicle, noise: NoiseLevels, delay_steps: usize) {
+    let dt = v.sim.plant_dt_s;
+    let (q, dq): (Q, Q) = (v.state.plant.q, v.state.plant.dq);
+    let (d, s) = disturbances_mut(v);
+    let (bias, seed) = d
+        .sensors
+        .as_ref()
+        .map_or((Default::default(), 0), |m| (m.bias, m.seed));
+    if noise == NoiseLevels::NONE && delay_steps == 0 && bias == Default::default() {
+        d.sensors = None;
+        s.sensors = None;
+        return;
+    }
+    let m = Sensors::new(noise, bias, delay_steps, dt, seed);
+    if s.sensors.is_none() {
+        s.sensors = Some(m.start(&q, &dq));
+    }
+    d.sensors = Some(m);
+}
+
+impl Session {
     /// The mean wind, {E}, m/s.
     pub fn wind_mean_m_s(&self) -> [f64; 3] {
         self.sim
@@ -48,19 +80,7 @@ impl Session {
             .and_then(|d| d.wind.config.turbulence.map(|t| t.wind20_m_s))
     }
 
-    fn rebuild_wind(&mut self, edit: impl FnOnce(&mut crate::disturbance::WindConfig)) {
-        let dt = self.sim.plant_dt_s;
-        let (d, s) = self.disturbances_mut();
-        let mut config = d.wind.config.clone();
-        edit(&mut config);
-        let had = d.wind.filters.is_some();
-        d.wind = WindField::new(config, dt);
-        if had != d.wind.filters.is_some() {
-            s.wind = d.wind.start();
-        }
-    }
-
-    /// Set the mean wind, {E}, m/s (each component within +-30 m/s).
+    /// Set the mean wind of every vehicle's world, {E}, m/s (each component within +-30 m/s).
     pub fn set_wind(&mut self, mean_m_s: [f64; 3]) -> Result<(), String> {
         if let Some(v) = mean_m_s
             .iter()
@@ -70,7 +90,9 @@ impl Session {
                 "wind: each component must be in [-30, 30] m/s, got {v}"
             ));
         }
-        self.rebuild_wind(|c| c.mean_m_s = mean_m_s);
+        for v in &mut self.vehicles {
+            rebuild_wind(v, &|c| c.mean_m_s = mean_m_s);
+        }
         let [x, y, z] = mean_m_s;
         self.message = format!("wind {x:.1}, {y:.1}, {z:.1} m/s");
         Ok(())
@@ -86,7 +108,7 @@ impl Session {
                 "turbulence: must be in [0, 60] m/s at 20 ft, got {w}"
             ));
         }
-        self.rebuild_wind(|c| {
+        let edit = |c: &mut crate::disturbance::WindConfig| {
             let [mx, my, _] = c.mean_m_s;
             let previous = c.turbulence;
             c.turbulence = wind20_m_s.map(|wind20_m_s| Turbulence {
@@ -96,7 +118,10 @@ impl Session {
                     .map_or((mx * mx + my * my).sqrt().max(1.0), |t| t.advection_m_s),
                 seed: previous.map_or(0, |t| t.seed),
             });
-        });
+        };
+        for v in &mut self.vehicles {
+            rebuild_wind(v, &edit);
+        }
         self.message = match wind20_m_s {
             Some(w) => format!("turbulence of a {w:.1} m/s wind at 20 ft"),
             None => "turbulence off".into(),
@@ -115,13 +140,14 @@ impl Session {
             [0.0, 1.0, 0.0]
         };
         let (peak, duration_s) = LIVE_GUST;
-        self.rebuild_wind(|c| {
-            c.gusts.push(Gust {
-                start_s: now,
-                duration_s,
-                peak_m_s: across.map(|a| a * peak),
-            })
-        });
+        let gust = Gust {
+            start_s: now,
+            duration_s,
+            peak_m_s: across.map(|a| a * peak),
+        };
+        for v in &mut self.vehicles {
+            rebuild_wind(v, &|c| c.gusts.push(gust));
+        }
         self.message = format!("gust of {peak} m/s for {duration_s} s at t = {now:.2} s");
     }
 
@@ -143,33 +169,15 @@ impl Session {
         self.sensors().map_or(0.0, |s| s.delay_s() * 1e3)
     }
 
-    fn rebuild_sensors(&mut self, noise: NoiseLevels, delay_steps: usize) {
-        let dt = self.sim.plant_dt_s;
-        let (q, dq): (Q, Q) = (self.state.plant.q, self.state.plant.dq);
-        let (d, s) = self.disturbances_mut();
-        let (bias, seed) = d
-            .sensors
-            .as_ref()
-            .map_or((Default::default(), 0), |m| (m.bias, m.seed));
-        if noise == NoiseLevels::NONE && delay_steps == 0 && bias == Default::default() {
-            d.sensors = None;
-            s.sensors = None;
-            return;
-        }
-        let m = Sensors::new(noise, bias, delay_steps, dt, seed);
-        if s.sensors.is_none() {
-            s.sensors = Some(m.start(&q, &dq));
-        }
-        d.sensors = Some(m);
-    }
-
     /// Sensor noise as a multiple of the `mocap` preset, in [0, 10].
     pub fn set_noise_scale(&mut self, k: f64) -> Result<(), String> {
         if !(k.is_finite() && (0.0..=10.0).contains(&k)) {
             return Err(format!("noise: the scale must be in [0, 10], got {k}"));
         }
         let delay = self.sensors().map_or(0, |s| s.delay_steps);
-        self.rebuild_sensors(NoiseLevels::MOCAP.scaled(k), delay);
+        for v in &mut self.vehicles {
+            rebuild_sensors(v, NoiseLevels::MOCAP.scaled(k), delay);
+        }
         self.message = format!("sensor noise {k:.2} x mocap");
         Ok(())
     }
@@ -181,7 +189,9 @@ impl Session {
         }
         let steps = (ms * 1e-3 / self.sim.plant_dt_s).round() as usize;
         let noise = self.sensors().map_or(NoiseLevels::NONE, |s| s.noise);
-        self.rebuild_sensors(noise, steps);
+        for v in &mut self.vehicles {
+            rebuild_sensors(v, noise, steps);
+        }
         self.message = format!("measurement delay {:.0} ms", self.delay_ms());
         Ok(())
     }
@@ -191,7 +201,7 @@ impl Session {
         self.sim.air(&self.state).rotor_effectiveness
     }
 
-    /// Rotor `rotor` (1 to 4) at `effectiveness` in [0, 1] from now on.
+    /// Rotor `rotor` (1 to 4) at `effectiveness` in [0, 1] from now on, on every vehicle.
     pub fn set_rotor_effectiveness(&mut self, rotor: u8, effectiveness: f64) -> Result<(), String> {
         let fault = RotorFault {
             rotor,
@@ -201,32 +211,49 @@ impl Session {
         fault
             .check(f64::INFINITY)
             .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
-        let (d, _) = self.disturbances_mut();
-        d.faults.push(fault);
+        for v in &mut self.vehicles {
+            disturbances_mut(v).0.faults.push(fault);
+        }
         self.message = format!("rotor {rotor} at {:.0}% from now", effectiveness * 100.0);
         Ok(())
     }
 
-    /// Start (or move) a push by hand: a spring from the vehicle's point `at` to
-    /// `anchor_world_m` ([`crate::disturbance::spring`]).
+    /// Start (or move) a push by hand: a spring from the focused vehicle's point `at` to
+    /// `anchor_world_m` ([`crate::disturbance::spring`]); the other vehicles feel the same
+    /// force.
     pub fn hold_push(&mut self, at: PushPoint, anchor_world_m: [f64; 3]) {
         if anchor_world_m.iter().any(|v| !v.is_finite()) {
             return;
         }
-        let (_, s) = self.disturbances_mut();
+        for v in &mut self.vehicles {
+            disturbances_mut(v);
+        }
+        let (_, s) = disturbances_mut(&mut self.vehicles[self.focus]);
         s.spring = Some(SpringPush { at, anchor_world_m });
     }
 
     /// Let go of the push.
     pub fn release_push(&mut self) {
-        if let Some(s) = &mut self.state.disturbance {
-            s.spring = None;
+        for v in &mut self.vehicles {
+            if let Some(s) = &mut v.state.disturbance {
+                s.spring = None;
+                s.hand_force = None;
+            }
         }
     }
 
     /// The push held by hand, if any.
     pub fn held_push(&self) -> Option<&SpringPush> {
         self.state.disturbance.as_ref()?.spring.as_ref()
+    }
+
+    /// The force the hand applies to the focused vehicle now (for the other vehicles).
+    pub(super) fn hand_force(&self) -> Option<(PushPoint, [f64; 3])> {
+        let spring = self.held_push()?;
+        Some((
+            spring.at,
+            spring.force_n(&self.sim.plant, &self.state.plant),
+        ))
     }
 
     /// The total external force the pushes apply now, {E}, N.

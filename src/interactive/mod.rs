@@ -1,24 +1,22 @@
 //! An interactive session on the simulation core, for front ends (the app) and their tests:
 //! real-time stepping decoupled from the frame rate, a draggable end-effector target with a
 //! live inverse-kinematics preview, pick and place with a tolerance, run-time controller
-//! switching without a jump, live gain edits, reset, and a rolling history for plots.
+//! switching without a jump, live gain edits, reset, and a rolling history for plots; one
+//! vehicle, or several controllers side by side in the same world (compare mode).
 //!
 //! Everything here is GUI-free; a front end reads the session's state and calls its methods.
 
-use crate::control::{
-    ControllerKind, ControllerState, FmrlcConfig, FmrlcGains, RicConfig, RicGains, check_gain,
-};
+use crate::control::{ControllerKind, FmrlcConfig, FmrlcGains, RicConfig, RicGains, check_gain};
 use crate::frames::Vec3;
-use crate::kinematics::{IkSolution, Q, idx};
-use crate::payload::Payload;
-use crate::plant::SimStatus;
+use crate::kinematics::{IkSolution, idx};
 use crate::run::Sample;
 use crate::scenario::Scenario;
-use crate::simulation::{PayloadAction, SimState, Simulation};
 use std::collections::VecDeque;
 
 mod disturbances;
+mod vehicle;
 pub use disturbances::LIVE_GUST;
+pub use vehicle::Vehicle;
 
 /// Where the user wants the end effector, and what the inverse kinematics says of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -42,19 +40,20 @@ pub struct History {
     pub window_s: f64,
 }
 
-/// The interactive session.
+/// The interactive session: a shared world (the scenario, the target, time, the user's
+/// settings) and one vehicle, or several flying in lockstep in compare mode (one per
+/// controller, each with its own plant, all meeting the same disturbances). It dereferences
+/// to the focused vehicle, so the single-vehicle case reads as before (`session.sim`,
+/// `session.state`, ...).
 #[derive(Clone, Debug)]
 pub struct Session {
     /// The scenario it started from.
     pub scenario: Scenario,
-    /// The closed-loop system (its plan and gains change as the user edits them).
-    pub sim: Simulation,
-    /// The state.
-    pub state: SimState,
-    /// The controller in use.
-    pub kind: ControllerKind,
-    /// The payload in the world.
-    pub payload: Payload,
+    /// The vehicles (one unless comparing), in the order RIC, FMRLC, direct fuzzy when
+    /// comparing.
+    pub vehicles: Vec<Vehicle>,
+    /// Which vehicle the user looks at and edits.
+    pub focus: usize,
     /// The end-effector target.
     pub target: Target,
     /// Duration of a move to a new target, s.
@@ -65,45 +64,44 @@ pub struct Session {
     pub playing: bool,
     /// Simulated seconds per real second (0.1 to 10).
     pub time_scale: f64,
-    /// History for the plots.
-    pub history: History,
-    /// Recent end-effector positions (for the fading trail), oldest first.
-    pub trail: VecDeque<[f64; 3]>,
     /// The last message for the user (what a pick, place or edit did).
     pub message: String,
     /// Real time not yet simulated, s.
     accumulator_s: f64,
-    events_seen: usize,
     record_every: u64,
+}
+
+impl std::ops::Deref for Session {
+    type Target = Vehicle;
+    fn deref(&self) -> &Vehicle {
+        &self.vehicles[self.focus]
+    }
+}
+
+impl std::ops::DerefMut for Session {
+    fn deref_mut(&mut self) -> &mut Vehicle {
+        &mut self.vehicles[self.focus]
+    }
 }
 
 /// The most plant steps one call to [`Session::advance`] takes (keeps a frame bounded: 10x
 /// real time at 60 fps is 167 steps of 1 ms).
 pub const MAX_STEPS_PER_ADVANCE: usize = 400;
 
+/// How many seconds the plot history keeps.
+const HISTORY_WINDOW_S: f64 = 30.0;
+
 impl Session {
     /// A session on `scenario` with the controller it names.
     pub fn new(scenario: Scenario) -> Self {
         let kind = scenario.controller;
-        let sim = scenario.simulation(kind, None);
-        let state = sim.initial_state(scenario.start_state());
-        let payload_at = first_pick_position(&scenario, &sim);
-        let mass = scenario
-            .events
-            .iter()
-            .find_map(|e| match e.action {
-                PayloadAction::Pick { mass_kg } => Some(mass_kg),
-                PayloadAction::Place => None,
-            })
-            .unwrap_or(0.15);
-        let ee = sim.ee_actual(&state);
+        let vehicle = Vehicle::new(&scenario, kind, HISTORY_WINDOW_S);
+        let ee = vehicle.sim.ee_actual(&vehicle.state);
         let mut s = Self {
-            record_every: (0.02 / sim.plant_dt_s).round().max(1.0) as u64,
+            record_every: (0.02 / vehicle.sim.plant_dt_s).round().max(1.0) as u64,
             scenario,
-            sim,
-            state,
-            kind,
-            payload: Payload::resting(mass, payload_at),
+            vehicles: vec![vehicle],
+            focus: 0,
             target: Target {
                 position_m: ee.position,
                 gripper_rpy_rad: ee.gripper_rpy,
@@ -114,42 +112,135 @@ impl Session {
             pick_tolerance_m: 0.05,
             playing: true,
             time_scale: 1.0,
-            history: History {
-                samples: VecDeque::new(),
-                window_s: 30.0,
-            },
-            trail: VecDeque::new(),
             message: String::new(),
             accumulator_s: 0.0,
-            events_seen: 0,
         };
         s.preview_target(s.target.position_m, s.target.gripper_rpy_rad);
-        s.record();
         s
     }
 
-    /// Back to the start of the scenario (gains and controller kept).
+    /// Whether several vehicles fly.
+    pub fn comparing(&self) -> bool {
+        self.vehicles.len() > 1
+    }
+
+    /// Whether any vehicle still flies.
+    pub fn any_running(&self) -> bool {
+        self.vehicles.iter().any(Vehicle::running)
+    }
+
+    /// The controller period of `kind` in this scenario, s.
+    fn period_of(&self, kind: ControllerKind) -> f64 {
+        match kind {
+            ControllerKind::Ric => self.scenario.file.rates.ric_dt_s,
+            _ => self.scenario.file.rates.fmrlc_dt_s,
+        }
+    }
+
+    /// Fly these controllers side by side (one vehicle each, in [`ControllerKind::ALL`]'s
+    /// order), or one alone. At the scenario's start every vehicle starts fresh from it; later
+    /// the new vehicles split off the focused one at this instant (its state, its gains, the
+    /// controller switched without a jump), so all of them start from the same moment. A
+    /// vehicle already flying a chosen controller keeps flying.
+    pub fn set_compare(&mut self, kinds: &[ControllerKind]) -> Result<(), String> {
+        let chosen: Vec<ControllerKind> = ControllerKind::ALL
+            .into_iter()
+            .filter(|k| kinds.contains(k))
+            .collect();
+        if chosen.is_empty() {
+            return Err("compare: choose at least one controller".into());
+        }
+        let focused_kind = self.kind;
+        let at_start = self.state.steps == 0;
+        let mut vehicles = Vec::with_capacity(chosen.len());
+        for kind in &chosen {
+            if let Some(v) = self.vehicles.iter().find(|v| v.kind == *kind) {
+                vehicles.push(v.clone());
+            } else if at_start {
+                let mut v = Vehicle::new(&self.scenario, *kind, HISTORY_WINDOW_S);
+                let focused = &self.vehicles[self.focus];
+                v.sim.controller.ric = focused.sim.controller.ric;
+                v.sim.controller.fmrlc = focused.sim.controller.fmrlc;
+                v.sim.controller = crate::control::Controller::new(
+                    *kind,
+                    v.sim.controller.ric,
+                    v.sim.controller.fmrlc,
+                    v.sim.controller.cascade,
+                    v.sim.controller.period_s,
+                );
+                v.sim.disturbances = focused.sim.disturbances.clone();
+                v.sim.plant = focused.sim.plant.clone();
+                v.state.disturbance = focused.state.disturbance.clone();
+                v.sim.plan = focused.sim.plan.clone();
+                vehicles.push(v);
+            } else {
+                let mut v = self.vehicles[self.focus].clone();
+                v.switch_controller(*kind, self.period_of(*kind));
+                vehicles.push(v);
+            }
+        }
+        self.focus = chosen.iter().position(|k| *k == focused_kind).unwrap_or(0);
+        self.vehicles = vehicles;
+        self.message = if self.comparing() {
+            format!(
+                "comparing {}",
+                chosen
+                    .iter()
+                    .map(|k| k.name().to_uppercase())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        } else {
+            format!("flying {} alone", chosen[0].name().to_uppercase())
+        };
+        Ok(())
+    }
+
+    /// Look at and edit vehicle `index`.
+    pub fn focus_on(&mut self, index: usize) {
+        if index < self.vehicles.len() {
+            self.focus = index;
+        }
+    }
+
+    /// Back to the start of the scenario (each vehicle keeps its controller and gains).
     pub fn reset(&mut self) {
-        let ric = self.sim.controller.ric;
-        let fmrlc = self.sim.controller.fmrlc;
-        let kind = self.kind;
-        let keep = (self.move_duration_s, self.pick_tolerance_m, self.time_scale);
+        let keep = (
+            self.move_duration_s,
+            self.pick_tolerance_m,
+            self.time_scale,
+            self.focus,
+        );
+        let kept: Vec<_> = self
+            .vehicles
+            .iter()
+            .map(|v| (v.kind, v.sim.controller.ric, v.sim.controller.fmrlc))
+            .collect();
         *self = Session::new(self.scenario.clone());
-        self.sim = self.scenario.simulation(kind, None);
-        self.sim.controller.ric = ric;
-        self.sim.controller.fmrlc = fmrlc;
-        self.kind = kind;
-        self.state = self.sim.initial_state(self.scenario.start_state());
-        (self.move_duration_s, self.pick_tolerance_m, self.time_scale) = keep;
-        self.history.samples.clear();
-        self.record();
+        self.vehicles = kept
+            .into_iter()
+            .map(|(kind, ric, fmrlc)| {
+                let mut v = Vehicle::new(&self.scenario, kind, HISTORY_WINDOW_S);
+                let c = &v.sim.controller;
+                v.sim.controller =
+                    crate::control::Controller::new(kind, ric, fmrlc, c.cascade, c.period_s);
+                v
+            })
+            .collect();
+        (
+            self.move_duration_s,
+            self.pick_tolerance_m,
+            self.time_scale,
+            self.focus,
+        ) = keep;
+        self.focus = self.focus.min(self.vehicles.len() - 1);
         self.message = "reset to the scenario's start".into();
     }
 
     /// Advance by `real_dt_s` of wall-clock time (scaled by `time_scale`), in whole plant
     /// steps, at most [`MAX_STEPS_PER_ADVANCE`]. Returns the steps taken.
     pub fn advance(&mut self, real_dt_s: f64) -> usize {
-        if !self.playing || !self.state.plant.status.is_running() {
+        if !self.playing || !self.any_running() {
             self.accumulator_s = 0.0;
             return 0;
         }
@@ -160,7 +251,7 @@ impl Session {
             self.step_once();
             self.accumulator_s -= dt;
             steps += 1;
-            if !self.state.plant.status.is_running() {
+            if !self.any_running() {
                 break;
             }
         }
@@ -171,60 +262,24 @@ impl Session {
         steps
     }
 
-    /// One plant step (with the controller when due and the timed events).
+    /// One plant step of every vehicle (with its controller when due and the timed events),
+    /// in lockstep. A push by hand on the focused vehicle applies the same force to every
+    /// other one.
     pub fn step_once(&mut self) {
-        if !self.state.plant.status.is_running() {
-            return;
-        }
-        self.sim.step(&mut self.state);
-        self.sync_events();
-        if self.state.steps.is_multiple_of(self.record_every) {
-            self.record();
-        }
-        if let SimStatus::Crashed { reason, .. } | SimStatus::Diverged { reason, .. } =
-            &self.state.plant.status
-        {
-            self.message = format!("stopped: {reason}. Press reset.");
-        }
-    }
-
-    fn sync_events(&mut self) {
-        while self.events_seen < self.state.event_log.len() {
-            let ev = &self.state.event_log[self.events_seen];
-            match (&ev.action, &ev.error) {
-                (PayloadAction::Pick { .. }, None) => {
-                    self.payload.carried = true;
-                    self.message = format!("t = {:.2} s: scenario pick", ev.time_s);
-                }
-                (PayloadAction::Place, None) => {
-                    self.payload.carried = false;
-                    self.payload.position_world_m = Vec3::from(ev.gripper_position_m);
-                    self.message = format!("t = {:.2} s: scenario place", ev.time_s);
-                }
-                (_, Some(e)) => {
-                    self.message = format!("t = {:.2} s: scenario event skipped: {e}", ev.time_s)
-                }
+        let hand = self.hand_force();
+        let record_every = self.record_every;
+        let focus = self.focus;
+        for (i, v) in self.vehicles.iter_mut().enumerate() {
+            if i != focus
+                && let Some(ds) = &mut v.state.disturbance
+            {
+                ds.hand_force = hand;
             }
-            self.events_seen += 1;
-        }
-    }
-
-    fn record(&mut self) {
-        let sample = crate::run::sample_of(&self.sim, &self.state);
-        let t = sample.time_s;
-        self.history.samples.push_back(sample);
-        while self
-            .history
-            .samples
-            .front()
-            .is_some_and(|s| s.time_s < t - self.history.window_s)
-        {
-            self.history.samples.pop_front();
-        }
-        let ee = [sample.ee[0], sample.ee[1], sample.ee[2]];
-        self.trail.push_back(ee);
-        while self.trail.len() > 500 {
-            self.trail.pop_front();
+            if let Some(said) = v.step_once(record_every)
+                && i == focus
+            {
+                self.message = said;
+            }
         }
     }
 
@@ -254,8 +309,8 @@ impl Session {
         solution.is_some()
     }
 
-    /// Fly to the previewed target along a quintic of `move_duration_s`. Refused (with the
-    /// reason) when the target is unreachable.
+    /// Fly every vehicle to the previewed target along a quintic of `move_duration_s`.
+    /// Refused (with the reason) when the target is unreachable.
     pub fn commit_target(&mut self) -> Result<(), String> {
         let Some(sol) = self.target.solution else {
             let why = self
@@ -267,133 +322,91 @@ impl Session {
             return Err(why);
         };
         let duration = self.move_duration_s.clamp(0.5, 60.0);
-        self.sim
-            .plan
-            .retarget(self.state.plant.time_s, duration, sol.q);
-        // Moves of the scenario that were still to come are dropped with the plan; its timed
-        // payload events stay.
+        for v in &mut self.vehicles {
+            // Moves of the scenario that were still to come are dropped with the plan; its
+            // timed payload events stay.
+            v.sim.plan.retarget(v.state.plant.time_s, duration, sol.q);
+        }
         self.message = format!("flying to the target in {duration:.1} s");
         Ok(())
     }
 
-    /// Pick the payload if the gripper is within the tolerance of it.
+    fn name_of(&self, v: &Vehicle) -> String {
+        if self.comparing() {
+            format!("{}: ", v.kind.name().to_uppercase())
+        } else {
+            String::new()
+        }
+    }
+
+    /// Every vehicle picks its payload if its gripper is within the tolerance of it; the
+    /// message says which did not and why. Ok when the focused vehicle picked.
     pub fn pick(&mut self) -> Result<(), String> {
-        if self.payload.carried {
-            let m = "the gripper already holds the payload".to_owned();
-            self.message = m.clone();
-            return Err(m);
-        }
         let tol = self.pick_tolerance_m;
-        match self
-            .payload
-            .pick(&self.sim.plant.multibody, &mut self.state.plant, tol)
-        {
-            Ok(()) => {
-                self.message = format!("picked {:.3} kg", self.payload.mass_kg);
-                Ok(())
-            }
-            Err(e) => {
-                self.message = format!("pick refused: {e}");
-                Err(e.to_string())
+        let mut said = Vec::new();
+        let mut focused = Ok(());
+        for i in 0..self.vehicles.len() {
+            let name = self.name_of(&self.vehicles[i]);
+            let v = &mut self.vehicles[i];
+            let result = if v.payload.carried {
+                Err("the gripper already holds the payload".to_owned())
+            } else {
+                v.payload
+                    .pick(&v.sim.plant.multibody, &mut v.state.plant, tol)
+                    .map_err(|e| format!("pick refused: {e}"))
+            };
+            said.push(match &result {
+                Ok(()) => format!("{name}picked {:.3} kg", v.payload.mass_kg),
+                Err(e) => format!("{name}{e}"),
+            });
+            if i == self.focus {
+                focused = result;
             }
         }
+        self.message = said.join("; ");
+        focused
     }
 
-    /// Place the payload where the gripper is.
+    /// Every vehicle places its payload where its gripper is. Ok when the focused vehicle
+    /// placed.
     pub fn place(&mut self) -> Result<(), String> {
-        match self
-            .payload
-            .place(&self.sim.plant.multibody, &mut self.state.plant)
-        {
-            Ok(()) => {
-                let p = self.payload.position_world_m;
-                self.message = format!("placed at ({:.2}, {:.2}, {:.2}) m", p.x, p.y, p.z);
-                Ok(())
-            }
-            Err(e) => {
-                self.message = format!("place refused: {e}");
-                Err(e.to_string())
+        let mut said = Vec::new();
+        let mut focused = Ok(());
+        for i in 0..self.vehicles.len() {
+            let name = self.name_of(&self.vehicles[i]);
+            let v = &mut self.vehicles[i];
+            let result = v
+                .payload
+                .place(&v.sim.plant.multibody, &mut v.state.plant)
+                .map_err(|e| format!("place refused: {e}"));
+            said.push(match &result {
+                Ok(()) => {
+                    let p = v.payload.position_world_m;
+                    format!("{name}placed at ({:.2}, {:.2}, {:.2}) m", p.x, p.y, p.z)
+                }
+                Err(e) => format!("{name}{e}"),
+            });
+            if i == self.focus {
+                focused = result;
             }
         }
+        self.message = said.join("; ");
+        focused
     }
 
-    /// Distance from the gripper to the payload, m (0 while carried).
-    pub fn gripper_to_payload_m(&self) -> f64 {
-        let ee = self.sim.ee_actual(&self.state).position;
-        let at = self
-            .payload
-            .current_position(&self.sim.plant.multibody, &self.state.plant);
-        (Vec3::from(ee) - at).norm()
-    }
-
-    /// Switch the controller without a jump in the commands: the new controller's state is
-    /// initialized from the current measurement so that its first output equals the last
-    /// output of the old one (RIC: reference models at the measurement, integral preloaded;
-    /// fuzzy: rule base shifted by the difference).
+    /// Switch the focused vehicle's controller without a jump in the commands (see
+    /// [`Vehicle::switch_controller`]). In compare mode the other vehicles keep theirs.
     pub fn switch_controller(&mut self, kind: ControllerKind) {
         if kind == self.kind {
             return;
         }
-        let previous = self.state.output.channel_u;
-        let mut controller = self.sim.controller.clone();
-        controller.kind = kind;
-        controller.period_s = match kind {
-            ControllerKind::Ric => self.scenario.file.rates.ric_dt_s,
-            _ => self.scenario.file.rates.fmrlc_dt_s,
-        };
-        let rebuilt = crate::control::Controller::new(
-            kind,
-            controller.ric,
-            controller.fmrlc,
-            controller.cascade,
-            controller.period_s,
-        );
-        let mut cstate = rebuilt.initial_state();
-        // Probe the fresh controller at the current state, then shift it to match.
-        let mut probe = cstate.clone();
-        let setpoint = self.sim.plan.sample(self.state.plant.time_s);
-        let out = rebuilt.step(
-            &mut probe,
-            &setpoint,
-            &self.state.plant.q,
-            &self.state.plant.dq,
-            Default::default(),
-        );
-        match &mut cstate {
-            ControllerState::Ric(ch) => {
-                for c in 0..8 {
-                    let g = &rebuilt.ric.gains[c];
-                    let mismatch = previous[c] - out.channel_u[c];
-                    ch[c].y_m = self.state.plant.q[c];
-                    ch[c].dy_m = self.state.plant.dq[c];
-                    ch[c].initialized = true;
-                    if g.ki_i > 0.0 {
-                        ch[c].integral = mismatch / g.ki_i;
-                    }
-                }
-            }
-            ControllerState::Fuzzy(ch) => {
-                for c in 0..8 {
-                    let g_u = rebuilt.fmrlc.gains[c].g_u;
-                    let mismatch = previous[c] - out.channel_u[c];
-                    for row in ch[c].rules.iter_mut() {
-                        for v in row.iter_mut() {
-                            *v = (*v + mismatch).clamp(-g_u, g_u);
-                        }
-                    }
-                }
-            }
-        }
-        self.sim.controller = rebuilt;
-        self.sim.control_every = (self.sim.controller.period_s / self.sim.plant_dt_s)
-            .round()
-            .max(1.0) as u64;
-        self.state.controller = cstate;
-        self.kind = kind;
+        let period = self.period_of(kind);
+        self.vehicles[self.focus].switch_controller(kind, period);
         self.message = format!("switched to {}", kind.name().to_uppercase());
     }
 
-    /// Set one RIC gain (`kp`, `kd`, `kp_i`, `kd_i`, `ki_i`, `tau_c`) of a channel (0..8).
+    /// Set one RIC gain (`kp`, `kd`, `kp_i`, `kd_i`, `ki_i`, `tau_c`) of a channel (0..8)
+    /// of the focused vehicle's controller.
     pub fn set_ric_gain(&mut self, channel: usize, name: &str, value: f64) -> Result<(), String> {
         check_gain(channel, name, value, RicGains::must_be_positive(name))?;
         let g = self
@@ -409,9 +422,9 @@ impl Session {
     }
 
     /// Set one FMRLC gain (`g_e`, `g_c`, `g_u`, `g_ye`, `g_yc`, `g_p`, `omega_m_rad_s`,
-    /// `zeta_m`) of a channel.
+    /// `zeta_m`) of a channel of the focused vehicle's controller.
     pub fn set_fmrlc_gain(&mut self, channel: usize, name: &str, value: f64) -> Result<(), String> {
-        let c = &mut self.sim.controller;
+        let c = &mut self.vehicles[self.focus].sim.controller;
         let g = c.fmrlc.gains.get_mut(channel).ok_or("no such channel")?;
         let slot = g
             .slot_mut(name)
@@ -423,30 +436,13 @@ impl Session {
         Ok(())
     }
 
-    /// Gains back to the scenario's.
+    /// Every vehicle's gains back to the scenario's.
     pub fn reset_gains(&mut self) {
-        let c = &mut self.sim.controller;
         let (ric, fmrlc): (RicConfig, FmrlcConfig) = (self.scenario.ric, self.scenario.fmrlc);
-        *c = crate::control::Controller::new(c.kind, ric, fmrlc, c.cascade, c.period_s);
+        for v in &mut self.vehicles {
+            let c = &mut v.sim.controller;
+            *c = crate::control::Controller::new(c.kind, ric, fmrlc, c.cascade, c.period_s);
+        }
         self.message = "gains reset to the scenario's".into();
     }
-
-    /// The desired full q now.
-    pub fn q_desired(&self) -> Q {
-        self.sim.q_desired(&self.state)
-    }
-}
-
-/// Where the scenario's first pick happens: the desired end-effector position at that time
-/// (or under the start pose when there is no pick).
-fn first_pick_position(scenario: &Scenario, sim: &Simulation) -> Vec3 {
-    let t = scenario.events.iter().find_map(|e| match e.action {
-        PayloadAction::Pick { .. } => Some(e.time_s),
-        PayloadAction::Place => None,
-    });
-    let q: Q = match t {
-        Some(t) => scenario.plan.sample(t).full_q(0.0, 0.0),
-        None => scenario.start_state().q,
-    };
-    Vec3::from(sim.plant.multibody.geometry.forward(&q).position) - Vec3::new(0.0, 0.0, 0.0)
 }

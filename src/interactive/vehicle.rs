@@ -1,0 +1,213 @@
+//! One vehicle of a session: its closed loop (system and state), its controller, its payload,
+//! its plot history and trail. A session flies one vehicle, or several in lockstep in compare
+//! mode, all through this one stepping code.
+
+use super::History;
+use crate::control::{ControllerKind, ControllerState};
+use crate::frames::Vec3;
+use crate::kinematics::Q;
+use crate::payload::Payload;
+use crate::plant::SimStatus;
+use crate::scenario::Scenario;
+use crate::simulation::{PayloadAction, SimState, Simulation};
+use std::collections::VecDeque;
+
+/// How many end-effector positions a trail keeps.
+const TRAIL_POINTS: usize = 500;
+
+/// A vehicle: closed loop, controller kind, payload, history.
+#[derive(Clone, Debug)]
+pub struct Vehicle {
+    /// The closed-loop system (its plan and gains change as the user edits them).
+    pub sim: Simulation,
+    /// The state.
+    pub state: SimState,
+    /// The controller in use.
+    pub kind: ControllerKind,
+    /// The payload this vehicle picks and places.
+    pub payload: Payload,
+    /// History for the plots.
+    pub history: History,
+    /// Recent end-effector positions (for the fading trail), oldest first.
+    pub trail: VecDeque<[f64; 3]>,
+    pub(super) events_seen: usize,
+}
+
+impl Vehicle {
+    /// A vehicle at the scenario's start with the controller `kind`.
+    pub fn new(scenario: &Scenario, kind: ControllerKind, window_s: f64) -> Self {
+        let sim = scenario.simulation(kind, None);
+        let state = sim.initial_state(scenario.start_state());
+        let payload_at = first_pick_position(scenario, &sim);
+        let mass = scenario
+            .events
+            .iter()
+            .find_map(|e| match e.action {
+                PayloadAction::Pick { mass_kg } => Some(mass_kg),
+                PayloadAction::Place => None,
+            })
+            .unwrap_or(0.15);
+        let mut v = Self {
+            sim,
+            state,
+            kind,
+            payload: Payload::resting(mass, payload_at),
+            history: History {
+                samples: VecDeque::new(),
+                window_s,
+            },
+            trail: VecDeque::new(),
+            events_seen: 0,
+        };
+        v.record();
+        v
+    }
+
+    /// Whether it still flies.
+    pub fn running(&self) -> bool {
+        self.state.plant.status.is_running()
+    }
+
+    /// One plant step (the controller when due, the timed events), a sample every
+    /// `record_every` steps. Returns what a scenario event or a stop has to say, if anything.
+    pub fn step_once(&mut self, record_every: u64) -> Option<String> {
+        if !self.running() {
+            return None;
+        }
+        self.sim.step(&mut self.state);
+        let mut said = self.sync_events();
+        if self.state.steps.is_multiple_of(record_every) {
+            self.record();
+        }
+        if let SimStatus::Crashed { reason, .. } | SimStatus::Diverged { reason, .. } =
+            &self.state.plant.status
+        {
+            said = Some(format!("stopped: {reason}. Press reset."));
+        }
+        said
+    }
+
+    fn sync_events(&mut self) -> Option<String> {
+        let mut said = None;
+        while self.events_seen < self.state.event_log.len() {
+            let ev = &self.state.event_log[self.events_seen];
+            said = Some(match (&ev.action, &ev.error) {
+                (PayloadAction::Pick { .. }, None) => {
+                    self.payload.carried = true;
+                    format!("t = {:.2} s: scenario pick", ev.time_s)
+                }
+                (PayloadAction::Place, None) => {
+                    self.payload.carried = false;
+                    self.payload.position_world_m = Vec3::from(ev.gripper_position_m);
+                    format!("t = {:.2} s: scenario place", ev.time_s)
+                }
+                (_, Some(e)) => format!("t = {:.2} s: scenario event skipped: {e}", ev.time_s),
+            });
+            self.events_seen += 1;
+        }
+        said
+    }
+
+    /// Record a sample of now into the history and the trail.
+    pub fn record(&mut self) {
+        let sample = crate::run::sample_of(&self.sim, &self.state);
+        let t = sample.time_s;
+        self.history.samples.push_back(sample);
+        while self
+            .history
+            .samples
+            .front()
+            .is_some_and(|s| s.time_s < t - self.history.window_s)
+        {
+            self.history.samples.pop_front();
+        }
+        self.trail
+            .push_back([sample.ee[0], sample.ee[1], sample.ee[2]]);
+        while self.trail.len() > TRAIL_POINTS {
+            self.trail.pop_front();
+        }
+    }
+
+    /// Distance from the gripper to this vehicle's payload, m (0 while carried).
+    pub fn gripper_to_payload_m(&self) -> f64 {
+        let ee = self.sim.ee_actual(&self.state).position;
+        let at = self
+            .payload
+            .current_position(&self.sim.plant.multibody, &self.state.plant);
+        (Vec3::from(ee) - at).norm()
+    }
+
+    /// Switch the controller without a jump in the commands: the new controller's state is
+    /// initialized from the current measurement so that its first output equals the last
+    /// output of the old one (RIC: reference models at the measurement, integral preloaded;
+    /// fuzzy: rule base shifted by the difference). `period_s` is the new controller's.
+    pub fn switch_controller(&mut self, kind: ControllerKind, period_s: f64) {
+        if kind == self.kind {
+            return;
+        }
+        let previous = self.state.output.channel_u;
+        let c = &self.sim.controller;
+        let rebuilt = crate::control::Controller::new(kind, c.ric, c.fmrlc, c.cascade, period_s);
+        let mut cstate = rebuilt.initial_state();
+        // Probe the fresh controller at the current state, then shift it to match.
+        let mut probe = cstate.clone();
+        let setpoint = self.sim.plan.sample(self.state.plant.time_s);
+        let out = rebuilt.step(
+            &mut probe,
+            &setpoint,
+            &self.state.plant.q,
+            &self.state.plant.dq,
+            Default::default(),
+        );
+        match &mut cstate {
+            ControllerState::Ric(ch) => {
+                for c in 0..8 {
+                    let g = &rebuilt.ric.gains[c];
+                    let mismatch = previous[c] - out.channel_u[c];
+                    ch[c].y_m = self.state.plant.q[c];
+                    ch[c].dy_m = self.state.plant.dq[c];
+                    ch[c].initialized = true;
+                    if g.ki_i > 0.0 {
+                        ch[c].integral = mismatch / g.ki_i;
+                    }
+                }
+            }
+            ControllerState::Fuzzy(ch) => {
+                for c in 0..8 {
+                    let g_u = rebuilt.fmrlc.gains[c].g_u;
+                    let mismatch = previous[c] - out.channel_u[c];
+                    for row in ch[c].rules.iter_mut() {
+                        for v in row.iter_mut() {
+                            *v = (*v + mismatch).clamp(-g_u, g_u);
+                        }
+                    }
+                }
+            }
+        }
+        self.sim.controller = rebuilt;
+        self.sim.control_every = (self.sim.controller.period_s / self.sim.plant_dt_s)
+            .round()
+            .max(1.0) as u64;
+        self.state.controller = cstate;
+        self.kind = kind;
+    }
+
+    /// The desired full q now.
+    pub fn q_desired(&self) -> Q {
+        self.sim.q_desired(&self.state)
+    }
+}
+
+/// Where the scenario's first pick happens: the desired end-effector position at that time
+/// (or under the start pose when there is no pick).
+fn first_pick_position(scenario: &Scenario, sim: &Simulation) -> Vec3 {
+    let t = scenario.events.iter().find_map(|e| match e.action {
+        PayloadAction::Pick { .. } => Some(e.time_s),
+        PayloadAction::Place => None,
+    });
+    let q: Q = match t {
+        Some(t) => scenario.plan.sample(t).full_q(0.0, 0.0),
+        None => scenario.start_state().q,
+    };
+    Vec3::from(sim.plant.multibody.geometry.forward(&q).position)
+}
