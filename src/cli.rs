@@ -26,6 +26,10 @@ struct Cli {
     #[arg(long, value_name = "N", default_value_t = 60, requires = "screenshot",
           value_parser = clap::value_parser!(u64).range(1..=100_000))]
     frames: u64,
+    /// App only: start in compare mode (RIC, FMRLC and the direct fuzzy controller side by
+    /// side in the same world).
+    #[arg(long)]
+    compare: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -607,7 +611,7 @@ fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), Stri
 
 /// Open the native app (feature `app`), optionally to take one screenshot and exit.
 #[cfg(feature = "app")]
-fn run_app(screenshot: Option<(PathBuf, u64)>) -> ExitCode {
+fn run_app(screenshot: Option<(PathBuf, u64)>, compare: bool) -> ExitCode {
     let options = eframe::NativeOptions {
         depth_buffer: 24,
         viewport: eframe::egui::ViewportBuilder::default()
@@ -623,6 +627,9 @@ fn run_app(screenshot: Option<(PathBuf, u64)>) -> ExitCode {
         Box::new(move |cc| {
             let mut app = qms::app::QmsApp::new(cc);
             app.capture = capture;
+            if compare {
+                let _ = app.session.set_compare(&qms::control::ControllerKind::ALL);
+            }
             Ok(Box::new(app))
         }),
     );
@@ -652,7 +659,7 @@ fn run_app(screenshot: Option<(PathBuf, u64)>) -> ExitCode {
 
 /// Without the app feature there is nothing to open.
 #[cfg(not(feature = "app"))]
-fn run_app(_screenshot: Option<(PathBuf, u64)>) -> ExitCode {
+fn run_app(_screenshot: Option<(PathBuf, u64)>, _compare: bool) -> ExitCode {
     eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
     ExitCode::from(2)
 }
@@ -673,10 +680,10 @@ fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let Some(command) = &cli.command else {
-        return run_app(cli.screenshot.map(|p| (p, cli.frames)));
+        return run_app(cli.screenshot.map(|p| (p, cli.frames)), cli.compare);
     };
-    if cli.screenshot.is_some() {
-        eprintln!("qms: --screenshot is for the app; leave out the subcommand");
+    if cli.screenshot.is_some() || cli.compare {
+        eprintln!("qms: --screenshot and --compare are for the app; leave out the subcommand");
         return ExitCode::from(2);
     }
     let special = match command {

@@ -55,6 +55,17 @@ fn requested_backends() -> Result<eframe::wgpu::Backends, String> {
     }
 }
 
+/// Whether the address asks for compare mode (`?compare`, `?compare=1`).
+fn requested_compare() -> bool {
+    let search = web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default();
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .any(|kv| kv == "compare" || kv == "compare=1" || kv == "compare=true")
+}
+
 /// Start the app on `<canvas id="the_canvas_id">`.
 pub fn start() {
     std::panic::set_hook(Box::new(|info| {
@@ -93,7 +104,15 @@ pub fn start() {
             .start(
                 canvas,
                 web_options,
-                Box::new(|cc| Ok(Box::new(crate::app::QmsApp::new(cc)))),
+                Box::new(|cc| {
+                    let mut app = crate::app::QmsApp::new(cc);
+                    if requested_compare() {
+                        let _ = app
+                            .session
+                            .set_compare(&crate::control::ControllerKind::ALL);
+                    }
+                    Ok(Box::new(app))
+                }),
             )
             .await;
         if started.is_ok() {

@@ -452,3 +452,68 @@ fn ctrl_drag_on_the_vehicle_pushes_it() {
     // The drag pushed; it did not orbit the camera.
     assert_eq!(h.state().camera.yaw_rad, yaw0);
 }
+
+/// The compare switch flies all three controllers; a click on a vehicle in the view focuses
+/// it; the gains panel edits the focused vehicle's controller only; the scoreboard shows a
+/// column per controller.
+#[test]
+fn compare_mode_switch_focus_and_per_controller_gains() {
+    use eframe::egui::{Event, Modifiers, PointerButton};
+    let mut h = harness(flying_app());
+    h.run_steps(2);
+    h.get_by_label("compare").click();
+    h.run_steps(2);
+    let kinds: Vec<ControllerKind> = h.state().session.vehicles.iter().map(|v| v.kind).collect();
+    assert_eq!(kinds, ControllerKind::ALL.to_vec());
+    assert!(h.query_by_label_contains("Scoreboard").is_some());
+    assert!(h.query_by_label("copy as Markdown").is_some());
+    // Move the direct fuzzy vehicle 0.6 m aside (the three fly on top of each other), then
+    // click it where it is drawn.
+    let dflc = 2;
+    h.state_mut().session.vehicles[dflc].state.plant.q[1] += 0.6;
+    h.run_steps(2);
+    let screens = h.state().vehicle_screens.clone();
+    let at = screens[dflc].expect("drawn");
+    let apart = screens[0].expect("drawn").distance(at);
+    assert!(apart > 40.0, "the vehicles are {apart} points apart");
+    for pressed in [true, false] {
+        h.event(Event::PointerButton {
+            pos: at,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    }
+    h.run_steps(2);
+    assert_eq!(
+        h.state().session.focus,
+        dflc,
+        "focused by the click at {at:?}"
+    );
+    assert!(h.query_by_label_contains("editing direct fuzzy").is_some());
+    // Edit g_u of the focused (direct fuzzy) controller: only its vehicle changes.
+    h.get_by_role_and_label(Role::SpinButton, "g_u")
+        .set_value_accesskit(4.5);
+    h.run_steps(2);
+    let s = &h.state().session;
+    assert_eq!(s.vehicles[dflc].sim.controller.fmrlc.gains[2].g_u, 4.5);
+    assert_eq!(s.vehicles[1].sim.controller.fmrlc.gains[2].g_u, 6.0);
+    // Focus RIC, edit kp: only RIC's.
+    h.state_mut().session.focus_on(0);
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::SpinButton, "kp")
+        .set_value_accesskit(6.5);
+    h.run_steps(2);
+    let s = &h.state().session;
+    assert_eq!(s.vehicles[0].sim.controller.ric.gains[2].kp, 6.5);
+    assert_eq!(s.vehicles[dflc].sim.controller.ric.gains[2].kp, 5.0);
+    // The hook reports every vehicle.
+    let hook = h.state().state_json();
+    assert_eq!(hook["vehicles"].as_array().unwrap().len(), 3);
+    assert_eq!(hook["vehicles"][2]["controller"], "dflc");
+    // Compare off: the focused vehicle flies on alone.
+    h.get_by_label("compare").click();
+    h.run_steps(2);
+    assert!(!h.state().session.comparing());
+    assert_eq!(h.state().session.kind, ControllerKind::Ric);
+}

@@ -147,3 +147,54 @@ fn compare_later_splits_the_vehicles_off_the_same_instant() {
     s.set_compare(&[ControllerKind::Dflc]).unwrap();
     assert!(!s.comparing() && s.kind == ControllerKind::Dflc);
 }
+
+/// The scoreboard's numbers are `qms run`'s metrics: the session's window metrics after 30 s
+/// equal the metrics accumulator fed the headless run's samples at the same instants.
+#[test]
+fn the_scoreboard_is_qms_runs_metrics_for_the_same_window() {
+    use qms::run::{MetricsAccumulator, Sample, run_from};
+    use qms::simulation::EventRecord;
+    let sc = Scenario::paper();
+    let mut s = Session::new(sc.clone());
+    s.set_compare(&[ControllerKind::Ric, ControllerKind::Fmrlc])
+        .unwrap();
+    for _ in 0..30_000 {
+        s.step_once();
+    }
+    for v in &s.vehicles {
+        let sim = sc.simulation(v.kind, None);
+        let mut samples: Vec<Sample> = Vec::new();
+        let mut keep = |x: &Sample, _: &[EventRecord]| samples.push(*x);
+        let outcome = run_from(
+            &sim,
+            sim.initial_state(sc.start_state()),
+            30_000,
+            20,
+            v.kind,
+            false,
+            &mut keep,
+        );
+        let window: Vec<Sample> = v.history.samples.iter().copied().collect();
+        // The window holds the last 30 s: the headless run's samples from its first instant.
+        let samples: Vec<Sample> = samples
+            .into_iter()
+            .filter(|x| x.time_s >= window[0].time_s && x.time_s <= window[window.len() - 1].time_s)
+            .collect();
+        assert_eq!(window.len(), samples.len(), "{:?}", v.kind);
+        let first_difference = window.iter().zip(&samples).position(|(a, b)| a != b);
+        assert_eq!(first_difference, None, "{:?}: the same samples", v.kind);
+        let mut acc = MetricsAccumulator::new(&sc);
+        for x in &samples {
+            acc.add(x, &outcome.events);
+        }
+        let want = acc.finish(
+            v.kind,
+            &outcome.status,
+            &outcome.mixer_model,
+            &outcome.compute,
+        );
+        assert_eq!(v.window_metrics(), want, "{:?}", v.kind);
+        // The pick at 15 s is in the window: its peak is there.
+        assert!(want.channels[10].peak_after_pick.is_some());
+    }
+}

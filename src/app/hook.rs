@@ -89,7 +89,36 @@ impl QmsApp {
             },
             "widgets": widgets,
             "disturbances": self.disturbances_json(),
+            "frame_cpu_ms": self.frame_cpu_s * 1000.0,
+            "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),
+            "comparing": s.comparing(),
+            "focus": s.focus,
+            "vehicles": s.vehicles.iter().enumerate().map(|(i, v)| {
+                let a = v.sim.ee_actual(&v.state).position;
+                let d = v.sim.ee_desired(&v.state).position;
+                let e = (0..3).map(|k| (a[k] - d[k]) * (a[k] - d[k])).sum::<f64>().sqrt();
+                let (status, reason) = match &v.state.plant.status {
+                    SimStatus::Running => ("running", None),
+                    SimStatus::Crashed { reason, .. } => ("crashed", Some(reason.clone())),
+                    SimStatus::Diverged { reason, .. } => ("diverged", Some(reason.clone())),
+                };
+                json!({
+                    "controller": v.kind.name(),
+                    "q": v.state.plant.q.as_slice(),
+                    "status": status,
+                    "status_reason": reason,
+                    "ee_error_m": e,
+                    "payload_carried": v.payload.carried,
+                    "screen_body": pos(self.vehicle_screens.get(i).copied().flatten()),
+                })
+            }).collect::<Vec<_>>(),
         })
+    }
+
+    /// The mean CPU time per frame after the first 30 frames, ms (none yet: null).
+    fn frame_cpu_mean_ms(&self) -> Option<f64> {
+        (self.frame_cpu_frames > 0)
+            .then(|| self.frame_cpu_sum_s / self.frame_cpu_frames as f64 * 1e3)
     }
 
     /// The live disturbance settings and what they do now.

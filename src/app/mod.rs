@@ -8,11 +8,13 @@
 pub mod camera;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod capture;
+mod compare;
 mod disturbances_panel;
 mod hook;
 pub mod push;
 pub mod render;
 pub mod scene;
+mod scoreboard;
 
 use crate::control::{CHANNELS, ControllerKind, ControllerState, FUZZY_SETS, FmrlcGains, RicGains};
 use crate::interactive::Session;
@@ -172,6 +174,9 @@ pub struct QmsApp {
     has_renderer: bool,
     /// CPU time of the last frame, s (from eframe).
     pub frame_cpu_s: f32,
+    /// CPU time summed over the frames after the first 30, s, and how many.
+    frame_cpu_sum_s: f64,
+    frame_cpu_frames: u64,
     rtf: f64,
     /// Frame interval, smoothed, s.
     frame_interval_s: f64,
@@ -186,6 +191,8 @@ pub struct QmsApp {
     pub body_screen: Option<egui::Pos2>,
     /// Where the gripper was drawn last frame.
     pub ee_screen: Option<egui::Pos2>,
+    /// Where each vehicle's body was drawn last frame (compare mode's click-to-focus).
+    pub vehicle_screens: Vec<Option<egui::Pos2>>,
     /// Frames drawn so far.
     pub frames: u64,
     /// Rectangles of the widgets end-to-end tests press, by name ("controller/fmrlc",
@@ -203,6 +210,25 @@ pub struct QmsApp {
     /// A scenario file picked in the browser, waiting for the next frame.
     #[cfg(target_arch = "wasm32")]
     upload: std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>,
+}
+
+/// The controllers' clock: nanoseconds since the first call (the page's `performance.now()`
+/// in the browser: its coarse ticks still give an unbiased mean over many steps).
+fn clock_ns() -> f64 {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+        START
+            .get_or_init(std::time::Instant::now)
+            .elapsed()
+            .as_nanos() as f64
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        web_sys::window()
+            .and_then(|w| w.performance())
+            .map_or(0.0, |p| p.now() * 1e6)
+    }
 }
 
 /// What a cancelled (or unavailable) native file dialog leaves in the status line.
@@ -250,7 +276,8 @@ impl QmsApp {
     }
 
     /// The app on a session, with or without a GPU renderer (headless tests have none).
-    pub fn with_session(session: Session, has_renderer: bool) -> Self {
+    pub fn with_session(mut session: Session, has_renderer: bool) -> Self {
+        session.clock = Some(clock_ns);
         let mut plot_vars = [false; PLOT_VARS.len()];
         plot_vars[2] = true;
         plot_vars[10] = true;
@@ -263,6 +290,7 @@ impl QmsApp {
             push_grab: None,
             wind_heading_deg: 0.0,
             ee_screen: None,
+            vehicle_screens: Vec::new(),
             plot_vars,
             plots_paused: false,
             frozen: None,
@@ -270,6 +298,8 @@ impl QmsApp {
             view_channel: 2,
             has_renderer,
             frame_cpu_s: 0.0,
+            frame_cpu_sum_s: 0.0,
+            frame_cpu_frames: 0,
             rtf: 0.0,
             frame_interval_s: 1.0 / 60.0,
             scenario_path: "assets/scenarios/paper.toml".into(),
@@ -730,20 +760,10 @@ impl QmsApp {
 
     fn controller_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Controller");
-        let mut kind = self.session.kind;
-        ui.horizontal(|ui| {
-            for (k, label) in [
-                (ControllerKind::Ric, "RIC"),
-                (ControllerKind::Fmrlc, "FMRLC"),
-                (ControllerKind::Dflc, "direct fuzzy"),
-            ] {
-                let r = ui.radio_value(&mut kind, k, label);
-                self.widgets
-                    .insert(format!("controller/{}", k.name()), r.rect);
-            }
-        });
-        if kind != self.session.kind {
-            self.session.switch_controller(kind);
+        self.controller_choice(ui);
+        if self.session.comparing() {
+            ui.separator();
+            self.scoreboard(ui);
         }
         ui.separator();
         ui.horizontal(|ui| {
@@ -858,6 +878,7 @@ impl QmsApp {
             .map(|e| e.time_s)
             .collect();
         let comparing = self.session.comparing();
+        let focused_kind = self.session.kind;
         // The live histories are read in place (no per-frame copy); a paused plot shows its
         // copy. One series per vehicle, in its controller's colour when comparing.
         let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &self.frozen {
@@ -895,7 +916,14 @@ impl QmsApp {
                             line = line.color(c);
                         }
                         p.line(line);
-                        if samples.first().is_some_and(|s| (v.read)(s).0.is_some()) {
+                        // The desired line once (the focused vehicle's), except for roll and
+                        // pitch: each controller's X/Y laws ask for their own.
+                        let own_desired =
+                            v.label.starts_with("phi") || v.label.starts_with("theta (");
+                        let focused = *kind == focused_kind;
+                        if samples.first().is_some_and(|s| (v.read)(s).0.is_some())
+                            && (focused || own_desired)
+                        {
                             let desired: PlotPoints = samples
                                 .iter()
                                 .map(|s| [s.time_s, (v.read)(s).0.unwrap_or(f64::NAN)])
@@ -937,6 +965,16 @@ impl QmsApp {
         self.body_screen = self.camera.project([q[0], q[1], q[2]], size).map(on_screen);
         let ee = self.session.sim.ee_actual(&self.session.state).position;
         self.ee_screen = self.camera.project(ee, size).map(on_screen);
+        self.vehicle_screens = self
+            .session
+            .vehicles
+            .iter()
+            .map(|v| {
+                let q = v.state.plant.q;
+                self.camera.project([q[0], q[1], q[2]], size).map(on_screen)
+            })
+            .collect();
+        self.focus_by_click(&response);
         let pushing = self.push_by_mouse(ui, &response, rect, size);
         // Start dragging the target when the press lands on its marker.
         // Hit-test where the button went down, not where the pointer is once the drag is
@@ -1029,6 +1067,7 @@ impl QmsApp {
             );
         }
         self.disturbance_overlays(&painter, rect, size);
+        self.compare_legend(&painter, rect);
         let hint = "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause";
         painter.text(
             rect.left_bottom() + egui::vec2(8.0, -8.0),
@@ -1155,6 +1194,11 @@ impl QmsApp {
 impl eframe::App for QmsApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
+        // The mean over the frames after the first 30 (start-up: fonts, pipelines).
+        if self.frames > 30 && self.frame_cpu_s > 0.0 {
+            self.frame_cpu_sum_s += f64::from(self.frame_cpu_s);
+            self.frame_cpu_frames += 1;
+        }
         self.guarded_frame(ui);
         #[cfg(not(target_arch = "wasm32"))]
         self.poll_capture(ui.ctx());

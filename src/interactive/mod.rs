@@ -16,7 +16,7 @@ use std::collections::VecDeque;
 mod disturbances;
 mod vehicle;
 pub use disturbances::LIVE_GUST;
-pub use vehicle::Vehicle;
+pub use vehicle::{Clock, Vehicle};
 
 /// Where the user wants the end effector, and what the inverse kinematics says of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -66,6 +66,8 @@ pub struct Session {
     pub time_scale: f64,
     /// The last message for the user (what a pick, place or edit did).
     pub message: String,
+    /// The front end's clock for timing the controllers (none: not timed).
+    pub clock: Option<Clock>,
     /// Real time not yet simulated, s.
     accumulator_s: f64,
     record_every: u64,
@@ -113,6 +115,7 @@ impl Session {
             playing: true,
             time_scale: 1.0,
             message: String::new(),
+            clock: None,
             accumulator_s: 0.0,
         };
         s.preview_target(s.target.position_m, s.target.gripper_rpy_rad);
@@ -211,6 +214,7 @@ impl Session {
             self.time_scale,
             self.focus,
         );
+        let clock = self.clock;
         let kept: Vec<_> = self
             .vehicles
             .iter()
@@ -234,6 +238,7 @@ impl Session {
             self.focus,
         ) = keep;
         self.focus = self.focus.min(self.vehicles.len() - 1);
+        self.clock = clock;
         self.message = "reset to the scenario's start".into();
     }
 
@@ -269,13 +274,14 @@ impl Session {
         let hand = self.hand_force();
         let record_every = self.record_every;
         let focus = self.focus;
+        let clock = self.clock;
         for (i, v) in self.vehicles.iter_mut().enumerate() {
             if i != focus
                 && let Some(ds) = &mut v.state.disturbance
             {
                 ds.hand_force = hand;
             }
-            if let Some(said) = v.step_once(record_every)
+            if let Some(said) = v.step_once(record_every, clock)
                 && i == focus
             {
                 self.message = said;

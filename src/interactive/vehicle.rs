@@ -8,8 +8,9 @@ use crate::frames::Vec3;
 use crate::kinematics::Q;
 use crate::payload::Payload;
 use crate::plant::SimStatus;
+use crate::run::{ComputeStats, MetricsAccumulator, RunMetrics};
 use crate::scenario::Scenario;
-use crate::simulation::{PayloadAction, SimState, Simulation};
+use crate::simulation::{EventRecord, PayloadAction, SimState, Simulation};
 use std::collections::VecDeque;
 
 /// How many end-effector positions a trail keeps.
@@ -30,8 +31,14 @@ pub struct Vehicle {
     pub history: History,
     /// Recent end-effector positions (for the fading trail), oldest first.
     pub trail: VecDeque<[f64; 3]>,
+    /// The controller's compute time per step, when the session has a clock.
+    pub compute: ComputeStats,
     pub(super) events_seen: usize,
 }
+
+/// A clock for timing the controller: nanoseconds since any fixed instant (the front end's:
+/// the core has no clock of its own, so it stays deterministic and runs everywhere).
+pub type Clock = fn() -> f64;
 
 impl Vehicle {
     /// A vehicle at the scenario's start with the controller `kind`.
@@ -47,7 +54,7 @@ impl Vehicle {
                 PayloadAction::Place => None,
             })
             .unwrap_or(0.15);
-        let mut v = Self {
+        Self {
             sim,
             state,
             kind,
@@ -57,10 +64,9 @@ impl Vehicle {
                 window_s,
             },
             trail: VecDeque::new(),
+            compute: ComputeStats::default(),
             events_seen: 0,
-        };
-        v.record();
-        v
+        }
     }
 
     /// Whether it still flies.
@@ -68,15 +74,31 @@ impl Vehicle {
         self.state.plant.status.is_running()
     }
 
-    /// One plant step (the controller when due, the timed events), a sample every
-    /// `record_every` steps. Returns what a scenario event or a stop has to say, if anything.
-    pub fn step_once(&mut self, record_every: u64) -> Option<String> {
+    /// One plant step (the timed events, the controller when due: [`Simulation::step`]), a
+    /// sample every `record_every` steps taken where `qms run` takes its samples (after the
+    /// controller, before the plant step; and the state it stopped in); the controller timed
+    /// with `clock` if given. Returns what a scenario event or a stop has to say, if anything.
+    pub fn step_once(&mut self, record_every: u64, clock: Option<Clock>) -> Option<String> {
         if !self.running() {
             return None;
         }
-        self.sim.step(&mut self.state);
-        let mut said = self.sync_events();
+        self.sim.fire_events(&mut self.state);
+        if self.sim.control_due(&self.state) {
+            match clock {
+                Some(now) => {
+                    let t0 = now();
+                    self.sim.control(&mut self.state);
+                    self.compute.add((now() - t0).max(0.0));
+                }
+                None => self.sim.control(&mut self.state),
+            }
+        }
         if self.state.steps.is_multiple_of(record_every) {
+            self.record();
+        }
+        self.sim.advance(&mut self.state);
+        let mut said = self.sync_events();
+        if !self.running() {
             self.record();
         }
         if let SimStatus::Crashed { reason, .. } | SimStatus::Diverged { reason, .. } =
@@ -190,6 +212,39 @@ impl Vehicle {
             .max(1.0) as u64;
         self.state.controller = cstate;
         self.kind = kind;
+    }
+
+    /// The metrics of the plot window (the history's samples), computed by the same
+    /// accumulator as `qms run`'s: errors over the window, peak and recovery after the last
+    /// pick and the last place in it, smoothness, effort, and the controller's compute time
+    /// over the whole flight.
+    pub fn window_metrics(&self) -> RunMetrics {
+        let start = self.history.samples.front().map_or(0.0, |s| s.time_s);
+        let last = |pick: bool| {
+            self.state
+                .event_log
+                .iter()
+                .rev()
+                .find(|e| {
+                    e.time_s >= start
+                        && e.error.is_none()
+                        && matches!(e.action, PayloadAction::Pick { .. }) == pick
+                })
+                .cloned()
+        };
+        let mut events: Vec<EventRecord> =
+            [last(true), last(false)].into_iter().flatten().collect();
+        events.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+        let mut acc = MetricsAccumulator::for_moves(&self.sim.plan.segments);
+        for s in &self.history.samples {
+            acc.add(s, &events);
+        }
+        acc.finish(
+            self.kind,
+            &self.state.plant.status,
+            &self.sim.mixer_model,
+            &self.compute,
+        )
     }
 
     /// The desired full q now.

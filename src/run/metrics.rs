@@ -62,6 +62,9 @@ pub struct RunMetrics {
     pub compute_ns_mean_p99: [f64; 2],
     /// Fraction of samples with any rotor saturated.
     pub rotor_saturation_fraction: f64,
+    /// RMS of the rotor speeds' rate of change between samples (over the four rotors),
+    /// rad/s^2: the control effort as the motors feel it.
+    pub rotor_rate_rms_rad_s2: f64,
     /// The disturbances the run flew in, as configured (absent: none).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub disturbances: Option<DisturbancesFile>,
@@ -168,6 +171,9 @@ pub struct MetricsAccumulator<'a> {
     previous_angles: Option<[f64; 2]>,
     hold_max_m: f64,
     rotor_saturated: u64,
+    previous_rotors: Option<(f64, [f64; 4])>,
+    rotor_rate_sum_sq: f64,
+    rotor_rate_n: u64,
 }
 
 impl<'a> MetricsAccumulator<'a> {
@@ -199,6 +205,9 @@ impl<'a> MetricsAccumulator<'a> {
             previous_angles: None,
             hold_max_m: 0.0,
             rotor_saturated: 0,
+            previous_rotors: None,
+            rotor_rate_sum_sq: 0.0,
+            rotor_rate_n: 0,
         }
     }
 
@@ -296,6 +305,17 @@ impl<'a> MetricsAccumulator<'a> {
         if s.saturated[0] {
             self.rotor_saturated += 1;
         }
+        if let Some((t0, w0)) = self.previous_rotors
+            && ti > t0
+        {
+            let dt = ti - t0;
+            for (w, w_prev) in s.rotor_speeds_rad_s.iter().zip(w0) {
+                let rate = (w - w_prev) / dt;
+                self.rotor_rate_sum_sq += rate * rate;
+            }
+            self.rotor_rate_n += 4;
+        }
+        self.previous_rotors = Some((ti, s.rotor_speeds_rad_s));
     }
 
     /// The metrics of the samples taken.
@@ -347,6 +367,8 @@ impl<'a> MetricsAccumulator<'a> {
             hold_ee_position_error_max_m: self.hold_max_m,
             compute_ns_mean_p99: [compute.mean_ns(), compute.quantile_ns(0.99)],
             rotor_saturation_fraction: self.rotor_saturated as f64 / n,
+            rotor_rate_rms_rad_s2: (self.rotor_rate_sum_sq / self.rotor_rate_n.max(1) as f64)
+                .sqrt(),
             disturbances: self.disturbances.cloned(),
         }
     }

@@ -1,0 +1,147 @@
+//! Compare mode's controls: the compare switch with a check box per controller, which vehicle
+//! the gains panel edits, the view's legend and click-to-focus.
+
+use super::QmsApp;
+use crate::control::ControllerKind;
+use eframe::egui::{self, Color32, RichText};
+
+/// A controller's colour for egui.
+pub fn colour32(kind: ControllerKind) -> Color32 {
+    let [r, g, b] = kind.colour_rgb();
+    Color32::from_rgb(r, g, b)
+}
+
+/// The label a controller goes by in the app.
+pub fn label(kind: ControllerKind) -> &'static str {
+    match kind {
+        ControllerKind::Ric => "RIC",
+        ControllerKind::Fmrlc => "FMRLC",
+        ControllerKind::Dflc => "direct fuzzy",
+    }
+}
+
+impl QmsApp {
+    /// The controller choice: one controller (radio buttons, switched without a jump), or
+    /// compare mode (a check box per controller, and which vehicle is edited).
+    pub(super) fn controller_choice(&mut self, ui: &mut egui::Ui) {
+        let mut comparing = self.session.comparing();
+        let r = ui
+            .checkbox(&mut comparing, "compare")
+            .on_hover_text("fly several controllers side by side, each its own vehicle, in the same world (same disturbances, target, pick and place)");
+        self.widgets.insert("compare/on".into(), r.rect);
+        if r.changed() {
+            let kinds: Vec<ControllerKind> = if comparing {
+                ControllerKind::ALL.to_vec()
+            } else {
+                vec![self.session.kind]
+            };
+            if let Err(e) = self.session.set_compare(&kinds) {
+                self.session.message = e;
+            }
+        }
+        if !self.session.comparing() {
+            let mut kind = self.session.kind;
+            ui.horizontal(|ui| {
+                for k in ControllerKind::ALL {
+                    let r = ui.radio_value(&mut kind, k, label(k));
+                    self.widgets
+                        .insert(format!("controller/{}", k.name()), r.rect);
+                }
+            });
+            if kind != self.session.kind {
+                self.session.switch_controller(kind);
+            }
+            return;
+        }
+        let flying: Vec<ControllerKind> = self.session.vehicles.iter().map(|v| v.kind).collect();
+        ui.horizontal(|ui| {
+            for k in ControllerKind::ALL {
+                let mut on = flying.contains(&k);
+                let r = ui.checkbox(&mut on, RichText::new(label(k)).color(colour32(k)));
+                self.widgets.insert(format!("compare/{}", k.name()), r.rect);
+                if r.changed() {
+                    let kinds: Vec<ControllerKind> = ControllerKind::ALL
+                        .into_iter()
+                        .filter(|x| if *x == k { on } else { flying.contains(x) })
+                        .collect();
+                    if let Err(e) = self.session.set_compare(&kinds) {
+                        self.session.message = e;
+                    }
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("editing");
+            let mut focus = self.session.focus;
+            for (i, v) in self.session.vehicles.iter().enumerate() {
+                let r = ui.radio_value(
+                    &mut focus,
+                    i,
+                    RichText::new(label(v.kind)).color(colour32(v.kind)),
+                );
+                self.widgets
+                    .insert(format!("focus/{}", v.kind.name()), r.rect);
+            }
+            if focus != self.session.focus {
+                self.session.focus_on(focus);
+            }
+        })
+        .response
+        .on_hover_text("the gains below and the inspector edit this vehicle's controller; click a vehicle in the view to choose it");
+    }
+
+    /// The view's legend in compare mode: each controller's colour, the focused one marked,
+    /// a stopped one with its status.
+    pub(super) fn compare_legend(&self, painter: &egui::Painter, rect: egui::Rect) {
+        if !self.session.comparing() {
+            return;
+        }
+        let mut y = rect.top() + 10.0;
+        for (i, v) in self.session.vehicles.iter().enumerate() {
+            let c = colour32(v.kind);
+            painter.rect_filled(
+                egui::Rect::from_min_size(
+                    egui::pos2(rect.left() + 10.0, y),
+                    egui::vec2(14.0, 14.0),
+                ),
+                2.0,
+                c,
+            );
+            let state = if v.running() { "" } else { " (stopped)" };
+            let focus = if i == self.session.focus {
+                "  <- editing"
+            } else {
+                ""
+            };
+            painter.text(
+                egui::pos2(rect.left() + 30.0, y + 7.0),
+                egui::Align2::LEFT_CENTER,
+                format!("{}{state}{focus}", label(v.kind)),
+                egui::FontId::proportional(14.0),
+                c,
+            );
+            y += 20.0;
+        }
+    }
+
+    /// A click in the view on a vehicle (near its body) focuses it.
+    pub(super) fn focus_by_click(&mut self, response: &egui::Response) {
+        if !self.session.comparing() || !response.clicked() {
+            return;
+        }
+        let Some(pos) = response.interact_pointer_pos() else {
+            return;
+        };
+        let hit = self
+            .vehicle_screens
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.map(|p| (i, p.distance(pos))))
+            .filter(|(_, d)| *d < 30.0)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((i, _)) = hit {
+            self.session.focus_on(i);
+            self.session.message = format!("editing {}", label(self.session.kind));
+        }
+    }
+}
