@@ -9,7 +9,7 @@ import { readFile, mkdir, writeFile, rm, mkdtemp } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { join, extname, resolve, normalize } from "node:path";
 import { chromium } from "playwright-core";
-import { decodePng, checkVehicle } from "./pixels.mjs";
+import { decodePng, checkVehicle, countTint } from "./pixels.mjs";
 
 const [distArg, outArg, ...backendArgs] = process.argv.slice(2);
 if (!distArg || !outArg) {
@@ -321,7 +321,46 @@ async function runBackend(backend, port) {
     s = await waitState("the refusal", (s) => /bad\.toml/.test(s.message), 10);
     check.that(/^bad\.toml:\d+: field `duration_s`/.test(s.message) && s.scenario === "browser test: start elsewhere", `bad.toml refused, the open scenario kept: "${s.message}"`);
 
-    // 11. No panic, no error.
+    // 11. Compare mode: all three controllers fly side by side, each its own vehicle drawn in
+    //     its controller's colour; a target drag moves all of them; P picks with each.
+    s = await state();
+    const instancesAlone = s.scene_instances;
+    const rgbRic = [31, 119, 180];
+    const blueAlone = countTint(await shot("before-compare"), s.screen.body, s.pixels_per_point, rgbRic);
+    await click("compare/on");
+    s = await waitState("three vehicles", (s) => s.comparing && s.vehicles.length === 3, 10);
+    check.that(s.vehicles.map((v) => v.controller).join(",") === "ric,fmrlc,dflc", `compare on: ${s.vehicles.map((v) => v.controller).join(", ")}`);
+    s = await waitState("the next frames", (s) => s.scene_instances > instancesAlone, 10);
+    // The scoreboard widens the right panel: let the layout settle, then read it afresh.
+    await sleep(1500);
+    s = await state();
+    check.that(s.scene_instances - instancesAlone >= 40, `the scene draws every vehicle: ${instancesAlone} -> ${s.scene_instances} mesh instances`);
+    const blueCompare = countTint(await shot("compare-start"), s.vehicles[s.focus].screen_body, s.pixels_per_point, rgbRic);
+    check.that(blueCompare.count >= blueAlone.count + 10, `the focused RIC vehicle is drawn in RIC's blue: ${blueAlone.count} -> ${blueCompare.count} of ${blueCompare.box} pixels`);
+    const starts = s.vehicles.map((v) => v.q.slice(0, 3));
+    const targetBefore = s.target.position_m.slice();
+    const [tx, ty] = s.screen.target;
+    await page.mouse.move(tx, ty);
+    await page.mouse.down();
+    for (let k = 1; k <= 10; k++) {
+      await page.mouse.move(tx + 20 * k, ty - 6 * k);
+      await sleep(60);
+    }
+    await sleep(300);
+    await page.mouse.up();
+    s = await waitState("the target to move", (s) => dist3(s.target.position_m, targetBefore) > 0.05, 10);
+    const shift = dist3(s.target.position_m, targetBefore);
+    const tDrag = s.time_s;
+    s = await waitState("6 s after the drag", (s) => s.time_s > tDrag + 6, 60);
+    const flown = s.vehicles.map((v, i) => dist3(v.q.slice(0, 3), starts[i]));
+    check.that(flown.every((m) => m > 0.5 * shift) && s.vehicles.every((v) => v.status === "running"), `the drag moved the target ${shift.toFixed(2)} m and every vehicle with it: ${flown.map((m) => m.toFixed(2)).join(", ")} m, all flying`);
+    await page.mouse.click(view[0] + 20, view[1] + 20);
+    await page.keyboard.press("p");
+    s = await waitState("a pick message for every vehicle", (s) => /RIC:.*FMRLC:.*DFLC:/.test(s.message), 10);
+    check.that(true, `P picks with each: "${s.message}"`);
+    await shot("compare");
+
+    // 12. No panic, no error.
     check.that(s.crash === null, `no panic caught in a frame (${s.crash})`);
     check.that(errors.length === 0, `no console or page error${errors.length ? ": " + errors.join(" | ") : ""}`);
     check.measured.frames = s.frames;

@@ -66,3 +66,37 @@ export function checkVehicle(png, state, label) {
   }
   return m;
 }
+
+/** Hue (degrees) and saturation of an RGB triple. */
+function hueSat([r, g, b]) {
+  const max = Math.max(r, g, b);
+  const min = Math.min(r, g, b);
+  const d = max - min;
+  const sat = max === 0 ? 0 : d / max;
+  if (d === 0) return [0, 0];
+  let h;
+  if (max === r) h = ((g - b) / d) % 6;
+  else if (max === g) h = (b - r) / d + 2;
+  else h = (r - g) / d + 4;
+  return [(h * 60 + 360) % 360, sat];
+}
+
+/**
+ * Pixels around a point (CSS px, `ppp` physical per CSS) whose hue is within 25 degrees of
+ * `tint`'s (an [r, g, b] of 0..255), saturated and no lighter than the tint: how much of a
+ * vehicle drawn in its controller's colour is there. Returns { count, box }.
+ */
+export function countTint(png, at, ppp, tint, radiusCss = 10) {
+  const [cx, cy] = at.map((v) => Math.round(v * ppp));
+  const r = Math.max(6, Math.round(radiusCss * ppp));
+  const [th] = hueSat(tint);
+  // A solid tinted mesh: the tint's hue, strongly saturated, and no lighter than the tint
+  // itself lit fully (translucent rotor discs over the light background are lighter).
+  const brightest = Math.max(...tint) * 1.1;
+  const near = (p) => {
+    const [h, s] = hueSat(p);
+    const dh = Math.min(Math.abs(h - th), 360 - Math.abs(h - th));
+    return s > 0.5 && dh < 25 && Math.max(...p) <= brightest;
+  };
+  return { count: countBox(png, cx, cy, r, near), box: (2 * r + 1) ** 2 };
+}

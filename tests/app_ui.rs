@@ -517,3 +517,33 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
     assert!(!h.state().session.comparing());
     assert_eq!(h.state().session.kind, ControllerKind::Ric);
 }
+
+/// In compare mode a vehicle that crashes is shown with why while the others fly on, and one
+/// reset brings every vehicle back.
+#[test]
+fn a_crashed_compared_vehicle_is_shown_and_reset() {
+    let mut h = harness(flying_app());
+    h.run_steps(2);
+    {
+        let s = &mut h.state_mut().session;
+        s.set_compare(&ControllerKind::ALL).unwrap();
+        s.focus_on(0);
+        s.set_ric_gain(2, "kd", 1e6).unwrap();
+        s.focus_on(1);
+    }
+    for _ in 0..600 {
+        h.step();
+        if !h.state().session.vehicles[0].running() {
+            break;
+        }
+    }
+    h.run_steps(2);
+    let s = &h.state().session;
+    assert!(!s.vehicles[0].running());
+    assert!(s.vehicles[1].running() && s.vehicles[2].running());
+    assert!(h.query_by_label_contains("RIC crashed at").is_some());
+    h.get_by_label("reset all").click();
+    h.run_steps(2);
+    let s = &h.state().session;
+    assert!(s.vehicles.iter().all(|v| v.running()) && s.vehicles.len() == 3);
+}

@@ -123,7 +123,10 @@ fn the_screenshot_flags_are_checked_before_any_window_opens() {
     let (ok, out, err) = qms(&["--screenshot", "x.png", "params"]);
     assert!(!ok);
     assert!(out.is_empty(), "{out}");
-    assert!(err.contains("--screenshot and --compare are for the app"), "{err}");
+    assert!(
+        err.contains("--screenshot and --compare are for the app"),
+        "{err}"
+    );
     let (ok, _, err) = qms(&["--compare", "params"]);
     assert!(!ok && err.contains("are for the app"), "{err}");
 }

@@ -92,6 +92,7 @@ impl QmsApp {
             "frame_cpu_ms": self.frame_cpu_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),
             "comparing": s.comparing(),
+            "scene_instances": self.scene_instances,
             "focus": s.focus,
             "vehicles": s.vehicles.iter().enumerate().map(|(i, v)| {
                 let a = v.sim.ee_actual(&v.state).position;

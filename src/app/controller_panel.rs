@@ -1,0 +1,145 @@
+//! The right panel: the controller choice (or compare mode and its scoreboard), every gain
+//! of the shown channel, and an inspector of the controller's inner signals (RIC's
+//! compensation, FMRLC's rule base as a heat map).
+// Drawing only: the platform's trigonometry is fine here (clippy.toml keeps it out of the core).
+#![allow(clippy::disallowed_methods)]
+
+use super::*;
+
+/// A grid of labelled gain fields (each published as `gain/{id}/{name}`); returns the one
+/// the user edited this frame.
+pub(super) fn gain_grid<'a>(
+    ui: &mut egui::Ui,
+    id: &str,
+    names: &[&'a str],
+    widgets: &mut std::collections::BTreeMap<String, egui::Rect>,
+    value: impl Fn(&str) -> f64,
+) -> Option<(&'a str, f64)> {
+    let mut edited = None;
+    egui::Grid::new(format!("{id} gains"))
+        .num_columns(2)
+        .show(ui, |ui| {
+            for &name in names {
+                let mut v = value(name);
+                let label = ui.label(name);
+                let speed = v.abs().max(1e-3) * 0.01;
+                let field = ui
+                    .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
+                    .labelled_by(label.id);
+                widgets.insert(format!("gain/{id}/{name}"), field.rect);
+                if field.changed() {
+                    edited = Some((name, v));
+                }
+                ui.end_row();
+            }
+        });
+    edited
+}
+
+/// The FMRLC rule base as an 11 x 11 heat map (blue negative, red positive, scaled by g_u).
+pub(super) fn heat_map(ui: &mut egui::Ui, rules: &[[f64; FUZZY_SETS]; FUZZY_SETS], g_u: f64) {
+    let cell = 18.0;
+    let (rect, _) = ui.allocate_exact_size(
+        egui::vec2(cell * FUZZY_SETS as f32, cell * FUZZY_SETS as f32),
+        egui::Sense::hover(),
+    );
+    let painter = ui.painter_at(rect);
+    for (a, row) in rules.iter().enumerate() {
+        for (b, v) in row.iter().enumerate() {
+            let x = (v / g_u.max(1e-12)).clamp(-1.0, 1.0) as f32;
+            let color = if x >= 0.0 {
+                Color32::from_rgb(255, (255.0 * (1.0 - x)) as u8, (255.0 * (1.0 - x)) as u8)
+            } else {
+                Color32::from_rgb((255.0 * (1.0 + x)) as u8, (255.0 * (1.0 + x)) as u8, 255)
+            };
+            let min = rect.min + egui::vec2(b as f32 * cell, a as f32 * cell);
+            painter.rect_filled(
+                egui::Rect::from_min_size(min, egui::vec2(cell - 1.0, cell - 1.0)),
+                0.0,
+                color,
+            );
+        }
+    }
+}
+
+impl QmsApp {
+    pub(super) fn controller_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Controller");
+        self.controller_choice(ui);
+        if self.session.comparing() {
+            ui.separator();
+            self.scoreboard(ui);
+        }
+        ui.separator();
+        ui.horizontal(|ui| {
+            egui::ComboBox::from_label("gains of channel")
+                .selected_text(CHANNELS[self.gain_channel])
+                .show_ui(ui, |ui| {
+                    for (c, name) in CHANNELS.iter().enumerate() {
+                        ui.selectable_value(&mut self.gain_channel, c, *name);
+                    }
+                });
+        });
+        let c = self.gain_channel;
+        ui.label(RichText::new("RIC gains (Table 2)").strong());
+        let ric = self.session.sim.controller.ric.gains[c];
+        let edit = gain_grid(ui, "ric", &RicGains::NAMES, &mut self.widgets, |n| {
+            ric.get(n).unwrap_or(0.0)
+        });
+        if let Some((name, v)) = edit
+            && let Err(e) = self.session.set_ric_gain(c, name, v)
+        {
+            self.session.message = e;
+        }
+        ui.label(RichText::new("FMRLC gains").strong());
+        let fm = self.session.sim.controller.fmrlc.gains[c];
+        let edit = gain_grid(ui, "fmrlc", &FmrlcGains::NAMES, &mut self.widgets, |n| {
+            fm.get(n).unwrap_or(0.0)
+        });
+        if let Some((name, v)) = edit
+            && let Err(e) = self.session.set_fmrlc_gain(c, name, v)
+        {
+            self.session.message = e;
+        }
+        if ui.button("reset gains to defaults").clicked() {
+            self.session.reset_gains();
+        }
+        ui.separator();
+        ui.horizontal(|ui| {
+            egui::ComboBox::from_label("inspect channel")
+                .selected_text(CHANNELS[self.view_channel])
+                .show_ui(ui, |ui| {
+                    for (c, name) in CHANNELS.iter().enumerate() {
+                        ui.selectable_value(&mut self.view_channel, c, *name);
+                    }
+                });
+        });
+        match &self.session.state.controller {
+            ControllerState::Ric(_) => {
+                ui.label("RIC internal-loop compensation u_k");
+                let c = self.view_channel;
+                let pts: PlotPoints = self
+                    .session
+                    .history
+                    .samples
+                    .iter()
+                    .map(|s| [s.time_s, s.compensation[c]])
+                    .collect();
+                Plot::new("compensation")
+                    .height(160.0)
+                    .show(ui, |p| p.line(Line::new("u_k", pts)));
+            }
+            ControllerState::Fuzzy(ch) => {
+                ui.label(format!(
+                    "rule base of {} (rows: error, columns: change of error)",
+                    CHANNELS[self.view_channel]
+                ));
+                heat_map(
+                    ui,
+                    &ch[self.view_channel].rules,
+                    self.session.sim.controller.fmrlc.gains[self.view_channel].g_u,
+                );
+            }
+        }
+    }
+}

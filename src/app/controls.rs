@@ -1,0 +1,168 @@
+//! The left panel: simulation controls (play, step, reset, time scale, the paper scenario),
+//! the end-effector target, the payload, the Disturbances section, files and view.
+// Drawing only: the platform's trigonometry is fine here (clippy.toml keeps it out of the core).
+#![allow(clippy::disallowed_methods)]
+
+use super::*;
+
+impl QmsApp {
+    pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
+        let s = &mut self.session;
+        ui.heading("Simulation");
+        ui.horizontal(|ui| {
+            if ui
+                .button(if s.playing { "pause" } else { "play" })
+                .clicked()
+            {
+                s.playing = !s.playing;
+            }
+            if ui.button("step").on_hover_text("one plant step").clicked() {
+                s.playing = false;
+                s.step_once();
+            }
+            if ui.button("reset").clicked() {
+                s.reset();
+            }
+        });
+        ui.add(
+            egui::Slider::new(&mut s.time_scale, 0.1..=10.0)
+                .logarithmic(true)
+                .text("time scale"),
+        );
+        if ui.button("run the paper scenario").clicked() {
+            let kind = s.kind;
+            *s = Session::new(Scenario::paper());
+            s.switch_controller(kind);
+        }
+        ui.separator();
+        ui.heading("Target (end effector)");
+        let mut pos = s.target.position_m;
+        let mut rpy = s.target.gripper_rpy_rad;
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            for (k, name) in ["x", "y", "z"].iter().enumerate() {
+                let label = ui.label(*name);
+                let field = ui
+                    .add(egui::DragValue::new(&mut pos[k]).speed(0.01).suffix(" m"))
+                    .labelled_by(label.id);
+                self.widgets.insert(format!("target/{name}"), field.rect);
+                changed |= field.changed();
+            }
+        });
+        for (k, name) in ["gripper roll", "gripper pitch", "gripper yaw"]
+            .iter()
+            .enumerate()
+        {
+            let range = if k == 2 {
+                -std::f64::consts::PI..=std::f64::consts::PI
+            } else {
+                -std::f64::consts::FRAC_PI_2..=std::f64::consts::FRAC_PI_2
+            };
+            changed |= ui
+                .add(egui::Slider::new(&mut rpy[k], range).text(format!("{name} (rad)")))
+                .changed();
+        }
+        if changed {
+            s.preview_target(pos, rpy);
+        }
+        ui.add(egui::Slider::new(&mut s.move_duration_s, 0.5..=30.0).text("move duration (s)"));
+        match &s.target.problem {
+            None => {
+                ui.label(RichText::new("reachable").color(Color32::from_rgb(20, 140, 60)));
+            }
+            Some(p) => {
+                ui.label(RichText::new(format!("unreachable: {p}")).color(Color32::RED));
+            }
+        }
+        if ui.button("fly there").clicked() {
+            let _ = s.commit_target();
+        }
+        ui.label("Drag the green marker in the view (hold Shift to move it vertically).");
+        ui.separator();
+        ui.heading("Payload");
+        ui.label(format!(
+            "{} ({:.3} kg), gripper {:.3} m away",
+            if s.payload.carried {
+                "carried"
+            } else {
+                "resting"
+            },
+            s.payload.mass_kg,
+            s.gripper_to_payload_m()
+        ));
+        if !s.payload.carried {
+            ui.add(egui::Slider::new(&mut s.payload.mass_kg, 0.01..=0.5).text("mass (kg)"));
+        }
+        ui.add(egui::Slider::new(&mut s.pick_tolerance_m, 0.01..=0.3).text("pick tolerance (m)"));
+        ui.horizontal(|ui| {
+            let pick = ui.button("pick (P)");
+            if pick.clicked() {
+                let _ = s.pick();
+            }
+            let place = ui.button("place (L)");
+            if place.clicked() {
+                let _ = s.place();
+            }
+            self.widgets.insert("button/pick".into(), pick.rect);
+            self.widgets.insert("button/place".into(), place.rect);
+        });
+        ui.separator();
+        let header = egui::CollapsingHeader::new(RichText::new("Disturbances").heading())
+            .id_salt("disturbances")
+            .show(ui, |ui| self.disturbances_panel(ui));
+        self.widgets
+            .insert("disturbance/header".into(), header.header_response.rect);
+        ui.separator();
+        ui.heading("Files");
+        ui.horizontal(|ui| {
+            let label = ui.label("scenario file");
+            ui.text_edit_singleline(&mut self.scenario_path)
+                .labelled_by(label.id);
+        });
+        ui.horizontal(|ui| {
+            let open = ui.button("open…").on_hover_text("choose a scenario file");
+            self.widgets.insert("button/open".into(), open.rect);
+            if open.clicked() {
+                self.open_scenario_dialog();
+            }
+            if ui
+                .button("load")
+                .on_hover_text("load the file named above")
+                .clicked()
+            {
+                self.load_scenario();
+            }
+            if ui.button("save as…").clicked() {
+                self.save_as(false);
+            }
+            if ui
+                .button("save")
+                .on_hover_text("save to the file named above")
+                .clicked()
+            {
+                self.save_scenario();
+            }
+        });
+        ui.horizontal(|ui| {
+            let label = ui.label("CSV file");
+            ui.text_edit_singleline(&mut self.export_path)
+                .labelled_by(label.id);
+        });
+        ui.horizontal(|ui| {
+            if ui.button("export recorded run (CSV)…").clicked() {
+                self.save_as(true);
+            }
+            let export = ui.button("export").on_hover_text("to the file named above");
+            self.widgets.insert("button/export".into(), export.rect);
+            if export.clicked() {
+                self.export_csv();
+            }
+        });
+        ui.separator();
+        ui.heading("View");
+        ui.checkbox(&mut self.follow, "follow the vehicle");
+        if ui.button("reset view").clicked() {
+            self.camera = OrbitCamera::default();
+        }
+    }
+}

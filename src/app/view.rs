@@ -1,0 +1,145 @@
+//! The 3D view: camera interaction (orbit, pan, zoom, follow), dragging the target marker,
+//! the Ctrl-drag push, compare mode's click-to-focus, the scene's paint callback and the
+//! overlays drawn by egui.
+// Drawing only: the platform's trigonometry is fine here (clippy.toml keeps it out of the core).
+#![allow(clippy::disallowed_methods)]
+
+use super::*;
+
+impl QmsApp {
+    pub(super) fn view_3d(&mut self, ui: &mut egui::Ui) {
+        let (rect, response) =
+            ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
+        self.view_rect = Some(rect);
+        let size = [
+            f64::from(rect.width()).max(1.0),
+            f64::from(rect.height()).max(1.0),
+        ];
+        if self.follow {
+            let q = self.session.state.plant.q;
+            self.camera.target = [q[0], q[1], q[2] - 0.1];
+        }
+        let to_local = |p: egui::Pos2| [f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y)];
+        let on_screen = |p: [f64; 2]| rect.min + egui::vec2(p[0] as f32, p[1] as f32);
+        self.target_screen = self
+            .camera
+            .project(self.session.target.position_m, size)
+            .map(on_screen);
+        let q = self.session.state.plant.q;
+        self.body_screen = self.camera.project([q[0], q[1], q[2]], size).map(on_screen);
+        let ee = self.session.sim.ee_actual(&self.session.state).position;
+        self.ee_screen = self.camera.project(ee, size).map(on_screen);
+        self.vehicle_screens = self
+            .session
+            .vehicles
+            .iter()
+            .map(|v| {
+                let q = v.state.plant.q;
+                self.camera.project([q[0], q[1], q[2]], size).map(on_screen)
+            })
+            .collect();
+        self.focus_by_click(&response);
+        let pushing = self.push_by_mouse(ui, &response, rect, size);
+        // Start dragging the target when the press lands on its marker.
+        // Hit-test where the button went down, not where the pointer is once the drag is
+        // recognized (it may have moved past the marker by then at a low frame rate).
+        let press = ui
+            .input(|i| i.pointer.press_origin())
+            .or(response.interact_pointer_pos());
+        if response.drag_started_by(egui::PointerButton::Primary)
+            && !pushing
+            && let (Some(pos), Some(marker)) = (press, self.target_screen)
+        {
+            self.dragging_target = pos.distance(marker) < 18.0;
+        }
+        let shift = ui.input(|i| i.modifiers.shift);
+        if self.dragging_target && response.dragged_by(egui::PointerButton::Primary) {
+            let mut p = self.session.target.position_m;
+            if shift {
+                p[2] -= f64::from(response.drag_delta().y) * self.camera.distance_m * 0.002;
+            } else if let Some(pos) = response.interact_pointer_pos()
+                && let Some(hit) = self
+                    .camera
+                    .ray(to_local(pos), size)
+                    .hit_horizontal_plane(p[2])
+            {
+                p[0] = hit.x;
+                p[1] = hit.y;
+            }
+            let rpy = self.session.target.gripper_rpy_rad;
+            self.session.preview_target(p, rpy);
+        } else if response.dragged_by(egui::PointerButton::Primary) && !pushing {
+            let d = response.drag_delta();
+            self.camera.orbit(f64::from(d.x), f64::from(d.y));
+        }
+        if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+        {
+            let d = response.drag_delta();
+            self.camera.pan(f64::from(d.x), f64::from(d.y), size[1]);
+        }
+        if response.drag_stopped() && self.dragging_target {
+            self.dragging_target = false;
+            let _ = self.session.commit_target();
+        }
+        if response.hovered() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            self.camera
+                .zoom(f64::from(zoom) * (f64::from(scroll) * 0.002).exp());
+        }
+        let frame = build_scene(
+            &self.session,
+            &self.camera,
+            size[0] / size[1],
+            &self.visuals,
+        );
+        self.scene_instances = frame.instance_count();
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, Color32::from_rgb(232, 236, 242));
+        if self.has_renderer {
+            painter.add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                render::SceneCallback { frame },
+            ));
+        } else {
+            painter.text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "3D view needs the wgpu renderer",
+                egui::FontId::proportional(16.0),
+                Color32::DARK_GRAY,
+            );
+        }
+        // Grid scale labels and the target's state, drawn by egui over the 3D view.
+        for v in [-4.0, -2.0, 2.0, 4.0] {
+            if let Some(p) = self.camera.project([v, 0.0, 0.0], size) {
+                painter.text(
+                    rect.min + egui::vec2(p[0] as f32, p[1] as f32),
+                    egui::Align2::CENTER_TOP,
+                    format!("{v} m"),
+                    egui::FontId::proportional(11.0),
+                    Color32::DARK_GRAY,
+                );
+            }
+        }
+        if let (Some(marker), Some(problem)) = (self.target_screen, &self.session.target.problem) {
+            painter.text(
+                marker + egui::vec2(14.0, -14.0),
+                egui::Align2::LEFT_BOTTOM,
+                format!("unreachable: {problem}"),
+                egui::FontId::proportional(12.0),
+                Color32::RED,
+            );
+        }
+        self.disturbance_overlays(&painter, rect, size);
+        self.compare_legend(&painter, rect);
+        let hint = "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause";
+        painter.text(
+            rect.left_bottom() + egui::vec2(8.0, -8.0),
+            egui::Align2::LEFT_BOTTOM,
+            hint,
+            egui::FontId::proportional(11.0),
+            Color32::DARK_GRAY,
+        );
+    }
+}
