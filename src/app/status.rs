@@ -9,6 +9,26 @@ use super::*;
 impl QmsApp {
     pub(super) fn status_line(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
+            // A stopped run's ways back come first, where they stay put from frame to frame
+            // (the numbers after them change width every frame and the line wraps).
+            if !self.session.state.plant.status.is_running() {
+                let reset = ui.button("reset");
+                if reset.clicked() {
+                    self.session.reset();
+                }
+                // Gains that destabilized the loop would do it again: offer the defaults.
+                let defaults = ui
+                    .button("reset with default gains")
+                    .on_hover_text("the scenario's start with the default RIC and FMRLC gains");
+                if defaults.clicked() {
+                    self.session.reset_gains();
+                    self.session.reset();
+                }
+                self.widgets.insert("status/reset".into(), reset.rect);
+                self.widgets
+                    .insert("status/reset_defaults".into(), defaults.rect);
+                ui.separator();
+            }
             let st = &self.session.state.plant;
             ui.label(format!("t = {:.2} s", st.time_s));
             ui.separator();
@@ -60,21 +80,6 @@ impl QmsApp {
                             .color(Color32::RED)
                             .strong(),
                     );
-                    let reset = ui.button("reset");
-                    if reset.clicked() {
-                        self.session.reset();
-                    }
-                    // Gains that destabilized the loop would do it again: offer the defaults.
-                    let defaults = ui
-                        .button("reset with default gains")
-                        .on_hover_text("the scenario's start with the default RIC and FMRLC gains");
-                    if defaults.clicked() {
-                        self.session.reset_gains();
-                        self.session.reset();
-                    }
-                    self.widgets.insert("status/reset".into(), reset.rect);
-                    self.widgets
-                        .insert("status/reset_defaults".into(), defaults.rect);
                 }
             }
             // Compare mode: the other vehicles that stopped, each with why; one reset for all
