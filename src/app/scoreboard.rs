@@ -208,8 +208,10 @@ impl QmsApp {
                                 let text = RichText::new(format!("{v:.*}", row.digits));
                                 let is_best = columns.len() > 1 && Some(*v) == best;
                                 ui.label(if is_best {
+                                    // Readable on the dark and the light theme.
                                     text.strong()
-                                        .background_color(Color32::from_rgb(200, 235, 200))
+                                        .underline()
+                                        .color(Color32::from_rgb(40, 170, 80))
                                 } else {
                                     text
                                 });
