@@ -91,7 +91,7 @@ impl QmsApp {
     }
 
     /// The view's legend in compare mode: each controller's colour, the focused one marked,
-    /// a stopped one with its status.
+    /// a stopped one with its status (also written over the vehicle).
     pub(super) fn compare_legend(&self, painter: &egui::Painter, rect: egui::Rect) {
         if !self.session.comparing() {
             return;
@@ -121,6 +121,18 @@ impl QmsApp {
                 c,
             );
             y += 20.0;
+        }
+        // A stopped vehicle says so where it lies.
+        for (v, at) in self.session.vehicles.iter().zip(&self.vehicle_screens) {
+            if let (false, Some(at)) = (v.running(), at) {
+                painter.text(
+                    *at + egui::vec2(0.0, -18.0),
+                    egui::Align2::CENTER_BOTTOM,
+                    format!("{} stopped", label(v.kind)),
+                    egui::FontId::proportional(13.0),
+                    Color32::RED,
+                );
+            }
         }
     }
 
