@@ -328,6 +328,19 @@ impl Multibody {
         (trig, k)
     }
 
+    /// [`Kin`] from the base's rotation, the joint angles and `u = (v_B, omega_B, dtheta)`.
+    #[inline]
+    fn kin_u(&self, r: &Mat3, theta: [f64; 2], u: &[f64; 8], payload_kg: f64) -> Kin {
+        self.kin_body(
+            *r,
+            Vec3::new(u[3], u[4], u[5]),
+            Vec3::new(u[0], u[1], u[2]),
+            theta,
+            [u[6], u[7]],
+            payload_kg,
+        )
+    }
+
     /// [`Kin`] from the base's rotation and body-frame velocities (no Euler angles).
     #[inline]
     fn kin_body(
@@ -521,14 +534,7 @@ impl Multibody {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<[f64; 8], DynamicsError> {
-        let k = self.kin_body(
-            *world_from_body,
-            Vec3::new(u[3], u[4], u[5]),
-            Vec3::new(u[0], u[1], u[2]),
-            theta,
-            [u[6], u[7]],
-            payload_kg,
-        );
+        let k = self.kin_u(world_from_body, theta, u, payload_kg);
         self.solve_u(&k, [u[6], u[7]], body_wrench, joint_torques_nm)
     }
 
@@ -542,14 +548,7 @@ impl Multibody {
         u: &[f64; 8],
         payload_kg: f64,
     ) -> Invariants {
-        let k = self.kin_body(
-            *world_from_body,
-            Vec3::new(u[3], u[4], u[5]),
-            Vec3::new(u[0], u[1], u[2]),
-            theta,
-            [u[6], u[7]],
-            payload_kg,
-        );
+        let k = self.kin_u(world_from_body, theta, u, payload_kg);
         self.invariants_of(&self.bodies_of(&k, *position_m))
     }
 

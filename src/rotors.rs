@@ -49,28 +49,8 @@ impl RotorModel {
     /// Eqs. (36)-(41): thrust and moments of the rotor speeds.
     #[inline]
     pub fn thrust_moments(&self, speeds_rad_s: &[f64; 4]) -> ThrustMoments {
-        let w2 = speeds_rad_s.map(|w| w * w);
-        let f = [
-            self.kf[0] * w2[0],
-            self.kf[1] * w2[1],
-            self.kf[2] * w2[2],
-            self.kf[3] * w2[3],
-        ];
-        let m = [
-            self.km[0] * w2[0],
-            self.km[1] * w2[1],
-            self.km[2] * w2[2],
-            self.km[3] * w2[3],
-        ];
-        let d = self.arm_length_m;
-        ThrustMoments {
-            thrust_n: f[0] + f[1] + f[2] + f[3],
-            moments_nm: [
-                d * (f[3] - f[1]),
-                d * (f[2] - f[0]),
-                -m[0] + m[1] - m[2] + m[3],
-            ],
-        }
+        // Scaling by 1 is exact: the same bits as the unscaled products.
+        self.thrust_moments_scaled(speeds_rad_s, &[1.0; 4])
     }
 
     /// [`RotorModel::thrust_moments`] with each rotor's thrust and drag moment scaled by its
@@ -118,13 +98,7 @@ impl RotorModel {
     /// `Wbar = W1 - W2 + W3 - W4` (eq. 42; the `Ir` terms of eqs. 33-34).
     #[inline]
     pub fn body_wrench(&self, speeds_rad_s: &[f64; 4], omega_body_rad_s: &Vec3) -> Force {
-        let tm = self.thrust_moments(speeds_rad_s);
-        let w_bar = speeds_rad_s[0] - speeds_rad_s[1] + speeds_rad_s[2] - speeds_rad_s[3];
-        let gyro = -omega_body_rad_s.cross(&Vec3::new(0.0, 0.0, self.rotor_inertia_kg_m2 * w_bar));
-        Force {
-            ang: Vec3::new(tm.moments_nm[0], tm.moments_nm[1], tm.moments_nm[2]) + gyro,
-            lin: Vec3::new(0.0, 0.0, tm.thrust_n),
-        }
+        self.body_wrench_scaled(speeds_rad_s, &[1.0; 4], omega_body_rad_s)
     }
 
     /// `G~` of eq. (43): `[T, tau_a1, tau_a2, tau_a3] = G~ [W1^2, W2^2, W3^2, W4^2]`.

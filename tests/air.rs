@@ -2,19 +2,12 @@
 //! without drag is exactly the paper's model; a push changes the linear momentum by its
 //! impulse; wind pushes the vehicle downwind with the drag law's force; drag only dissipates.
 
+mod common;
 use qms::frames::Vec3;
 use qms::params::Params;
 use qms::plant::{Air, Plant, PlantInput, PlantState};
-use qms::rotors::Mixer;
 
-fn hover_input(plant: &Plant) -> PlantInput {
-    let mixer = Mixer::new(&plant.rotors).unwrap();
-    let weight = plant.multibody.total_mass_kg(0.0) * plant.multibody.gravity_m_s2();
-    PlantInput {
-        rotor_speed_commands_rad_s: mixer.mix(weight, [0.0; 3]).speeds_rad_s,
-        joint_torques_nm: [0.0; 2],
-    }
-}
+use common::hover_input;
 
 fn momentum(plant: &Plant, s: &PlantState) -> Vec3 {
     plant

@@ -11,7 +11,7 @@ use qms::control::ControllerKind;
 use qms::frames::Vec3;
 use qms::params::Params;
 use qms::plant::{Air, Plant, PlantInput, PlantState};
-use qms::rotors::{Mixer, RotorModel};
+use qms::rotors::RotorModel;
 use qms::run::{metrics, run};
 use qms::scenario::Scenario;
 use qms::simulation::Simulation;
@@ -216,14 +216,7 @@ fn noise_reaches_the_controller_with_its_standard_deviation_and_not_the_plant() 
     assert_ne!(third.1[0], seen[0]);
 }
 
-fn hover_input(plant: &Plant) -> PlantInput {
-    let mixer = Mixer::new(&plant.rotors).unwrap();
-    let weight = plant.multibody.total_mass_kg(0.0) * plant.multibody.gravity_m_s2();
-    PlantInput {
-        rotor_speed_commands_rad_s: mixer.mix(weight, [0.0; 3]).speeds_rad_s,
-        joint_torques_nm: [0.0; 2],
-    }
-}
+use common::hover_input;
 
 /// A push of (1.5, -2, 1) N at the gripper for 0.3 s: the total linear momentum changes by the
 /// impulse plus thrust's and gravity's; the arm swings (the push has a moment about the

@@ -1,6 +1,19 @@
-//! Helpers shared by the command-line tests.
+//! Helpers shared by the tests: running `qms`, the plant's hover input. Each test file uses
+//! some of them.
+#![allow(dead_code)]
 
 use std::process::Command;
+
+/// The rotor speeds that hold the payload-free vehicle's weight (the plant's own mixer), no
+/// joint torques.
+pub fn hover_input(plant: &qms::plant::Plant) -> qms::plant::PlantInput {
+    let mixer = qms::rotors::Mixer::new(&plant.rotors).unwrap();
+    let weight = plant.multibody.total_mass_kg(0.0) * plant.multibody.gravity_m_s2();
+    qms::plant::PlantInput {
+        rotor_speed_commands_rad_s: mixer.mix(weight, [0.0; 3]).speeds_rad_s,
+        joint_torques_nm: [0.0; 2],
+    }
+}
 
 /// Run `qms` with `args`: (success, stdout, stderr).
 pub fn qms(args: &[&str]) -> (bool, String, String) {
