@@ -146,14 +146,7 @@ fn a_disturbed_run_streams_the_stored_runs_bytes() {
 
 #[test]
 fn bad_disturbances_name_their_line_and_field() {
-    let err = |extra: &str| {
-        Scenario::from_toml_str(
-            &format!("duration_s = 20.0\n{extra}"),
-            Some(std::path::Path::new("w.toml")),
-        )
-        .unwrap_err()
-        .to_string()
-    };
+    let err = |extra: &str| common::scenario_error("w.toml", extra);
     let e = err("[disturbances.wind]\nmean_m_s = [3.0, 0.0, 0.0]\nturbulence = \"strong\"\n");
     assert!(
         e.starts_with("w.toml:4: field `disturbances.wind.turbulence`: unknown level `strong`"),

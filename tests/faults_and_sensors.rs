@@ -340,14 +340,7 @@ fn a_heavier_plant_keeps_the_controllers_nominal_mass() {
 
 #[test]
 fn bad_faults_noise_delay_and_uncertainty_name_their_line_and_field() {
-    let err = |extra: &str| {
-        Scenario::from_toml_str(
-            &format!("duration_s = 20.0\n{extra}"),
-            Some(std::path::Path::new("f.toml")),
-        )
-        .unwrap_err()
-        .to_string()
-    };
+    let err = |extra: &str| common::scenario_error("f.toml", extra);
     let e = err("[[disturbances.faults]]\nrotor = 5\neffectiveness = 0.5\nstart_s = 1.0\n");
     assert!(
         e.starts_with("f.toml:3: field `disturbances.faults[0].rotor`: must be 1, 2, 3 or 4"),

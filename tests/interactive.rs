@@ -171,8 +171,21 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
     assert!(s.set_wind([f64::NAN, 0.0, 0.0]).is_err());
     s.set_turbulence(Some(7.7)).unwrap();
     s.gust_now();
+    // A slider dragged over many frames: the fault list stays one per rotor.
+    for k in 0..10 {
+        s.set_rotor_effectiveness(2, 0.9 - 0.02 * k as f64).unwrap();
+        s.step_once();
+    }
     s.set_rotor_effectiveness(2, 0.7).unwrap();
     assert_eq!(s.rotor_effectiveness(), [1.0, 0.7, 1.0, 1.0]);
+    assert_eq!(s.sim.disturbances.as_ref().unwrap().faults.len(), 1);
+    s.gust_now();
+    for _ in 0..2500 {
+        s.step_once();
+    }
+    s.gust_now();
+    // The first gust (2 s) is over and dropped; the new one stays.
+    assert_eq!(s.sim.disturbances.as_ref().unwrap().wind.config.gusts.len(), 1);
     assert!(s.set_rotor_effectiveness(5, 0.7).is_err());
     s.set_noise_scale(0.5).unwrap();
     s.set_delay_ms(2.0).unwrap();

@@ -146,7 +146,11 @@ impl Session {
             peak_m_s: across.map(|a| a * peak),
         };
         for v in &mut self.vehicles {
-            rebuild_wind(v, &|c| c.gusts.push(gust));
+            rebuild_wind(v, &|c| {
+                // Gusts that are over add nothing any more: drop them (every step reads the list).
+                c.gusts.retain(|g| g.start_s + g.duration_s > now);
+                c.gusts.push(gust);
+            });
         }
         self.message = format!("gust of {peak} m/s for {duration_s} s at t = {now:.2} s");
     }
@@ -212,7 +216,12 @@ impl Session {
             .check(f64::INFINITY)
             .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
         for v in &mut self.vehicles {
-            disturbances_mut(v).0.faults.push(fault);
+            let faults = &mut disturbances_mut(v).0.faults;
+            // Faults of this rotor that started by now are overridden for good (the last one
+            // started holds): drop them, so dragging a slider does not grow the list that
+            // every plant step reads. Scenario faults still to come stay.
+            faults.retain(|f| f.rotor != rotor || f.start_s > fault.start_s);
+            faults.push(fault);
         }
         self.message = format!("rotor {rotor} at {:.0}% from now", effectiveness * 100.0);
         Ok(())

@@ -27,3 +27,13 @@ pub fn qms(args: &[&str]) -> (bool, String, String) {
         String::from_utf8(out.stderr).unwrap(),
     )
 }
+
+/// The error of a 20 s scenario with `extra` TOML lines, read as if from the file `name`.
+pub fn scenario_error(name: &str, extra: &str) -> String {
+    qms::scenario::Scenario::from_toml_str(
+        &format!("duration_s = 20.0\n{extra}"),
+        Some(std::path::Path::new(name)),
+    )
+    .unwrap_err()
+    .to_string()
+}
