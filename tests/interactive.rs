@@ -185,7 +185,10 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
     }
     s.gust_now();
     // The first gust (2 s) is over and dropped; the new one stays.
-    assert_eq!(s.sim.disturbances.as_ref().unwrap().wind.config.gusts.len(), 1);
+    assert_eq!(
+        s.sim.disturbances.as_ref().unwrap().wind.config.gusts.len(),
+        1
+    );
     assert!(s.set_rotor_effectiveness(5, 0.7).is_err());
     s.set_noise_scale(0.5).unwrap();
     s.set_delay_ms(2.0).unwrap();
