@@ -54,6 +54,7 @@ pub mod scenario;
 pub mod simulation;
 pub mod spatial;
 pub mod sweep;
+pub mod timeline;
 pub mod trajectory;
 #[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod web;

@@ -44,6 +44,14 @@ impl SimStatus {
     pub fn is_running(&self) -> bool {
         matches!(self, SimStatus::Running)
     }
+
+    /// Why it stopped, if it did.
+    pub fn reason(&self) -> Option<&str> {
+        match self {
+            SimStatus::Running => None,
+            SimStatus::Diverged { reason, .. } | SimStatus::Crashed { reason, .. } => Some(reason),
+        }
+    }
 }
 
 /// What the world does to the vehicle over a step besides gravity (MODEL.md, "Air and

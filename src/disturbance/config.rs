@@ -231,7 +231,22 @@ pub struct DisturbanceState {
     pub hand_force: Option<(PushPoint, [f64; 3])>,
 }
 
+impl DisturbanceState {
+    /// The bytes it holds on the heap (the sensors' delay line).
+    pub fn heap_bytes(&self) -> usize {
+        self.sensors.as_ref().map_or(0, SensorState::heap_bytes)
+    }
+}
+
 impl Disturbances {
+    /// The bytes its lists hold on the heap (gusts, pushes, faults).
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.wind.config.gusts.len() * size_of::<super::Gust>()
+            + self.pushes.len() * size_of::<Push>()
+            + self.faults.len() * size_of::<RotorFault>()
+    }
+
     /// Nothing: calm air, no push, healthy rotors, true measurements, no uncertainty (the
     /// app's starting point for live disturbances).
     pub fn none(dt_s: f64) -> Self {

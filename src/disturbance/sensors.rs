@@ -155,6 +155,13 @@ pub struct SensorState {
     pub last: (Q, Q),
 }
 
+impl SensorState {
+    /// The bytes its delay line holds on the heap.
+    pub fn heap_bytes(&self) -> usize {
+        self.history.len() * std::mem::size_of::<(Q, Q)>()
+    }
+}
+
 impl Sensors {
     /// The model: noise, bias, a delay of `delay_steps` plant steps of `plant_dt_s`, the noise
     /// from `seed`.

@@ -93,6 +93,7 @@ impl Session {
         for v in &mut self.vehicles {
             rebuild_wind(v, &|c| c.mean_m_s = mean_m_s);
         }
+        self.log(super::Input::Wind { mean_m_s });
         let [x, y, z] = mean_m_s;
         self.message = format!("wind {x:.1}, {y:.1}, {z:.1} m/s");
         Ok(())
@@ -122,6 +123,7 @@ impl Session {
         for v in &mut self.vehicles {
             rebuild_wind(v, &edit);
         }
+        self.log(super::Input::Turbulence { wind20_m_s });
         self.message = match wind20_m_s {
             Some(w) => format!("turbulence of a {w:.1} m/s wind at 20 ft"),
             None => "turbulence off".into(),
@@ -152,6 +154,7 @@ impl Session {
                 c.gusts.push(gust);
             });
         }
+        self.log(super::Input::Gust);
         self.message = format!("gust of {peak} m/s for {duration_s} s at t = {now:.2} s");
     }
 
@@ -182,6 +185,7 @@ impl Session {
         for v in &mut self.vehicles {
             rebuild_sensors(v, NoiseLevels::MOCAP.scaled(k), delay);
         }
+        self.log(super::Input::Noise { scale: k });
         self.message = format!("sensor noise {k:.2} x mocap");
         Ok(())
     }
@@ -196,6 +200,7 @@ impl Session {
         for v in &mut self.vehicles {
             rebuild_sensors(v, noise, steps);
         }
+        self.log(super::Input::Delay { ms });
         self.message = format!("measurement delay {:.0} ms", self.delay_ms());
         Ok(())
     }
@@ -223,6 +228,10 @@ impl Session {
             faults.retain(|f| f.rotor != rotor || f.start_s > fault.start_s);
             faults.push(fault);
         }
+        self.log(super::Input::Rotor {
+            rotor,
+            effectiveness,
+        });
         self.message = format!("rotor {rotor} at {:.0}% from now", effectiveness * 100.0);
         Ok(())
     }
@@ -234,15 +243,24 @@ impl Session {
         if anchor_world_m.iter().any(|v| !v.is_finite()) {
             return;
         }
+        let spring = SpringPush { at, anchor_world_m };
+        if self.held_push() == Some(&spring) {
+            return;
+        }
         for v in &mut self.vehicles {
             disturbances_mut(v);
         }
         let (_, s) = disturbances_mut(&mut self.vehicles[self.focus]);
-        s.spring = Some(SpringPush { at, anchor_world_m });
+        s.spring = Some(spring);
+        self.log(super::Input::Push { at, anchor_world_m });
     }
 
     /// Let go of the push.
     pub fn release_push(&mut self) {
+        if self.held_push().is_none() {
+            return;
+        }
+        self.log(super::Input::Release);
         for v in &mut self.vehicles {
             if let Some(s) = &mut v.state.disturbance {
                 s.spring = None;

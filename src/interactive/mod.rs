@@ -14,8 +14,12 @@ use crate::scenario::Scenario;
 use std::collections::VecDeque;
 
 mod disturbances;
+mod journal;
+mod snapshot;
 mod vehicle;
 pub use disturbances::LIVE_GUST;
+pub use journal::{Entry, Input};
+pub use snapshot::{Snapshot, replay};
 pub use vehicle::{Clock, Vehicle};
 
 /// Where the user wants the end effector, and what the inverse kinematics says of it.
@@ -68,10 +72,24 @@ pub struct Session {
     pub message: String,
     /// The front end's clock for timing the controllers (none: not timed).
     pub clock: Option<Clock>,
+    /// How many seconds the plots' history of a vehicle keeps (new vehicles of compare mode
+    /// too; infinite keeps the whole run).
+    pub history_window_s: f64,
     /// Real time not yet simulated, s.
     accumulator_s: f64,
     record_every: u64,
+    /// Session steps taken (every vehicle's plant step at once; the vehicles' own counters
+    /// stop when they crash): the clock of the journal and the timeline.
+    steps: u64,
+    /// The inputs applied so far ([`Session::journal`]).
+    journal: Vec<Entry>,
+    /// Which session this is: a fresh one (new, reset, another scenario) has a new epoch,
+    /// so a timeline knows its snapshots no longer apply.
+    epoch: u64,
 }
+
+/// The next session's epoch.
+static NEXT_EPOCH: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 impl std::ops::Deref for Session {
     type Target = Vehicle;
@@ -116,10 +134,50 @@ impl Session {
             time_scale: 1.0,
             message: String::new(),
             clock: None,
+            history_window_s: HISTORY_WINDOW_S,
             accumulator_s: 0.0,
+            steps: 0,
+            journal: Vec::new(),
+            epoch: NEXT_EPOCH.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         };
         s.preview_target(s.target.position_m, s.target.gripper_rpy_rad);
         s
+    }
+
+    /// Session steps taken since the start (the journal's and the timeline's clock).
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The session's time, s: its steps times the plant step.
+    pub fn time_s(&self) -> f64 {
+        self.steps as f64 * self.sim.plant_dt_s
+    }
+
+    /// Which session this is (a fresh one has a new epoch: new, reset, another scenario).
+    pub fn epoch(&self) -> u64 {
+        self.epoch
+    }
+
+    /// The number of steps an [`advance`](Session::advance) by `real_dt_s` takes, with the
+    /// backlog bookkeeping (a front end that steps itself, as the timeline's replay does,
+    /// calls this and then [`step_once`](Session::step_once) that many times).
+    pub fn steps_due(&mut self, real_dt_s: f64) -> usize {
+        if !self.playing || !self.any_running() {
+            self.accumulator_s = 0.0;
+            return 0;
+        }
+        let dt = self.sim.plant_dt_s;
+        self.accumulator_s += real_dt_s.clamp(0.0, 0.25) * self.time_scale.clamp(0.1, 10.0);
+        let due =
+            ((self.accumulator_s / dt + 1e-9).floor().max(0.0) as usize).min(MAX_STEPS_PER_ADVANCE);
+        if due == MAX_STEPS_PER_ADVANCE {
+            // Falling behind: drop the backlog rather than spiral.
+            self.accumulator_s = 0.0;
+        } else {
+            self.accumulator_s -= due as f64 * dt;
+        }
+        due
     }
 
     /// Whether several vehicles fly.
@@ -160,7 +218,7 @@ impl Session {
             if let Some(v) = self.vehicles.iter().find(|v| v.kind == *kind) {
                 vehicles.push(v.clone());
             } else if at_start {
-                let mut v = Vehicle::new(&self.scenario, *kind, HISTORY_WINDOW_S);
+                let mut v = Vehicle::new(&self.scenario, *kind, self.history_window_s);
                 let focused = &self.vehicles[self.focus];
                 v.sim.controller.ric = focused.sim.controller.ric;
                 v.sim.controller.fmrlc = focused.sim.controller.fmrlc;
@@ -184,6 +242,9 @@ impl Session {
         }
         self.focus = chosen.iter().position(|k| *k == focused_kind).unwrap_or(0);
         self.vehicles = vehicles;
+        self.log(Input::Compare {
+            kinds: chosen.clone(),
+        });
         self.message = if self.comparing() {
             format!(
                 "comparing {}",
@@ -201,43 +262,28 @@ impl Session {
 
     /// Look at and edit vehicle `index`.
     pub fn focus_on(&mut self, index: usize) {
-        if index < self.vehicles.len() {
+        if index < self.vehicles.len() && index != self.focus {
             self.focus = index;
+            self.log(Input::Focus { vehicle: index });
         }
     }
 
-    /// Back to the start of the scenario (each vehicle keeps its controller and gains).
+    /// Back to the start of the scenario (each vehicle keeps its controller and gains, the
+    /// focus stays): a fresh session (a new epoch) whose journal starts with the inputs that
+    /// set it up so.
     pub fn reset(&mut self) {
-        let keep = (
-            self.move_duration_s,
-            self.pick_tolerance_m,
-            self.time_scale,
-            self.focus,
-        );
+        let keep = (self.move_duration_s, self.pick_tolerance_m, self.time_scale);
         let clock = self.clock;
-        let kept: Vec<_> = self
-            .vehicles
-            .iter()
-            .map(|v| (v.kind, v.sim.controller.ric, v.sim.controller.fmrlc))
-            .collect();
+        let window_s = self.history_window_s;
+        let setup = self.setup_inputs();
         *self = Session::new(self.scenario.clone());
-        self.vehicles = kept
-            .into_iter()
-            .map(|(kind, ric, fmrlc)| {
-                let mut v = Vehicle::new(&self.scenario, kind, HISTORY_WINDOW_S);
-                let c = &v.sim.controller;
-                v.sim.controller =
-                    crate::control::Controller::new(kind, ric, fmrlc, c.cascade, c.period_s);
-                v
-            })
-            .collect();
-        (
-            self.move_duration_s,
-            self.pick_tolerance_m,
-            self.time_scale,
-            self.focus,
-        ) = keep;
-        self.focus = self.focus.min(self.vehicles.len() - 1);
+        self.history_window_s = window_s;
+        self.vehicles[0].history.window_s = window_s;
+        for input in &setup {
+            // Each was accepted before on the same scenario.
+            let _ = self.apply(input);
+        }
+        (self.move_duration_s, self.pick_tolerance_m, self.time_scale) = keep;
         self.clock = clock;
         self.message = "reset to the scenario's start".into();
     }
@@ -245,32 +291,24 @@ impl Session {
     /// Advance by `real_dt_s` of wall-clock time (scaled by `time_scale`), in whole plant
     /// steps, at most [`MAX_STEPS_PER_ADVANCE`]. Returns the steps taken.
     pub fn advance(&mut self, real_dt_s: f64) -> usize {
-        if !self.playing || !self.any_running() {
-            self.accumulator_s = 0.0;
-            return 0;
-        }
-        let dt = self.sim.plant_dt_s;
-        self.accumulator_s += real_dt_s.clamp(0.0, 0.25) * self.time_scale.clamp(0.1, 10.0);
-        let mut steps = 0;
-        while self.accumulator_s >= dt * (1.0 - 1e-9) && steps < MAX_STEPS_PER_ADVANCE {
+        let due = self.steps_due(real_dt_s);
+        for taken in 0..due {
             self.step_once();
-            self.accumulator_s -= dt;
-            steps += 1;
             if !self.any_running() {
-                break;
+                return taken + 1;
             }
         }
-        if steps == MAX_STEPS_PER_ADVANCE {
-            // Falling behind: drop the backlog rather than spiral.
-            self.accumulator_s = 0.0;
-        }
-        steps
+        due
     }
 
     /// One plant step of every vehicle (with its controller when due and the timed events),
     /// in lockstep. A push by hand on the focused vehicle applies the same force to every
     /// other one.
     pub fn step_once(&mut self) {
+        if !self.any_running() {
+            return;
+        }
+        self.steps += 1;
         let hand = self.hand_force();
         let record_every = self.record_every;
         let focus = self.focus;
@@ -327,14 +365,34 @@ impl Session {
             self.message = format!("target refused: {why}");
             return Err(why);
         };
-        let duration = self.move_duration_s.clamp(0.5, 60.0);
+        let (position_m, rpy) = (self.target.position_m, self.target.gripper_rpy_rad);
+        self.fly_to(position_m, rpy, sol.q, self.move_duration_s);
+        Ok(())
+    }
+
+    /// Fly every vehicle to the joint-space goal `q_goal` (`[X, Y, Z, psi, theta1, theta2]`)
+    /// along a quintic of `duration_s` (clamped to [0.5, 60] s), showing the target
+    /// `position_m`, `gripper_rpy_rad`.
+    pub(super) fn fly_to(
+        &mut self,
+        position_m: [f64; 3],
+        gripper_rpy_rad: [f64; 3],
+        q_goal: [f64; 6],
+        duration_s: f64,
+    ) {
+        let duration = duration_s.clamp(0.5, 60.0);
         for v in &mut self.vehicles {
             // Moves of the scenario that were still to come are dropped with the plan; its
             // timed payload events stay.
-            v.sim.plan.retarget(v.state.plant.time_s, duration, sol.q);
+            v.sim.plan.retarget(v.state.plant.time_s, duration, q_goal);
         }
+        self.log(Input::FlyTo {
+            position_m,
+            gripper_rpy_rad,
+            q_goal,
+            duration_s: duration,
+        });
         self.message = format!("flying to the target in {duration:.1} s");
-        Ok(())
     }
 
     fn name_of(&self, v: &Vehicle) -> String {
@@ -349,6 +407,7 @@ impl Session {
     /// message says which did not and why. Ok when the focused vehicle picked.
     pub fn pick(&mut self) -> Result<(), String> {
         let tol = self.pick_tolerance_m;
+        self.log(Input::Pick { tolerance_m: tol });
         let mut said = Vec::new();
         let mut focused = Ok(());
         for i in 0..self.vehicles.len() {
@@ -376,6 +435,7 @@ impl Session {
     /// Every vehicle places its payload where its gripper is. Ok when the focused vehicle
     /// placed.
     pub fn place(&mut self) -> Result<(), String> {
+        self.log(Input::Place);
         let mut said = Vec::new();
         let mut focused = Ok(());
         for i in 0..self.vehicles.len() {
@@ -408,6 +468,7 @@ impl Session {
         }
         let period = self.period_of(kind);
         self.vehicles[self.focus].switch_controller(kind, period);
+        self.log(Input::Controller { kind });
         self.message = format!("switched to {}", kind.name().to_uppercase());
     }
 
@@ -424,6 +485,11 @@ impl Session {
             .ok_or("no such channel")?;
         *g.slot_mut(name)
             .ok_or_else(|| format!("unknown RIC gain `{name}`"))? = value;
+        self.log(Input::RicGain {
+            channel,
+            name: name.into(),
+            value,
+        });
         Ok(())
     }
 
@@ -439,6 +505,11 @@ impl Session {
         *slot = value;
         // The reference models depend on w_m and zeta_m.
         *c = crate::control::Controller::new(c.kind, c.ric, c.fmrlc, c.cascade, c.period_s);
+        self.log(Input::FmrlcGain {
+            channel,
+            name: name.into(),
+            value,
+        });
         Ok(())
     }
 
@@ -449,6 +520,7 @@ impl Session {
             let c = &mut v.sim.controller;
             *c = crate::control::Controller::new(c.kind, ric, fmrlc, c.cascade, c.period_s);
         }
+        self.log(Input::ResetGains);
         self.message = "gains reset to the scenario's".into();
     }
 }

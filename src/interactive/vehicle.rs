@@ -14,7 +14,7 @@ use crate::simulation::{EventRecord, PayloadAction, SimState, Simulation};
 use std::collections::VecDeque;
 
 /// How many end-effector positions a trail keeps.
-const TRAIL_POINTS: usize = 500;
+pub(super) const TRAIL_POINTS: usize = 500;
 
 /// A vehicle: closed loop, controller kind, payload, history.
 #[derive(Clone, Debug)]

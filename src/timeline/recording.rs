@@ -1,0 +1,380 @@
+//! A recording: what reproduces an interactive run exactly (the scenario, built in or as its
+//! TOML text, the journal of the user's inputs with their steps, how far the run went, the
+//! instant to show, and the camera). Saved as a JSON file (`*.qms.json`) and carried in share
+//! links ([`super::link`]). Replaying it (a fresh session of the scenario, each input at its
+//! step) gives the recorded run bit for bit.
+
+use super::Timeline;
+use crate::interactive::{Entry, Input, Session, replay};
+use crate::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+
+/// The recording format's version. A recording of another version is refused.
+pub const RECORDING_VERSION: u32 = 1;
+
+/// The longest run a recording may hold, s of simulated time (opening one replays it).
+pub const MAX_RECORDING_S: f64 = 3600.0;
+
+/// The most journal entries a recording may hold.
+pub const MAX_ENTRIES: usize = 200_000;
+
+/// Where the scenario comes from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum ScenarioSource {
+    /// A scenario built into QMS, by name (`paper`).
+    Builtin(String),
+    /// A scenario file's text (TOML).
+    Toml(String),
+}
+
+/// The camera of the 3D view (the front end's, as plain numbers).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct View {
+    /// The point looked at, {E}, m.
+    pub target_m: [f64; 3],
+    /// Azimuth, rad.
+    pub yaw_rad: f64,
+    /// Elevation, rad.
+    pub pitch_rad: f64,
+    /// Distance, m.
+    pub distance_m: f64,
+    /// Whether the camera follows the vehicle.
+    #[serde(default)]
+    pub follow: bool,
+}
+
+/// A recording (see the module's documentation).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Recording {
+    /// The format's version ([`RECORDING_VERSION`]).
+    pub qms_recording: u32,
+    /// The scenario.
+    pub scenario: ScenarioSource,
+    /// Session steps the run went (the live end).
+    pub end_step: u64,
+    /// The instant to show, session steps (at most `end_step`).
+    pub at_step: u64,
+    /// The camera, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub view: Option<View>,
+    /// The user's inputs, in order.
+    pub journal: Vec<Entry>,
+}
+
+/// Why a recording cannot be opened.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum RecordingError {
+    /// Not JSON, or not a recording's fields.
+    #[error("{0}")]
+    Format(String),
+    /// Another version.
+    #[error(
+        "this recording is of format version {found}; this QMS opens version {RECORDING_VERSION} only"
+    )]
+    Version {
+        /// The version found.
+        found: u64,
+    },
+    /// The scenario does not load.
+    #[error("the recording's scenario: {0}")]
+    Scenario(String),
+    /// An input or a number out of range.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+fn builtin(name: &str) -> Option<Scenario> {
+    (name == "paper").then(Scenario::paper)
+}
+
+impl Recording {
+    /// The recording of `live`'s run, to be shown at `at_step`.
+    pub fn of(live: &Session, at_step: u64, view: Option<View>) -> Recording {
+        let paper = Scenario::paper();
+        let scenario = if live.scenario.file == paper.file {
+            ScenarioSource::Builtin("paper".into())
+        } else {
+            ScenarioSource::Toml(
+                toml::to_string(&live.scenario.file)
+                    .unwrap_or_else(|e| format!("# the scenario could not be written: {e}")),
+            )
+        };
+        Recording {
+            qms_recording: RECORDING_VERSION,
+            scenario,
+            end_step: live.steps(),
+            at_step: at_step.min(live.steps()),
+            view,
+            journal: live.journal().to_vec(),
+        }
+    }
+
+    /// As pretty JSON (the file).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a recording is plain data")
+    }
+
+    /// As compact JSON (what a link deflates).
+    pub fn to_compact_json(&self) -> Vec<u8> {
+        serde_json::to_vec(self).expect("a recording is plain data")
+    }
+
+    /// Parse a recording, the version first (so a newer format is refused as such, not as
+    /// unknown fields); errors name the line and column. Only the format is checked here;
+    /// [`Recording::replay`] checks the rest.
+    pub fn from_json(bytes: &[u8]) -> Result<Recording, RecordingError> {
+        let value: serde_json::Value = serde_json::from_slice(bytes)
+            .map_err(|e| RecordingError::Format(format!("not a QMS recording (not JSON: {e})")))?;
+        match value.get("qms_recording").map(serde_json::Value::as_u64) {
+            None => {
+                return Err(RecordingError::Format(
+                    "not a QMS recording (no `qms_recording` version field)".into(),
+                ));
+            }
+            Some(Some(v)) if v == u64::from(RECORDING_VERSION) => {}
+            Some(Some(found)) => return Err(RecordingError::Version { found }),
+            Some(None) => {
+                return Err(RecordingError::Format(
+                    "`qms_recording` must be a whole number (the format's version)".into(),
+                ));
+            }
+        }
+        serde_json::from_slice(bytes)
+            .map_err(|e| RecordingError::Format(format!("the recording's fields: {e}")))
+    }
+
+    /// The scenario it runs.
+    pub fn scenario(&self) -> Result<Scenario, RecordingError> {
+        match &self.scenario {
+            ScenarioSource::Builtin(name) => builtin(name).ok_or_else(|| {
+                RecordingError::Scenario(format!(
+                    "no built-in scenario is called `{name}` (there is `paper`)"
+                ))
+            }),
+            ScenarioSource::Toml(text) => Scenario::from_toml_str(text, None)
+                .map_err(|e| RecordingError::Scenario(e.to_string())),
+        }
+    }
+
+    /// Everything but the replay itself: the steps in order and in range, every input's
+    /// numbers finite and in the ranges the session accepts.
+    pub fn check(&self, plant_dt_s: f64) -> Result<(), RecordingError> {
+        let invalid = |m: String| Err(RecordingError::Invalid(m));
+        let longest = (MAX_RECORDING_S / plant_dt_s).round() as u64;
+        if self.end_step > longest {
+            return invalid(format!(
+                "end_step {} is {:.0} s of simulated time; at most {MAX_RECORDING_S:.0} s can be opened",
+                self.end_step,
+                self.end_step as f64 * plant_dt_s
+            ));
+        }
+        if self.at_step > self.end_step {
+            return invalid(format!(
+                "at_step {} is after end_step {}",
+                self.at_step, self.end_step
+            ));
+        }
+        if self.journal.len() > MAX_ENTRIES {
+            return invalid(format!(
+                "the journal has {} entries; at most {MAX_ENTRIES}",
+                self.journal.len()
+            ));
+        }
+        let mut previous = 0;
+        for (i, e) in self.journal.iter().enumerate() {
+            let at = format!(
+                "journal entry {} (step {}, {})",
+                i + 1,
+                e.step,
+                e.input.label()
+            );
+            if e.step < previous || e.step > self.end_step {
+                return invalid(format!(
+                    "{at}: steps must not decrease and stay within 0..={}",
+                    self.end_step
+                ));
+            }
+            previous = e.step;
+            if let Err(m) = check_input(&e.input) {
+                return invalid(format!("{at}: {m}"));
+            }
+        }
+        if let Some(v) = &self.view {
+            let all = v
+                .target_m
+                .iter()
+                .chain([&v.yaw_rad, &v.pitch_rad, &v.distance_m]);
+            if all.clone().any(|x| !x.is_finite()) || v.distance_m <= 0.0 {
+                return invalid(
+                    "view: the camera's numbers must be finite, its distance positive".into(),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Replay it: the session at its end (`end_step`) and its timeline. The instant to show
+    /// is `at_step` ([`Timeline::session_at`]).
+    pub fn replay(&self) -> Result<(Session, Timeline), RecordingError> {
+        let scenario = self.scenario()?;
+        let mut session = Session::new(scenario);
+        self.check(session.sim.plant_dt_s)?;
+        let mut timeline = Timeline::new(&session);
+        let every = (timeline.limits().every_s / session.sim.plant_dt_s)
+            .round()
+            .max(1.0) as u64;
+        let mut next = 0;
+        loop {
+            let to = ((session.steps() / every + 1) * every).min(self.end_step);
+            next = replay(&mut session, &self.journal, next, to);
+            timeline.observe(&session);
+            if session.steps() >= self.end_step || !session.any_running() {
+                break;
+            }
+        }
+        // Inputs after every vehicle stopped still apply (a place after a crash, ...).
+        replay(&mut session, &self.journal, next, self.end_step);
+        if session.steps() != self.end_step {
+            return Err(RecordingError::Invalid(format!(
+                "the run stopped at step {} ({}) before the recording's end_step {}",
+                session.steps(),
+                session
+                    .state
+                    .plant
+                    .status
+                    .reason()
+                    .unwrap_or("no vehicle flies"),
+                self.end_step
+            )));
+        }
+        Ok((session, timeline))
+    }
+
+    /// The CSV of the recorded run from its start to `at_step` (the focused vehicle's
+    /// samples, taken where `qms run` takes them): what `qms run --link` writes and the app's
+    /// "export the run" saves.
+    pub fn run_csv(&self) -> Result<String, RecordingError> {
+        let scenario = self.scenario()?;
+        let mut session = Session::new(scenario);
+        self.check(session.sim.plant_dt_s)?;
+        session.history_window_s = f64::INFINITY;
+        for v in &mut session.vehicles {
+            v.history.window_s = f64::INFINITY;
+        }
+        replay(&mut session, &self.journal, 0, self.at_step);
+        let air = session
+            .vehicles
+            .iter()
+            .any(|v| v.sim.disturbances.is_some());
+        let mut csv = crate::run::CsvRecorder::with_air_columns(Vec::new(), air);
+        for s in &session.history.samples {
+            crate::run::Recorder::record(&mut csv, s, &[]);
+        }
+        let bytes = csv
+            .finish()
+            .map_err(|e| RecordingError::Invalid(format!("writing the CSV: {e}")))?;
+        Ok(String::from_utf8(bytes).expect("the CSV writer writes UTF-8"))
+    }
+}
+
+/// An input's numbers within what the session accepts (the session checks them again when
+/// they are applied).
+fn check_input(input: &Input) -> Result<(), String> {
+    use crate::control::{CHANNELS, FmrlcGains, RicGains, check_gain};
+    let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
+    match input {
+        Input::FlyTo {
+            position_m,
+            gripper_rpy_rad,
+            q_goal,
+            duration_s,
+        } => {
+            if !(finite(position_m) && finite(gripper_rpy_rad) && finite(q_goal)) {
+                return Err("the target's numbers must be finite".into());
+            }
+            if q_goal.iter().any(|x| x.abs() > 1e3) {
+                return Err("the goal's coordinates must be within 1000 m (rad)".into());
+            }
+            if !(duration_s.is_finite() && (0.5..=60.0).contains(duration_s)) {
+                return Err(format!(
+                    "duration_s must be in [0.5, 60] s, got {duration_s}"
+                ));
+            }
+        }
+        Input::Pick { tolerance_m }
+            if !(tolerance_m.is_finite() && (0.0..=10.0).contains(tolerance_m)) =>
+        {
+            return Err(format!(
+                "tolerance_m must be in [0, 10] m, got {tolerance_m}"
+            ));
+        }
+        Input::Compare { kinds } if kinds.is_empty() => {
+            return Err("compare: choose at least one controller".into());
+        }
+        Input::Focus { vehicle } if *vehicle >= 3 => {
+            return Err(format!("vehicle must be 0, 1 or 2, got {vehicle}"));
+        }
+        Input::RicGain {
+            channel,
+            name,
+            value,
+        } => {
+            if *channel >= CHANNELS.len() || !RicGains::NAMES.contains(&name.as_str()) {
+                return Err(format!(
+                    "RIC gain `{name}` of channel {channel}: the channel must be 0..8, the name one of {}",
+                    RicGains::NAMES.join(", ")
+                ));
+            }
+            check_gain(*channel, name, *value, RicGains::must_be_positive(name))?;
+        }
+        Input::FmrlcGain {
+            channel,
+            name,
+            value,
+        } => {
+            if *channel >= CHANNELS.len() || !FmrlcGains::NAMES.contains(&name.as_str()) {
+                return Err(format!(
+                    "FMRLC gain `{name}` of channel {channel}: the channel must be 0..8, the name one of {}",
+                    FmrlcGains::NAMES.join(", ")
+                ));
+            }
+            check_gain(*channel, name, *value, FmrlcGains::must_be_positive(name))?;
+        }
+        Input::Push { anchor_world_m, .. } if !finite(anchor_world_m) => {
+            return Err("the push's anchor must be finite".into());
+        }
+        // The session's own ranges (wind, turbulence, noise, delay, rotor).
+        Input::Wind { mean_m_s } if !mean_m_s.iter().all(|v| v.is_finite() && v.abs() <= 30.0) => {
+            return Err("wind: each component must be in [-30, 30] m/s".into());
+        }
+        Input::Turbulence {
+            wind20_m_s: Some(w),
+        } if !(w.is_finite() && (0.0..=60.0).contains(w)) => {
+            return Err(format!(
+                "turbulence: must be in [0, 60] m/s at 20 ft, got {w}"
+            ));
+        }
+        Input::Noise { scale } if !(scale.is_finite() && (0.0..=10.0).contains(scale)) => {
+            return Err(format!("noise: the scale must be in [0, 10], got {scale}"));
+        }
+        Input::Delay { ms } if !(ms.is_finite() && (0.0..=200.0).contains(ms)) => {
+            return Err(format!("delay: must be in [0, 200] ms, got {ms}"));
+        }
+        Input::Rotor {
+            rotor,
+            effectiveness,
+        } if !((1..=4).contains(rotor)
+            && effectiveness.is_finite()
+            && (0.0..=1.0).contains(effectiveness)) =>
+        {
+            return Err(format!(
+                "rotor fault: rotor must be 1 to 4 and effectiveness in [0, 1], got rotor {rotor} at {effectiveness}"
+            ));
+        }
+        _ => {}
+    }
+    Ok(())
+}
