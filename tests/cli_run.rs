@@ -124,7 +124,9 @@ fn the_screenshot_flags_are_checked_before_any_window_opens() {
     assert!(!ok);
     assert!(out.is_empty(), "{out}");
     assert!(
-        err.contains("--screenshot, --compare and --robustness are for the app"),
+        err.contains(
+            "--screenshot, --compare, --robustness, --link and --recording are for the app"
+        ),
         "{err}"
     );
     let (ok, _, err) = qms(&["--compare", "params"]);
@@ -203,4 +205,51 @@ fn qms_bench_times_the_closed_loop_and_names_a_bad_controller() {
     let (ok, _, stderr) = common::qms(&["bench", "--repeats", "0"]);
     assert!(!ok);
     assert!(stderr.contains("--repeats"), "{stderr}");
+}
+
+#[test]
+fn qms_link_prints_a_link_that_qms_run_link_replays_and_bad_links_are_refused() {
+    // The paper scenario opened at the pick (15 s).
+    let (ok, link, err) = qms(&["link", "--at", "15"]);
+    assert!(ok, "{err}");
+    let link = link.trim();
+    assert!(link.starts_with("http://127.0.0.1:8080/#run="), "{link}");
+    let dir = std::env::temp_dir().join(format!("qms-cli-link-{}", std::process::id()));
+    let (ok, out, err) = qms(&["run", "--link", link, "--out", dir.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(out.contains("shown instant t = 15.00 s"), "{out}");
+    let csv = std::fs::read_to_string(dir.join("link.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 750, "a row every 20 ms to 15 s");
+    // The same rows as `qms run` of the paper scenario (every other one of its 10 ms rows).
+    let (ok, _, err) = qms(&[
+        "run",
+        "assets/scenarios/paper.toml",
+        "--out",
+        dir.join("paper").to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let paper = std::fs::read_to_string(dir.join("paper").join("ric.csv")).unwrap();
+    let paper_rows: Vec<&str> = paper.lines().skip(1).step_by(2).take(750).collect();
+    let link_rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert!(
+        paper_rows == link_rows,
+        "the link's run is not the paper run"
+    );
+    // Refused, each with what is wrong, and nothing written.
+    let (ok, _, err) = qms(&["run", "--link", &link[..link.len() - 9], "--no-files"]);
+    assert!(!ok && err.contains("damaged"), "{err}");
+    let (ok, _, err) = qms(&["run", "--link", "https://example.org/", "--no-files"]);
+    assert!(!ok && err.contains("not a QMS link"), "{err}");
+    let (ok, _, err) = qms(&["run", "--link", link, "--wind", "1,0,0", "--no-files"]);
+    assert!(
+        !ok && err.contains("--wind: a link or a recording replays the run"),
+        "{err}"
+    );
+    let (ok, _, err) = qms(&["run"]);
+    assert!(!ok && err.contains("<SCENARIO>"), "{err}");
+    let (ok, _, err) = qms(&["--link", "https://example.org/#run=AAAA"]);
+    assert!(!ok && err.contains("--link: the link"), "{err}");
+    let (ok, _, err) = qms(&["link", "--at=-1"]);
+    assert!(!ok && err.contains("--at"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
 }

@@ -3,6 +3,9 @@
 //! within its stated bound, a link round-trips
 //! and replays to the same states, and every kind of damaged link gets its own error.
 
+mod common;
+
+use common::world;
 use qms::control::ControllerKind;
 use qms::disturbance::PushPoint;
 use qms::interactive::Session;
@@ -65,23 +68,6 @@ fn drive(s: &mut Session, timeline: &mut Timeline, to: u64) {
             timeline.observe(s);
         }
     }
-}
-
-/// Everything of a session that decides what it does next, as text: Debug writes each f64
-/// with the digits that give its bits back, so equal text is equal bits.
-fn world(s: &Session) -> String {
-    let vehicles: Vec<String> = s
-        .vehicles
-        .iter()
-        .map(|v| format!("{:?} {:?} {:?} {:?}", v.kind, v.sim, v.state, v.payload))
-        .collect();
-    format!(
-        "{} {} {:?} {}",
-        s.steps(),
-        s.focus,
-        s.journal(),
-        vehicles.join("\n")
-    )
 }
 
 #[test]

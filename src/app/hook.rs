@@ -48,7 +48,7 @@ impl QmsApp {
             .map(|(k, r)| (k.clone(), rect(*r)))
             .collect();
         let ee = s.sim.ee_actual(&s.state);
-        json!({
+        let mut state = json!({
             "frames": self.frames,
             "scenario": s.scenario.file.name,
             "time_s": st.time_s,
@@ -115,6 +115,29 @@ impl QmsApp {
                     "screen_body": pos(self.vehicle_screens.get(i).copied().flatten()),
                 })
             }).collect::<Vec<_>>(),
+        });
+        state["timeline"] = self.timeline_json();
+        state["link"] = json!(self.last_link);
+        state["notice"] = json!(self.notice);
+        state["pictures_last"] = json!(self.pictures.last);
+        state
+    }
+
+    /// The timeline: the shown instant, the live one, the range kept and its cost.
+    fn timeline_json(&self) -> Value {
+        let live = self.live();
+        let (a, b) = self.timeline.range_s(live);
+        json!({
+            "reviewing": self.reviewing(),
+            "shown_step": self.session.steps(),
+            "live_step": live.steps(),
+            "live_time_s": live.time_s(),
+            "range_s": [a, b],
+            "snapshots": self.timeline.snapshots(),
+            "bytes": self.timeline.bytes(live),
+            "inputs": live.journal().len(),
+            "markers": self.timeline.markers(live).len(),
+            "playing": self.review.as_ref().is_some_and(|r| r.playing),
         })
     }
 

@@ -14,13 +14,16 @@ mod controls;
 mod disturbances_panel;
 mod files;
 mod hook;
+pub mod picture;
 mod plots;
 pub mod push;
 pub mod render;
 pub mod robustness;
 pub mod scene;
 mod scoreboard;
+mod share;
 mod status;
+pub mod timeline_bar;
 mod view;
 
 use crate::control::{CHANNELS, ControllerKind, ControllerState, FUZZY_SETS, FmrlcGains, RicGains};
@@ -94,6 +97,18 @@ pub struct QmsApp {
     pub crash: Option<String>,
     /// The Robustness window and its background sweep.
     pub robustness: robustness::RobustnessPanel,
+    /// The live run's timeline (snapshots; the journal is the session's).
+    pub timeline: crate::timeline::Timeline,
+    /// The live run set aside while a recorded instant is shown.
+    pub review: Option<timeline_bar::Review>,
+    /// Where recordings are saved.
+    recording_path: String,
+    /// The last share link made.
+    pub last_link: Option<String>,
+    /// A notice over the view (a link refused), until dismissed.
+    pub notice: Option<String>,
+    /// Pictures and video.
+    pub pictures: picture::Pictures,
     /// A scenario file picked in the browser, waiting for the next frame.
     #[cfg(target_arch = "wasm32")]
     upload: std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>,
@@ -139,6 +154,7 @@ impl QmsApp {
     /// The app on a session, with or without a GPU renderer (headless tests have none).
     pub fn with_session(mut session: Session, has_renderer: bool) -> Self {
         session.clock = Some(clock_ns);
+        let timeline = crate::timeline::Timeline::new(&session);
         let mut plot_vars = [false; PLOT_VARS.len()];
         plot_vars[2] = true;
         plot_vars[10] = true;
@@ -177,6 +193,12 @@ impl QmsApp {
             capture: None,
             crash: None,
             robustness: Default::default(),
+            timeline,
+            review: None,
+            recording_path: "qms-run.qms.json".into(),
+            last_link: None,
+            notice: None,
+            pictures: Default::default(),
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
         }
@@ -188,7 +210,11 @@ impl QmsApp {
         {
             let picked = self.upload.borrow_mut().take();
             if let Some((name, text)) = picked {
-                self.load_scenario_text(&name, &text);
+                if name.ends_with(".json") {
+                    self.open_recording_text(&name, text.as_bytes());
+                } else {
+                    self.load_scenario_text(&name, &text);
+                }
             }
         }
         self.frames += 1;
@@ -196,7 +222,12 @@ impl QmsApp {
         self.widgets.clear();
         let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, 0.1);
         let t0 = self.session.state.plant.time_s;
-        let steps = self.session.advance(dt);
+        let steps = if self.reviewing() {
+            0
+        } else {
+            self.session.advance(dt)
+        };
+        self.timeline_frame(dt);
         if dt > 0.0 {
             let rtf = (self.session.state.plant.time_s - t0) / dt;
             self.rtf = 0.9 * self.rtf + 0.1 * rtf;
@@ -214,17 +245,24 @@ impl QmsApp {
         }
         self.keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
+        // While a recorded instant is shown, nothing may change it: resume or go back first.
+        let editable = !self.reviewing();
         egui::Panel::left("controls")
             .resizable(true)
             .default_size(290.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.add_enabled_ui(editable, |ui| self.controls(ui));
+                });
             });
         egui::Panel::right("controller")
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controller_panel(ui));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.add_enabled_ui(editable, |ui| self.controller_panel(ui));
+                });
             });
         egui::Panel::bottom("plots")
             .resizable(true)
@@ -232,13 +270,33 @@ impl QmsApp {
             .show(ui, |ui| self.plots(ui));
         egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
         self.robustness_window(&ui.ctx().clone());
+        self.notice_window(&ui.ctx().clone());
+        self.poll_pictures(&ui.ctx().clone());
         if self.session.playing && self.session.state.plant.status.is_running() {
             ui.ctx().request_repaint();
         }
     }
 
+    /// The notice (a link refused), until dismissed.
+    fn notice_window(&mut self, ctx: &egui::Context) {
+        let Some(text) = self.notice.clone() else {
+            return;
+        };
+        egui::Window::new("Link not opened")
+            .collapsible(false)
+            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
+            .show(ctx, |ui| {
+                ui.label(RichText::new(text).color(Color32::from_rgb(180, 30, 30)));
+                let ok = ui.button("dismiss");
+                self.widgets.insert("notice/dismiss".into(), ok.rect);
+                if ok.clicked() {
+                    self.notice = None;
+                }
+            });
+    }
+
     fn keys(&mut self, ui: &mut egui::Ui) {
-        if ui.ctx().memory(|m| m.focused().is_some()) {
+        if ui.ctx().memory(|m| m.focused().is_some()) || self.reviewing() {
             return;
         }
         let (pick, place, space) = ui.input(|i| {

@@ -39,7 +39,9 @@ impl QmsApp {
             })
             .collect();
         self.focus_by_click(&response);
-        let pushing = self.push_by_mouse(ui, &response, rect, size);
+        // A recorded instant shown is looked at, not changed.
+        let reviewing = self.reviewing();
+        let pushing = !reviewing && self.push_by_mouse(ui, &response, rect, size);
         // Start dragging the target when the press lands on its marker.
         // Hit-test where the button went down, not where the pointer is once the drag is
         // recognized (it may have moved past the marker by then at a low frame rate).
@@ -48,6 +50,7 @@ impl QmsApp {
             .or(response.interact_pointer_pos());
         if response.drag_started_by(egui::PointerButton::Primary)
             && !pushing
+            && !reviewing
             && let (Some(pos), Some(marker)) = (press, self.target_screen)
         {
             self.dragging_target = pos.distance(marker) < 18.0;

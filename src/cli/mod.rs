@@ -2,6 +2,7 @@
 //! identification and the JSON-lines services.
 
 mod bench;
+mod link;
 mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +38,13 @@ struct Cli {
     /// to 0.4 kg, the three controllers) in the background.
     #[arg(long)]
     robustness: bool,
+    /// App only: open a share link (the URL the app's "copy link" gives, or its `#run=...`
+    /// part): the recorded run replayed, shown at the link's instant.
+    #[arg(long, value_name = "URL", conflicts_with = "recording")]
+    link: Option<String>,
+    /// App only: open a recording file (`*.qms.json`, saved by the app's timeline).
+    #[arg(long, value_name = "FILE")]
+    recording: Option<PathBuf>,
 }
 
 #[derive(clap::Args, Debug)]
@@ -61,7 +69,7 @@ enum Command {
     Params(ParamsArg),
     /// Run a scenario headless: CSV per controller, the paper's Fig. 3 and Fig. 4 (PNG, SVG),
     /// a metrics table (Markdown, JSON).
-    Run(RunArgs),
+    Run(Box<RunArgs>),
     /// Identify rotor coefficients KF, KM (the paper's section 4): run the virtual test stand
     /// for one or all rotors, or fit measured data from a CSV file.
     Identify(IdentifyArgs),
@@ -74,6 +82,10 @@ enum Command {
     /// computed online, nothing kept; one warm-up run, then the median and minimum over
     /// `--repeats` runs (the run the wasm benchmark times in Node and in the page).
     Bench(bench::BenchArgs),
+    /// Print a share link: of a recording file (`--recording`), or of the built-in paper
+    /// scenario run to an instant (`--at`, default 15 s: the pick), for the web app at
+    /// `--base`.
+    Link(link::LinkArgs),
 }
 
 #[derive(clap::Args, Debug)]
@@ -250,7 +262,16 @@ fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
 #[derive(clap::Args, Debug)]
 struct RunArgs {
     /// The scenario file (TOML; assets/scenarios/paper.toml is the paper's).
-    scenario: PathBuf,
+    #[arg(required_unless_present_any = ["link", "recording"])]
+    scenario: Option<PathBuf>,
+    /// Replay a share link instead (the app's "copy link"): the recorded run from its start
+    /// to the link's instant, written as `OUT/link.csv` (the same bytes as the app's "export
+    /// the run"). The other flags of a run do not apply.
+    #[arg(long, value_name = "URL", conflicts_with_all = ["scenario", "recording"])]
+    link: Option<String>,
+    /// Replay a recording file (`*.qms.json`) as `--link` does.
+    #[arg(long, value_name = "FILE", conflicts_with = "scenario")]
+    recording: Option<PathBuf>,
     /// ric, fmrlc, dflc or all (default: the scenario's `controller`).
     #[arg(long)]
     controller: Option<String>,
@@ -482,7 +503,41 @@ fn apply_disturbance_flags(
 fn run_command(args: &RunArgs) -> Result<(), String> {
     use qms::control::ControllerKind;
     use qms::scenario::Scenario;
-    let scenario = Scenario::load(&args.scenario).map_err(|e| e.to_string())?;
+    if args.link.is_some() || args.recording.is_some() {
+        let flags = [
+            ("--controller", args.controller.is_some()),
+            ("--mixer-from", args.mixer_from.is_some()),
+            ("--wind", args.wind.is_some()),
+            ("--turbulence", args.turbulence.is_some()),
+            ("--seed", args.seed.is_some()),
+            ("--gust", !args.gust.is_empty()),
+            ("--push", !args.push.is_empty()),
+            ("--push-ee", !args.push_ee.is_empty()),
+            ("--fault", !args.fault.is_empty()),
+            ("--noise", args.noise.is_some()),
+            ("--noise-seed", args.noise_seed.is_some()),
+            ("--delay-ms", args.delay_ms.is_some()),
+            (
+                "--controller-payload-kg",
+                args.controller_payload_kg.is_some(),
+            ),
+            ("--mass-scale", args.mass_scale.is_some()),
+            ("--inertia-scale", args.inertia_scale.is_some()),
+            ("--json", args.json),
+        ];
+        if let Some((flag, _)) = flags.iter().find(|(_, given)| *given) {
+            return Err(format!(
+                "{flag}: a link or a recording replays the run as it was recorded; leave it out"
+            ));
+        }
+        let recording = link::load(args.link.as_deref(), args.recording.as_deref())?;
+        return link::run(&recording, &args.out, args.no_files);
+    }
+    let scenario_path = args
+        .scenario
+        .as_deref()
+        .ok_or("give a scenario file, --link URL or --recording FILE")?;
+    let scenario = Scenario::load(scenario_path).map_err(|e| e.to_string())?;
     let scenario = apply_disturbance_flags(scenario, args)?;
     let kinds: Vec<ControllerKind> = match args.controller.as_deref() {
         None => vec![scenario.controller],
@@ -513,7 +568,7 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
         }
     };
     let name = if scenario.file.name.is_empty() {
-        args.scenario.display().to_string()
+        scenario_path.display().to_string()
     } else {
         scenario.file.name.clone()
     };
@@ -639,7 +694,12 @@ fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), Stri
 
 /// Open the native app (feature `app`), optionally to take one screenshot and exit.
 #[cfg(feature = "app")]
-fn run_app(screenshot: Option<(PathBuf, u64)>, compare: bool, robustness: bool) -> ExitCode {
+fn run_app(
+    screenshot: Option<(PathBuf, u64)>,
+    compare: bool,
+    robustness: bool,
+    open: Option<qms::timeline::recording::Recording>,
+) -> ExitCode {
     let options = eframe::NativeOptions {
         depth_buffer: 24,
         viewport: eframe::egui::ViewportBuilder::default()
@@ -660,6 +720,11 @@ fn run_app(screenshot: Option<(PathBuf, u64)>, compare: bool, robustness: bool) 
             }
             if robustness {
                 app.start_robustness();
+            }
+            if let Some(recording) = &open
+                && let Err(e) = app.open_recording(recording)
+            {
+                app.notice = Some(format!("The recording was not opened: {e}"));
             }
             Ok(Box::new(app))
         }),
@@ -690,7 +755,12 @@ fn run_app(screenshot: Option<(PathBuf, u64)>, compare: bool, robustness: bool) 
 
 /// Without the app feature there is nothing to open.
 #[cfg(not(feature = "app"))]
-fn run_app(_screenshot: Option<(PathBuf, u64)>, _compare: bool, _robustness: bool) -> ExitCode {
+fn run_app(
+    _screenshot: Option<(PathBuf, u64)>,
+    _compare: bool,
+    _robustness: bool,
+    _open: Option<qms::timeline::recording::Recording>,
+) -> ExitCode {
     eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
     ExitCode::from(2)
 }
@@ -711,15 +781,32 @@ fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let Some(command) = &cli.command else {
+        let open = if cli.link.is_some() || cli.recording.is_some() {
+            match link::load(cli.link.as_deref(), cli.recording.as_deref()) {
+                Ok(r) => Some(r),
+                Err(e) => {
+                    eprintln!("qms: {e}");
+                    return ExitCode::from(2);
+                }
+            }
+        } else {
+            None
+        };
         return run_app(
             cli.screenshot.map(|p| (p, cli.frames)),
             cli.compare,
             cli.robustness,
+            open,
         );
     };
-    if cli.screenshot.is_some() || cli.compare || cli.robustness {
+    if cli.screenshot.is_some()
+        || cli.compare
+        || cli.robustness
+        || cli.link.is_some()
+        || cli.recording.is_some()
+    {
         eprintln!(
-            "qms: --screenshot, --compare and --robustness are for the app; leave out the subcommand"
+            "qms: --screenshot, --compare, --robustness, --link and --recording are for the app; leave out the subcommand (qms run --link replays a link headless)"
         );
         return ExitCode::from(2);
     }
@@ -737,6 +824,7 @@ pub fn main() -> ExitCode {
         Command::Run(args) => Some(run_command(args)),
         Command::Identify(args) => Some(identify_command(args)),
         Command::Bench(args) => Some(bench::bench_command(args)),
+        Command::Link(args) => Some(link::link_command(args)),
         _ => None,
     };
     if let Some(result) = special {
@@ -752,7 +840,11 @@ pub fn main() -> ExitCode {
         Command::Fk(a) => (Service::Fk, a),
         Command::Ik(a) => (Service::Ik, a),
         Command::Dynamics(a) => (Service::Dynamics, a),
-        Command::Run(_) | Command::Identify(_) | Command::Sweep(_) | Command::Bench(_) => {
+        Command::Run(_)
+        | Command::Identify(_)
+        | Command::Sweep(_)
+        | Command::Bench(_)
+        | Command::Link(_) => {
             unreachable!("handled above")
         }
         Command::Params(a) => {

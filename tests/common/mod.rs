@@ -37,3 +37,20 @@ pub fn scenario_error(name: &str, extra: &str) -> String {
     .unwrap_err()
     .to_string()
 }
+
+/// Everything of a session that decides what it does next, as text: Debug writes each f64
+/// with the digits that give its bits back, so equal text is equal bits.
+pub fn world(s: &qms::interactive::Session) -> String {
+    let vehicles: Vec<String> = s
+        .vehicles
+        .iter()
+        .map(|v| format!("{:?} {:?} {:?} {:?}", v.kind, v.sim, v.state, v.payload))
+        .collect();
+    format!(
+        "{} {} {:?} {}",
+        s.steps(),
+        s.focus,
+        s.journal(),
+        vehicles.join("\n")
+    )
+}

@@ -1,0 +1,287 @@
+//! Pictures and video of the 3D view: "save picture" (a PNG of the view, from egui's screenshot
+//! of the window cropped to the view: a file natively, a download in the browser), the plots
+//! as PNG and SVG natively (the figures `qms run` writes, from the plot window's samples), and
+//! video: in the browser the canvas recorded to WebM by the browser's MediaRecorder, natively
+//! a numbered PNG sequence at a chosen frame rate of simulated time (the README gives the
+//! ffmpeg line that makes a video of it).
+
+use super::*;
+use std::sync::{Arc, Mutex};
+
+/// What a screenshot was asked for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Purpose {
+    /// "Save picture".
+    Picture,
+    /// Frame `n` of a PNG sequence (native).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+    Frame(u64),
+}
+
+/// A native PNG sequence being written.
+#[derive(Debug)]
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+struct Sequence {
+    dir: std::path::PathBuf,
+    fps: f64,
+    next: u64,
+    next_time_s: f64,
+}
+
+/// Screenshots arrived (from egui's callback), with what each was for.
+type Inbox = Arc<Mutex<Vec<(Purpose, Arc<egui::ColorImage>)>>>;
+
+/// The pictures' state.
+#[derive(Debug, Default)]
+pub struct Pictures {
+    /// Screenshots arrived, with what they were for.
+    arrived: Inbox,
+    /// Screenshots asked for and not arrived yet.
+    waiting: usize,
+    #[cfg(not(target_arch = "wasm32"))]
+    sequence: Option<Sequence>,
+    /// Frames per simulated second of a native PNG sequence.
+    pub fps: f64,
+    #[cfg(target_arch = "wasm32")]
+    video: Option<crate::web::VideoRecorder>,
+    /// What the last picture, frame or video did (for the state hook).
+    pub last: Option<String>,
+}
+
+/// PNG bytes of an RGBA image.
+pub fn png_bytes(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
+    let [w, h] = image.size;
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, w as u32, h as u32);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder
+        .write_header()
+        .map_err(|e| format!("PNG header: {e}"))?;
+    let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+    writer
+        .write_image_data(&rgba)
+        .map_err(|e| format!("PNG data: {e}"))?;
+    writer.finish().map_err(|e| format!("PNG: {e}"))?;
+    Ok(out)
+}
+
+/// Save bytes to a path (native) or offer them as a download (web).
+fn save_bytes(path: &str, bytes: &[u8], mime: &str) -> String {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = mime;
+        match crate::params::write_atomically(std::path::Path::new(path), bytes) {
+            Ok(()) => format!("wrote {path} ({} bytes)", bytes.len()),
+            Err(e) => format!("{path}: {e}"),
+        }
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        match crate::web::download_bytes(path, bytes, mime) {
+            Ok(()) => format!("downloaded {path} ({} bytes)", bytes.len()),
+            Err(e) => format!("download failed: {e}"),
+        }
+    }
+}
+
+impl QmsApp {
+    fn request_picture(&mut self, ctx: &egui::Context, purpose: Purpose) {
+        let slot = self.pictures.arrived.clone();
+        self.pictures.waiting += 1;
+        ctx.request_screenshot(move |image| {
+            slot.lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push((purpose, image));
+        });
+        ctx.request_repaint();
+    }
+
+    /// The picture and video buttons.
+    pub(super) fn picture_buttons(&mut self, ui: &mut egui::Ui) {
+        let picture = ui
+            .button("save picture")
+            .on_hover_text("the 3D view as PNG");
+        self.widgets.insert("picture/save".into(), picture.rect);
+        if picture.clicked() {
+            self.request_picture(&ui.ctx().clone(), Purpose::Picture);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let plots = ui.button("save plots").on_hover_text(
+                "the plot window's samples as the figures `qms run` writes (PNG and SVG)",
+            );
+            if plots.clicked() {
+                self.session.message = self.save_plots();
+            }
+            let recording = self.pictures.sequence.is_some();
+            let label = if recording {
+                "stop frames"
+            } else {
+                "record frames"
+            };
+            let frames = ui.button(label).on_hover_text(
+                "a numbered PNG sequence of the view, one per 1/fps of simulated time, in qms-frames/ (ffmpeg makes a video of it: see the README)",
+            );
+            self.widgets.insert("picture/frames".into(), frames.rect);
+            if self.pictures.fps <= 0.0 {
+                self.pictures.fps = 30.0;
+            }
+            ui.add(
+                egui::DragValue::new(&mut self.pictures.fps)
+                    .range(1.0..=120.0)
+                    .suffix(" fps"),
+            );
+            if frames.clicked() {
+                if recording {
+                    let s = self.pictures.sequence.take();
+                    self.session.message = format!(
+                        "wrote {} frames to {}",
+                        s.as_ref().map_or(0, |s| s.next),
+                        s.as_ref()
+                            .map_or(String::new(), |s| s.dir.display().to_string())
+                    );
+                } else {
+                    let dir = std::path::PathBuf::from("qms-frames");
+                    match std::fs::create_dir_all(&dir) {
+                        Ok(()) => {
+                            self.pictures.sequence = Some(Sequence {
+                                dir,
+                                fps: self.pictures.fps,
+                                next: 0,
+                                next_time_s: self.session.time_s(),
+                            });
+                            self.session.message = "recording frames to qms-frames/".into();
+                        }
+                        Err(e) => self.session.message = format!("qms-frames: {e}"),
+                    }
+                }
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let recording = self.pictures.video.as_ref().is_some_and(|v| v.recording());
+            let label = if recording {
+                "stop video"
+            } else {
+                "record video"
+            };
+            let video = ui
+                .button(label)
+                .on_hover_text("the canvas recorded as WebM (downloaded when stopped)");
+            self.widgets.insert("picture/video".into(), video.rect);
+            if video.clicked() {
+                if recording {
+                    if let Some(v) = &self.pictures.video {
+                        v.stop();
+                    }
+                    self.session.message = "video stopped: downloading qms-video.webm".into();
+                } else {
+                    match crate::web::VideoRecorder::start(30.0) {
+                        Ok(v) => {
+                            self.pictures.video = Some(v);
+                            self.session.message = "recording video".into();
+                        }
+                        Err(e) => self.session.message = format!("video: {e}"),
+                    }
+                }
+            }
+        }
+    }
+
+    /// Once a frame: ask for a sequence's frames when due, write the screenshots arrived.
+    pub(super) fn poll_pictures(&mut self, ctx: &egui::Context) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(s) = &mut self.pictures.sequence {
+            let now = self.session.time_s();
+            if now + 1e-9 >= s.next_time_s && self.pictures.waiting == 0 {
+                let n = s.next;
+                s.next += 1;
+                s.next_time_s += 1.0 / s.fps;
+                self.request_picture(ctx, Purpose::Frame(n));
+            }
+        }
+        if self.pictures.waiting > 0 {
+            ctx.request_repaint();
+        }
+        let arrived: Vec<_> = std::mem::take(
+            &mut *self
+                .pictures
+                .arrived
+                .lock()
+                .unwrap_or_else(|e| e.into_inner()),
+        );
+        for (purpose, image) in arrived {
+            self.pictures.waiting = self.pictures.waiting.saturating_sub(1);
+            let view = match self.view_rect {
+                Some(r) => image.region(&r, Some(self.pixels_per_point)),
+                None => (*image).clone(),
+            };
+            let said = match png_bytes(&view) {
+                Err(e) => e,
+                Ok(png) => match purpose {
+                    Purpose::Picture => {
+                        let name = format!("qms-view-{:.2}s.png", self.session.time_s());
+                        save_bytes(&name, &png, "image/png")
+                    }
+                    Purpose::Frame(n) => {
+                        #[cfg(not(target_arch = "wasm32"))]
+                        let dir = self.pictures.sequence.as_ref().map_or_else(
+                            || std::path::PathBuf::from("qms-frames"),
+                            |s| s.dir.clone(),
+                        );
+                        #[cfg(target_arch = "wasm32")]
+                        let dir = std::path::PathBuf::from("qms-frames");
+                        let path = dir.join(format!("frame-{n:06}.png"));
+                        save_bytes(&path.display().to_string(), &png, "image/png")
+                    }
+                },
+            };
+            if purpose == Purpose::Picture {
+                self.session.message = said.clone();
+            }
+            self.pictures.last = Some(said);
+        }
+        #[cfg(target_arch = "wasm32")]
+        if let Some(v) = &self.pictures.video
+            && let Some(said) = v.finished()
+        {
+            self.pictures.last = Some(said);
+        }
+    }
+
+    /// The plot window's samples as the figures `qms run` writes (native).
+    #[cfg(not(target_arch = "wasm32"))]
+    fn save_plots(&self) -> String {
+        let samples = &self.session.history.samples;
+        if samples.len() < 2 {
+            return "no samples to plot yet".into();
+        }
+        let mut trace = crate::run::FigureTrace::new(self.session.kind, samples.len() as u64);
+        for sample in samples {
+            trace.add(sample, &self.session.state.event_log);
+        }
+        let dir = std::path::Path::new("qms-plots");
+        let disturbed = self.session.sim.disturbances.is_some();
+        let name = format!(
+            "{} (the plot window, t = {:.1} to {:.1} s)",
+            self.session.scenario.file.name,
+            samples.front().map_or(0.0, |s| s.time_s),
+            samples.back().map_or(0.0, |s| s.time_s)
+        );
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            return format!("qms-plots: {e}");
+        }
+        match crate::figures::write_figures(dir, &name, &[trace], disturbed) {
+            Ok(files) => format!(
+                "wrote {}",
+                files
+                    .iter()
+                    .map(|f| f.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Err(e) => format!("qms-plots: {e}"),
+        }
+    }
+}
