@@ -5,7 +5,7 @@
 // Usage: node e2e/browser.mjs DIST_DIR OUT_DIR [webgpu|gl ...]   (default: both backends)
 // Env: QMS_CHROMIUM (default /usr/bin/chromium).
 import { createServer } from "node:http";
-import { readFile, mkdir, writeFile, rm, mkdtemp } from "node:fs/promises";
+import { readFile, mkdir, writeFile, rm, mkdtemp, stat } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { join, extname, resolve, normalize } from "node:path";
 import { chromium } from "playwright-core";
@@ -360,7 +360,98 @@ async function runBackend(backend, port) {
     check.that(true, `P picks with each: "${s.message}"`);
     await shot("compare");
 
-    // 12. The Robustness window's sweep in the page, time-sliced (wasm has no threads here):
+    // 12. Timeline, share links and video. A fresh page: a move, then paused and a link
+    //     copied; the link opened in a new page shows the same instant and state (the replay
+    //     is exact); the timeline scrubbed and resumed; a damaged link refused with a notice;
+    //     a short video recorded and downloaded as WebM.
+    await page.goto(`http://127.0.0.1:${port}/?backend=${backend}`);
+    s = await waitState("2 s of simulated time", (s) => s.time_s > 2.0, 60);
+    {
+      const [mx, my] = s.screen.target;
+      const before = s.target.position_m.slice();
+      await page.mouse.move(mx, my);
+      await page.mouse.down();
+      for (let k = 1; k <= 8; k++) {
+        await page.mouse.move(mx + 15 * k, my + 4 * k);
+        await sleep(60);
+      }
+      await sleep(300);
+      await page.mouse.up();
+      s = await waitState("the target to move", (s) => dist3(s.target.position_m, before) > 0.05, 10);
+    }
+    const tLinkMove = s.time_s;
+    s = await waitState("2 s after the move", (s) => s.time_s > tLinkMove + 2, 60);
+    await page.mouse.click(s.screen.view[0] + 20, s.screen.view[1] + 20);
+    await page.keyboard.press("Space");
+    s = await waitState("the run paused", (s) => s.playing === false, 10);
+    await sleep(500);
+    await click("share/copy_link");
+    s = await waitState("a link", (s) => typeof s.link === "string" && s.link.includes("#run="), 10);
+    const shared = s;
+    check.that(shared.timeline.inputs >= 1 && shared.link.length < 2000, `copy link after a move: ${shared.link.length} characters, ${shared.timeline.inputs} input(s), t = ${shared.time_s.toFixed(3)} s`);
+    check.measured.link_chars = shared.link.length;
+    {
+      const other = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+      other.on("pageerror", (e) => errors.push(`page error (link page): ${e.message}`));
+      await other.goto(shared.link);
+      const t1 = Date.now();
+      let o = null;
+      while (Date.now() - t1 < 60000) {
+        o = await other.evaluate(() => window.qms && window.qms.state());
+        if (o && o.frames > 2 && o.timeline && o.timeline.live_step === shared.timeline.live_step) break;
+        await sleep(200);
+      }
+      const same = o && o.time_s === shared.time_s && JSON.stringify(o.q) === JSON.stringify(shared.q) && JSON.stringify(o.target.position_m) === JSON.stringify(shared.target.position_m);
+      check.that(same, `the link opens at the same instant in a new page: t = ${o && o.time_s} (shared ${shared.time_s}), q equal to the bit: ${same}`);
+      await other.screenshot({ path: join(outDir, `browser-${backend}-link-opened.png`) });
+      await other.close();
+      // Back to the first page (a page behind another gets no animation frames).
+      await page.bringToFront();
+      await sleep(500);
+    }
+    // Scrub to 30% of the recorded range: the shown instant moves back, the live run waits.
+    {
+      // A fresh read: the link's text field appeared under the bar and the panel grew.
+      s = await state();
+      const bar = s.widgets["timeline/bar"];
+      const x = bar[0] + 0.3 * (bar[2] - bar[0]);
+      const y = (bar[1] + bar[3]) / 2;
+      await page.mouse.move(x, y);
+      await sleep(300);
+      await page.mouse.down();
+      await sleep(150);
+      await page.mouse.up();
+      s = await waitState("an earlier instant shown", (s) => s.timeline.reviewing, 10);
+      const frac = s.timeline.shown_step / s.timeline.live_step;
+      check.that(Math.abs(frac - 0.3) < 0.05 && s.timeline.live_step === shared.timeline.live_step, `scrubbing shows t = ${s.time_s.toFixed(2)} s (${(frac * 100).toFixed(0)}% of the run), the live run stays at step ${s.timeline.live_step}`);
+      await shot("timeline-scrubbed");
+      const shownStep = s.timeline.shown_step;
+      await click("timeline/resume");
+      s = await waitState("the run resumed", (s) => !s.timeline.reviewing, 10);
+      check.that(s.timeline.live_step >= shownStep && s.timeline.live_step < shownStep + 2000 && s.playing, `resume from here continues from step ${shownStep}: now step ${s.timeline.live_step}, playing`);
+    }
+    // Video: record a second or two of the canvas; stopping downloads a WebM.
+    {
+      await click("picture/video");
+      s = await waitState("video recording", (s) => /recording video/.test(s.message), 10);
+      await sleep(2500);
+      const download = page.waitForEvent("download", { timeout: 30000 });
+      await click("picture/video");
+      const d = await download;
+      const path = await d.path();
+      const size = path ? (await stat(path)).size : 0;
+      check.that(d.suggestedFilename() === "qms-video.webm" && size > 1000, `record video downloads ${d.suggestedFilename()}: ${size} bytes`);
+      check.measured.video_bytes = size;
+    }
+    // A damaged link: refused with a notice in the page, the default scenario runs. (A
+    // fragment change alone does not reload a page: a blank page in between.)
+    await page.goto("about:blank");
+    await page.goto(`http://127.0.0.1:${port}/?backend=${backend}#run=${shared.link.split("#run=")[1].slice(0, 200)}`);
+    s = await waitState("the refusal notice", (s) => s.notice && s.frames > 2, 30);
+    check.that(/damaged|cut short/.test(s.notice) && s.scenario.startsWith("Khalifa"), `a damaged link is refused: "${s.notice}"`);
+    await shot("link-refused");
+
+    // 13. The Robustness window's sweep in the page, time-sliced (wasm has no threads here):
     //     it advances in a share of each frame while the page keeps drawing.
     const fpsBefore = check.measured.fps;
     await page.goto(`http://127.0.0.1:${port}/?backend=${backend}&robustness`);
@@ -382,14 +473,14 @@ async function runBackend(backend, port) {
     check.measured.fps_sweeping = fpsSweep;
     await shot("robustness");
 
-    // 13. `?bench`: the core's speed in the page, in the page's text and the state hook.
+    // 14. `?bench`: the core's speed in the page, in the page's text and the state hook.
     await page.goto(`http://127.0.0.1:${port}/?backend=${backend}&bench`);
     s = await waitState("the bench result", (s) => s.bench && s.bench.median_ms > 0, 120);
     const benchText = await page.textContent("#qms_bench");
     check.that(s.bench.runs_ms.length === 5 && s.bench.plant_steps_per_run === 100000 && benchText.includes(s.bench.median_ms.toFixed(1)), `?bench: ${benchText}`);
     check.measured.bench_median_ms = s.bench.median_ms;
 
-    // 14. No panic, no error.
+    // 15. No panic, no error.
     check.that(s.crash === null, `no panic caught in a frame (${s.crash})`);
     check.that(errors.length === 0, `no console or page error${errors.length ? ": " + errors.join(" | ") : ""}`);
     check.measured.frames = s.frames;

@@ -9,8 +9,9 @@ cd "$(dirname "$0")/.."
 source scripts/setup.sh
 need_cargo
 
-# The web bundle's size budget: the wasm the page loads, KiB (measured: see the README).
-WASM_BUDGET_KB=6656
+# The web bundle's size budget: the wasm the page loads, KiB (measured: see the README; 6656
+# before the timeline, links and video, which added 306 KiB).
+WASM_BUDGET_KB=6784
 
 step "toolchain: rustfmt and clippy components"
 rust_components

@@ -19,6 +19,10 @@ thread_local! {
     /// The running app, for the state hook.
     static RUNNER: std::cell::RefCell<Option<eframe::WebRunner>> =
         const { std::cell::RefCell::new(None) };
+    /// A share link pasted into the address of the open page (`hashchange`), for the app's
+    /// next frame.
+    static PENDING_LINK: std::cell::RefCell<Option<String>> =
+        const { std::cell::RefCell::new(None) };
     /// `?bench`'s result, for the state hook.
     static BENCH: std::cell::RefCell<Option<serde_json::Value>> =
         const { std::cell::RefCell::new(None) };
@@ -142,6 +146,20 @@ pub fn start() {
     if requested("bench") {
         run_bench();
     }
+    // A link pasted into the address of the open page changes only its fragment: no reload.
+    let on_hash = wasm_bindgen::closure::Closure::<dyn FnMut()>::new(|| {
+        let hash = web_sys::window()
+            .and_then(|w| w.location().hash().ok())
+            .unwrap_or_default();
+        if hash.contains("run=") {
+            PENDING_LINK.with(|p| *p.borrow_mut() = Some(hash));
+        }
+    });
+    if let Some(w) = web_sys::window() {
+        w.set_onhashchange(Some(on_hash.as_ref().unchecked_ref()));
+    }
+    // The page's lifetime.
+    on_hash.forget();
     wasm_bindgen_futures::spawn_local(async {
         let canvas = web_sys::window()
             .and_then(|w| w.document())
@@ -221,16 +239,43 @@ fn js_sys_array(text: &str) -> wasm_bindgen::JsValue {
     arr.into()
 }
 
-/// Offer `bytes` as a file download named `name` of type `mime`.
-pub fn download_bytes(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
-    let array = eframe::web_sys::js_sys::Uint8Array::from(bytes);
-    let parts = eframe::web_sys::js_sys::Array::new();
-    parts.push(&array);
-    let props = web_sys::BlobPropertyBag::new();
-    props.set_type(mime);
-    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &props)
+/// Offer an RGBA image (`width` x `height`) as a PNG download named `name`, encoded by the
+/// browser (a canvas of its size and `toBlob`).
+pub fn download_png(name: &str, rgba: &[u8], width: u32, height: u32) -> Result<(), String> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let canvas = document
+        .create_element("canvas")
+        .map_err(|e| format!("{e:?}"))?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .map_err(|_| "not a canvas")?;
+    canvas.set_width(width);
+    canvas.set_height(height);
+    let context = canvas
+        .get_context("2d")
+        .map_err(|e| format!("{e:?}"))?
+        .ok_or("no 2d context")?
+        .dyn_into::<web_sys::CanvasRenderingContext2d>()
+        .map_err(|_| "not a 2d context")?;
+    let data = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+        wasm_bindgen::Clamped(rgba),
+        width,
+        height,
+    )
+    .map_err(|e| format!("{e:?}"))?;
+    context
+        .put_image_data(&data, 0.0, 0.0)
         .map_err(|e| format!("{e:?}"))?;
-    download_blob(name, &blob)
+    let name = name.to_owned();
+    let done = wasm_bindgen::closure::Closure::once_into_js(move |blob: Option<web_sys::Blob>| {
+        if let Some(blob) = blob {
+            let _ = download_blob(&name, &blob);
+        }
+    });
+    canvas
+        .to_blob(done.unchecked_ref())
+        .map_err(|e| format!("{e:?}"))
 }
 
 fn download_blob(name: &str, blob: &web_sys::Blob) -> Result<(), String> {
@@ -358,4 +403,9 @@ impl VideoRecorder {
     pub fn finished(&self) -> Option<String> {
         self.done.borrow().clone()
     }
+}
+
+/// A link pasted into the open page's address since the last call.
+pub fn take_pending_link() -> Option<String> {
+    PENDING_LINK.with(|p| p.borrow_mut().take())
 }

@@ -208,6 +208,12 @@ impl QmsApp {
     pub fn frame(&mut self, ui: &mut egui::Ui) {
         #[cfg(target_arch = "wasm32")]
         {
+            if let Some(link) = crate::web::take_pending_link()
+                && self.last_link.as_deref().and_then(|l| l.split('#').nth(1))
+                    != Some(link.trim_start_matches('#'))
+            {
+                let _ = self.open_link(&link);
+            }
             let picked = self.upload.borrow_mut().take();
             if let Some((name, text)) = picked {
                 if name.ends_with(".json") {

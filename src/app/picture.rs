@@ -48,7 +48,8 @@ pub struct Pictures {
     pub last: Option<String>,
 }
 
-/// PNG bytes of an RGBA image.
+/// PNG bytes of an RGBA image (native; the browser encodes its own PNG).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn png_bytes(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
     let [w, h] = image.size;
     let mut out = Vec::new();
@@ -66,20 +67,26 @@ pub fn png_bytes(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// Save bytes to a path (native) or offer them as a download (web).
-fn save_bytes(path: &str, bytes: &[u8], mime: &str) -> String {
+/// Save an image as PNG: a file natively, a download (the browser's own PNG encoder) on the
+/// web.
+fn save_png(path: &str, image: &egui::ColorImage) -> String {
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let _ = mime;
-        match crate::params::write_atomically(std::path::Path::new(path), bytes) {
+        let bytes = match png_bytes(image) {
+            Ok(b) => b,
+            Err(e) => return e,
+        };
+        match crate::params::write_atomically(std::path::Path::new(path), &bytes) {
             Ok(()) => format!("wrote {path} ({} bytes)", bytes.len()),
             Err(e) => format!("{path}: {e}"),
         }
     }
     #[cfg(target_arch = "wasm32")]
     {
-        match crate::web::download_bytes(path, bytes, mime) {
-            Ok(()) => format!("downloaded {path} ({} bytes)", bytes.len()),
+        let [w, h] = image.size;
+        let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+        match crate::web::download_png(path, &rgba, w as u32, h as u32) {
+            Ok(()) => format!("downloaded {path} ({w} x {h} pixels)"),
             Err(e) => format!("download failed: {e}"),
         }
     }
@@ -217,12 +224,11 @@ impl QmsApp {
                 Some(r) => image.region(&r, Some(self.pixels_per_point)),
                 None => (*image).clone(),
             };
-            let said = match png_bytes(&view) {
-                Err(e) => e,
-                Ok(png) => match purpose {
+            let said = {
+                match purpose {
                     Purpose::Picture => {
                         let name = format!("qms-view-{:.2}s.png", self.session.time_s());
-                        save_bytes(&name, &png, "image/png")
+                        save_png(&name, &view)
                     }
                     Purpose::Frame(n) => {
                         #[cfg(not(target_arch = "wasm32"))]
@@ -233,9 +239,9 @@ impl QmsApp {
                         #[cfg(target_arch = "wasm32")]
                         let dir = std::path::PathBuf::from("qms-frames");
                         let path = dir.join(format!("frame-{n:06}.png"));
-                        save_bytes(&path.display().to_string(), &png, "image/png")
+                        save_png(&path.display().to_string(), &view)
                     }
-                },
+                }
             };
             if purpose == Purpose::Picture {
                 self.session.message = said.clone();
