@@ -44,6 +44,31 @@ try {
 } catch (e) {
   failures.push(e.message);
 }
+// `qms --link`: the paper scenario's link at the pick (15 s) opens there, paused.
+const link = spawnSync(qms, ["link", "--at", "15"], { encoding: "utf8" }).stdout.trim();
+const linkPng = join(outDir, "desktop-link.png");
+const linkJson = join(outDir, "desktop-link.json");
+rmSync(linkPng, { force: true });
+rmSync(linkJson, { force: true });
+const opened = spawnSync(
+  "xvfb-run",
+  ["-a", "-s", "-screen 0 1280x800x24", qms, "--link", link, "--screenshot", linkPng, "--frames", "20"],
+  { encoding: "utf8", timeout: 180_000 },
+);
+if (opened.status !== 0) {
+  failures.push(`qms --link exited with ${opened.status}: ${opened.stderr}`);
+} else {
+  const ls = JSON.parse(readFileSync(linkJson, "utf8"));
+  if (ls.timeline.live_step !== 15000 || ls.playing !== false || Math.abs(ls.time_s - 15) > 1e-9) {
+    failures.push(`qms --link did not open at 15 s, paused: step ${ls.timeline.live_step}, t = ${ls.time_s}, playing ${ls.playing}`);
+  }
+  try {
+    checkVehicle(decodePng(readFileSync(linkPng)), ls, "desktop link");
+  } catch (e) {
+    failures.push(`qms --link: ${e.message}`);
+  }
+  console.log(`qms --link opened the paper scenario at t = ${ls.time_s} s (${link.length} characters): ${linkPng}`);
+}
 if (failures.length) {
   console.error("desktop test FAILED:\n  " + failures.join("\n  "));
   process.exit(1);
