@@ -213,24 +213,12 @@ pub fn start() {
 
 /// Offer `text` as a file download named `name`.
 pub fn download(name: &str, text: &str) -> Result<(), String> {
-    let window = web_sys::window().ok_or("no window")?;
-    let document = window.document().ok_or("no document")?;
     let parts = js_sys_array(text);
     let props = web_sys::BlobPropertyBag::new();
     props.set_type("text/plain");
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &props)
         .map_err(|e| format!("{e:?}"))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| format!("{e:?}"))?;
-    let a = document
-        .create_element("a")
-        .map_err(|e| format!("{e:?}"))?
-        .dyn_into::<web_sys::HtmlAnchorElement>()
-        .map_err(|_| "not an anchor")?;
-    a.set_href(&url);
-    a.set_download(name.rsplit('/').next().unwrap_or(name));
-    a.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
-    Ok(())
+    download_blob(name, &blob)
 }
 
 fn js_sys_array(text: &str) -> wasm_bindgen::JsValue {

@@ -7,26 +7,11 @@
 
 mod common;
 
+use common::ui::{app, click_at, harness};
 use common::world;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use qms::app::QmsApp;
-use qms::interactive::Session;
-use qms::scenario::Scenario;
-
-fn harness(app: QmsApp) -> Harness<'static, QmsApp> {
-    Harness::builder()
-        .with_size(eframe::egui::vec2(1400.0, 900.0))
-        .with_step_dt(0.02)
-        .with_max_steps(4)
-        .build_ui_state(|ui, app: &mut QmsApp| app.frame(ui), app)
-}
-
-fn app() -> QmsApp {
-    let mut session = Session::new(Scenario::paper());
-    session.playing = false;
-    QmsApp::with_session(session, false)
-}
 
 /// `steps` plant steps, a frame every 250 (the timeline observes at frames).
 fn fly(h: &mut Harness<'static, QmsApp>, steps: u64) {
@@ -34,22 +19,6 @@ fn fly(h: &mut Harness<'static, QmsApp>, steps: u64) {
         for _ in 0..250 {
             h.state_mut().session.step_once();
         }
-        h.step();
-    }
-}
-
-/// A click at a screen position.
-fn click_at(h: &mut Harness<'static, QmsApp>, at: eframe::egui::Pos2) {
-    use eframe::egui::{Event, Modifiers, PointerButton};
-    h.event(Event::PointerMoved(at));
-    h.step();
-    for pressed in [true, false] {
-        h.event(Event::PointerButton {
-            pos: at,
-            button: PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
         h.step();
     }
 }

@@ -2,6 +2,10 @@
 //! checking behaviour in the session behind it.
 #![cfg(feature = "app")]
 
+mod common;
+
+use common::ui::{app, click_at, harness};
+
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -10,20 +14,6 @@ use qms::control::ControllerKind;
 use qms::frames::Vec3;
 use qms::interactive::Session;
 use qms::scenario::Scenario;
-
-fn harness(app: QmsApp) -> Harness<'static, QmsApp> {
-    Harness::builder()
-        .with_size(eframe::egui::vec2(1400.0, 900.0))
-        .with_step_dt(0.02)
-        .with_max_steps(4)
-        .build_ui_state(|ui, app: &mut QmsApp| app.frame(ui), app)
-}
-
-fn app() -> QmsApp {
-    let mut session = Session::new(Scenario::paper());
-    session.playing = false;
-    QmsApp::with_session(session, false)
-}
 
 #[test]
 fn pick_near_the_payload_attaches_it() {
@@ -546,22 +536,6 @@ fn a_crashed_compared_vehicle_is_shown_and_reset() {
     h.run_steps(2);
     let s = &h.state().session;
     assert!(s.vehicles.iter().all(|v| v.running()) && s.vehicles.len() == 3);
-}
-
-/// A click (press and release) at a screen position.
-fn click_at(h: &mut Harness<'static, QmsApp>, at: eframe::egui::Pos2) {
-    use eframe::egui::{Event, Modifiers, PointerButton};
-    h.event(Event::PointerMoved(at));
-    h.step();
-    for pressed in [true, false] {
-        h.event(Event::PointerButton {
-            pos: at,
-            button: PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
-        h.step();
-    }
 }
 
 /// Frames until the Robustness window's sweep ends (the worker thread runs meanwhile).

@@ -111,22 +111,28 @@ impl QmsApp {
             }
         }
         #[cfg(target_arch = "wasm32")]
-        {
-            let inbox = self.upload.clone();
-            wasm_bindgen_futures::spawn_local(async move {
-                if let Some(file) = rfd::AsyncFileDialog::new()
-                    .add_filter("QMS scenario", &["toml"])
-                    .pick_file()
-                    .await
-                {
-                    let bytes = file.read().await;
-                    *inbox.borrow_mut() = Some((
-                        file.file_name(),
-                        String::from_utf8_lossy(&bytes).into_owned(),
-                    ));
-                }
-            });
-        }
+        self.browser_pick("QMS scenario", "toml");
+    }
+
+    /// The browser's file picker for `kind` files (`ext`): the file's name and text arrive in
+    /// the upload inbox on a later frame (a `.json` one opens as a recording, else as a
+    /// scenario).
+    #[cfg(target_arch = "wasm32")]
+    pub(super) fn browser_pick(&self, kind: &'static str, ext: &'static str) {
+        let inbox = self.upload.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            if let Some(file) = rfd::AsyncFileDialog::new()
+                .add_filter(kind, &[ext])
+                .pick_file()
+                .await
+            {
+                let bytes = file.read().await;
+                *inbox.borrow_mut() = Some((
+                    file.file_name(),
+                    String::from_utf8_lossy(&bytes).into_owned(),
+                ));
+            }
+        });
     }
 
     pub(super) fn save_scenario(&mut self) {

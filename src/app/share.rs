@@ -163,21 +163,6 @@ impl QmsApp {
             }
         }
         #[cfg(target_arch = "wasm32")]
-        {
-            let inbox = self.upload.clone();
-            wasm_bindgen_futures::spawn_local(async move {
-                if let Some(file) = rfd::AsyncFileDialog::new()
-                    .add_filter("QMS recording", &["json"])
-                    .pick_file()
-                    .await
-                {
-                    let bytes = file.read().await;
-                    *inbox.borrow_mut() = Some((
-                        file.file_name(),
-                        String::from_utf8_lossy(&bytes).into_owned(),
-                    ));
-                }
-            });
-        }
+        self.browser_pick("QMS recording", "json");
     }
 }

@@ -4,6 +4,9 @@
 
 use std::process::Command;
 
+#[cfg(feature = "app")]
+pub mod ui;
+
 /// The rotor speeds that hold the payload-free vehicle's weight (the plant's own mixer), no
 /// joint torques.
 pub fn hover_input(plant: &qms::plant::Plant) -> qms::plant::PlantInput {

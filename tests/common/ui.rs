@@ -1,0 +1,39 @@
+//! The headless app's harness (egui_kittest) and a click at a screen position, for the UI
+//! tests.
+
+use egui_kittest::Harness;
+use qms::app::QmsApp;
+use qms::interactive::Session;
+use qms::scenario::Scenario;
+
+/// The real app UI at 1400 x 900 points, 20 ms per frame.
+pub fn harness(app: QmsApp) -> Harness<'static, QmsApp> {
+    Harness::builder()
+        .with_size(eframe::egui::vec2(1400.0, 900.0))
+        .with_step_dt(0.02)
+        .with_max_steps(4)
+        .build_ui_state(|ui, app: &mut QmsApp| app.frame(ui), app)
+}
+
+/// The app on the paper scenario, paused, without a GPU renderer.
+pub fn app() -> QmsApp {
+    let mut session = Session::new(Scenario::paper());
+    session.playing = false;
+    QmsApp::with_session(session, false)
+}
+
+/// A click (press and release) at a screen position.
+pub fn click_at(h: &mut Harness<'static, QmsApp>, at: eframe::egui::Pos2) {
+    use eframe::egui::{Event, Modifiers, PointerButton};
+    h.event(Event::PointerMoved(at));
+    h.step();
+    for pressed in [true, false] {
+        h.event(Event::PointerButton {
+            pos: at,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+        h.step();
+    }
+}
