@@ -214,12 +214,21 @@ fn qms_link_prints_a_link_that_qms_run_link_replays_and_bad_links_are_refused() 
     assert!(ok, "{err}");
     let link = link.trim();
     assert!(link.starts_with("http://127.0.0.1:8080/#run="), "{link}");
+    // The README's link to the pick is this one (the same inputs give the same bytes).
+    let readme = std::fs::read_to_string("README.md").unwrap();
+    assert!(
+        readme.contains(link),
+        "the README's link to the pick is not `qms link --at 15`'s"
+    );
     let dir = std::env::temp_dir().join(format!("qms-cli-link-{}", std::process::id()));
     let (ok, out, err) = qms(&["run", "--link", link, "--out", dir.to_str().unwrap()]);
     assert!(ok, "{err}");
     assert!(out.contains("shown instant t = 15.00 s"), "{out}");
     let csv = std::fs::read_to_string(dir.join("link.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 750, "a row every 20 ms to 15 s");
+    for fig in ["fig3.png", "fig3.svg", "fig4.png", "fig4.svg"] {
+        assert!(dir.join(fig).is_file(), "{fig} not written");
+    }
     // The same rows as `qms run` of the paper scenario (every other one of its 10 ms rows).
     let (ok, _, err) = qms(&[
         "run",

@@ -172,6 +172,8 @@ impl QmsApp {
             .collect();
         let comparing = self.session.comparing();
         let focused_kind = self.session.kind;
+        // The instant the timeline shows (the plots end there), as a cursor.
+        let shown_s = self.review.is_some().then(|| self.session.time_s());
         // The live histories are read in place (no per-frame copy); a paused plot shows its
         // copy. One series per vehicle, in its controller's colour when comparing.
         let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &self.frozen {
@@ -232,6 +234,13 @@ impl QmsApp {
                 }
                 for t in &events {
                     p.vline(VLine::new("payload event", *t));
+                }
+                if let Some(t) = shown_s {
+                    p.vline(
+                        VLine::new("shown instant", t)
+                            .color(Color32::from_rgb(230, 140, 20))
+                            .width(2.0),
+                    );
                 }
             });
     }

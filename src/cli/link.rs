@@ -1,5 +1,6 @@
 //! `qms run --link URL` / `qms run --recording FILE`: a recorded interactive run replayed
-//! headless, its CSV written (the same bytes as the app's "export the run"); and `qms link`:
+//! headless, its CSV (the same bytes as the app's "export the run") and the figures `qms run`
+//! draws (Fig. 3, Fig. 4, and the disturbances' when it had any); and `qms link`:
 //! the share link of a recording file, or of the built-in paper scenario run to an instant.
 
 use qms::timeline::link;
@@ -19,11 +20,14 @@ pub fn load(link_text: Option<&str>, file: Option<&Path>) -> Result<Recording, S
     }
 }
 
-/// Replay `recording` to its instant and write `DIR/link.csv` (unless `no_files`); print
-/// what was done.
+/// Replay `recording` to its instant and write `DIR/link.csv` and the figures (unless
+/// `no_files`); print what was done.
 pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), String> {
-    let (session, _) = recording.replay().map_err(|e| e.to_string())?;
-    let csv = recording.run_csv().map_err(|e| e.to_string())?;
+    // The whole recording replays (its end checked), then the run to its instant.
+    recording.replay().map_err(|e| e.to_string())?;
+    let run = recording.run_samples().map_err(|e| e.to_string())?;
+    let csv = run.csv().map_err(|e| e.to_string())?;
+    let session = &run.session;
     let rows = csv.lines().count().saturating_sub(1);
     let dt = session.sim.plant_dt_s;
     println!(

@@ -253,10 +253,10 @@ impl Recording {
         Ok((session, timeline))
     }
 
-    /// The CSV of the recorded run from its start to `at_step` (the focused vehicle's
-    /// samples, taken where `qms run` takes them): what `qms run --link` writes and the app's
-    /// "export the run" saves.
-    pub fn run_csv(&self) -> Result<String, RecordingError> {
+    /// The recorded run from its start to `at_step`: the focused vehicle's samples (taken
+    /// where `qms run` takes them), its payload events, whether it flew with disturbances, and
+    /// the session there.
+    pub fn run_samples(&self) -> Result<RunSamples, RecordingError> {
         let scenario = self.scenario()?;
         let mut session = Session::new(scenario);
         self.check(session.sim.plant_dt_s)?;
@@ -265,12 +265,42 @@ impl Recording {
             v.history.window_s = f64::INFINITY;
         }
         replay(&mut session, &self.journal, 0, self.at_step);
-        let air = session
-            .vehicles
-            .iter()
-            .any(|v| v.sim.disturbances.is_some());
-        let mut csv = crate::run::CsvRecorder::with_air_columns(Vec::new(), air);
-        for s in &session.history.samples {
+        Ok(RunSamples {
+            samples: session.history.samples.iter().copied().collect(),
+            events: session.state.event_log.clone(),
+            air: session
+                .vehicles
+                .iter()
+                .any(|v| v.sim.disturbances.is_some()),
+            session,
+        })
+    }
+
+    /// The CSV of [`Recording::run_samples`] (with the air columns when the run had
+    /// disturbances): what `qms run --link` writes and the app's "export the run" saves.
+    pub fn run_csv(&self) -> Result<String, RecordingError> {
+        self.run_samples()?.csv()
+    }
+}
+
+/// A recorded run's samples ([`Recording::run_samples`]).
+#[derive(Debug)]
+pub struct RunSamples {
+    /// The focused vehicle's samples, oldest first.
+    pub samples: Vec<crate::run::Sample>,
+    /// Its payload events.
+    pub events: Vec<crate::simulation::EventRecord>,
+    /// Whether it flew with disturbances.
+    pub air: bool,
+    /// The session at the end.
+    pub session: Session,
+}
+
+impl RunSamples {
+    /// As CSV.
+    pub fn csv(&self) -> Result<String, RecordingError> {
+        let mut csv = crate::run::CsvRecorder::with_air_columns(Vec::new(), self.air);
+        for s in &self.samples {
             crate::run::Recorder::record(&mut csv, s, &[]);
         }
         let bytes = csv
