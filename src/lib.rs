@@ -38,6 +38,7 @@ pub mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
 pub mod frames;
+pub mod help;
 pub mod identification;
 pub mod integrator;
 pub mod interactive;

@@ -223,3 +223,53 @@ fn fmrlc_without_learning_never_changes_its_rules() {
     }
     assert_eq!(s.rules, initial);
 }
+
+/// Every gain of every channel has its tooltip: the symbol, the paper's equation (RIC) or the
+/// algorithm's part (FMRLC), the channel's unit and the accepted range; an unknown name has
+/// none.
+#[test]
+fn every_gain_has_its_help_text() {
+    use qms::control::{CHANNELS, FmrlcGains, RicGains};
+    for (c, ch) in CHANNELS.iter().enumerate() {
+        for name in RicGains::NAMES {
+            let h = qms::help::ric_gain(c, name).unwrap_or_default();
+            assert!(
+                h.contains(name)
+                    && h.contains("eq")
+                    && h.contains(&format!("Channel {ch}"))
+                    && h.contains("unit ")
+                    && h.contains("valid:"),
+                "RIC {name} on {ch}: {h}"
+            );
+            let zero_ok = !RicGains::must_be_positive(name);
+            assert_eq!(h.contains(">= 0"), zero_ok, "{h}");
+        }
+        for name in FmrlcGains::NAMES {
+            let h = qms::help::fmrlc_gain(c, name).unwrap_or_default();
+            let symbol = name.trim_end_matches("_rad_s").replace("omega", "w");
+            assert!(
+                h.contains("FMRLC")
+                    && h.contains(&symbol)
+                    && h.contains("unit ")
+                    && h.contains("valid:"),
+                "FMRLC {name} on {ch}: {h}"
+            );
+        }
+    }
+    // The unit follows what the channel outputs: a force on Z, a torque on the joints, a
+    // desired angle on X and Y.
+    assert!(qms::help::ric_gain(2, "kp").unwrap().contains("unit N/m"));
+    assert!(
+        qms::help::ric_gain(6, "kd")
+            .unwrap()
+            .contains("unit N m/(rad/s)")
+    );
+    assert!(
+        qms::help::ric_gain(0, "tau_c")
+            .unwrap()
+            .contains("unit rad/(m/s^2)")
+    );
+    assert!(qms::help::ric_gain(2, "kp_i").unwrap().contains("eq. 47"));
+    assert_eq!(qms::help::ric_gain(2, "kq"), None);
+    assert_eq!(qms::help::fmrlc_gain(8, "g_e"), None);
+}

@@ -6,7 +6,8 @@
 
 use super::*;
 
-/// A grid of labelled gain fields (each published as `gain/{id}/{name}`); returns the one
+/// A grid of labelled gain fields (each published as `gain/{id}/{name}`, its tooltip from
+/// `help`: what it is, the paper's symbol and equation, its unit and range); returns the one
 /// the user edited this frame.
 pub(super) fn gain_grid<'a>(
     ui: &mut egui::Ui,
@@ -14,6 +15,7 @@ pub(super) fn gain_grid<'a>(
     names: &[&'a str],
     widgets: &mut std::collections::BTreeMap<String, egui::Rect>,
     value: impl Fn(&str) -> f64,
+    help: impl Fn(&str) -> Option<String>,
 ) -> Option<(&'a str, f64)> {
     let mut edited = None;
     egui::Grid::new(format!("{id} gains"))
@@ -21,11 +23,13 @@ pub(super) fn gain_grid<'a>(
         .show(ui, |ui| {
             for &name in names {
                 let mut v = value(name);
-                let label = ui.label(name);
+                let tip = help(name).unwrap_or_default();
+                let label = ui.label(name).on_hover_text(&tip);
                 let speed = v.abs().max(1e-3) * 0.01;
                 let field = ui
                     .add(egui::DragValue::new(&mut v).speed(speed).range(0.0..=1e6))
-                    .labelled_by(label.id);
+                    .labelled_by(label.id)
+                    .on_hover_text(&tip);
                 widgets.insert(format!("gain/{id}/{name}"), field.rect);
                 if field.changed() {
                     edited = Some((name, v));
@@ -83,9 +87,14 @@ impl QmsApp {
         let c = self.gain_channel;
         ui.label(RichText::new("RIC gains (Table 2)").strong());
         let ric = self.session.sim.controller.ric.gains[c];
-        let edit = gain_grid(ui, "ric", &RicGains::NAMES, &mut self.widgets, |n| {
-            ric.get(n).unwrap_or(0.0)
-        });
+        let edit = gain_grid(
+            ui,
+            "ric",
+            &RicGains::NAMES,
+            &mut self.widgets,
+            |n| ric.get(n).unwrap_or(0.0),
+            |n| crate::help::ric_gain(c, n),
+        );
         if let Some((name, v)) = edit
             && let Err(e) = self.session.set_ric_gain(c, name, v)
         {
@@ -93,9 +102,14 @@ impl QmsApp {
         }
         ui.label(RichText::new("FMRLC gains").strong());
         let fm = self.session.sim.controller.fmrlc.gains[c];
-        let edit = gain_grid(ui, "fmrlc", &FmrlcGains::NAMES, &mut self.widgets, |n| {
-            fm.get(n).unwrap_or(0.0)
-        });
+        let edit = gain_grid(
+            ui,
+            "fmrlc",
+            &FmrlcGains::NAMES,
+            &mut self.widgets,
+            |n| fm.get(n).unwrap_or(0.0),
+            |n| crate::help::fmrlc_gain(c, n),
+        );
         if let Some((name, v)) = edit
             && let Err(e) = self.session.set_fmrlc_gain(c, name, v)
         {
