@@ -217,3 +217,27 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
     assert!(s.sim.disturbances.is_none() && s.sim.plant.drag.is_none());
     assert_eq!(s.wind_mean_m_s(), [0.0; 3]);
 }
+
+/// The payload's mass is set for every vehicle while it rests, journaled (a replay picks the
+/// same mass), refused out of range or while carried.
+#[test]
+fn the_payload_mass_is_an_input_of_the_run() {
+    use qms::control::ControllerKind;
+    let mut s = qms::interactive::Session::new(qms::scenario::Scenario::paper());
+    s.set_compare(&[ControllerKind::Ric, ControllerKind::Fmrlc])
+        .unwrap();
+    s.set_payload_mass(0.3).unwrap();
+    assert!(s.vehicles.iter().all(|v| v.payload.mass_kg == 0.3));
+    assert_eq!(
+        s.journal().last().map(|e| e.input.clone()),
+        Some(qms::interactive::Input::PayloadMass { mass_kg: 0.3 })
+    );
+    let e = s.set_payload_mass(0.9).unwrap_err();
+    assert!(e.contains("[0.01, 0.5] kg"), "{e}");
+    assert!(s.set_payload_mass(f64::NAN).is_err());
+    for v in &mut s.vehicles {
+        v.payload.carried = true;
+    }
+    assert!(s.set_payload_mass(0.2).unwrap_err().contains("rests"));
+    assert!(s.vehicles.iter().all(|v| v.payload.mass_kg == 0.3));
+}

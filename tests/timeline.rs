@@ -25,6 +25,7 @@ fn act(s: &mut Session, step: u64) {
             assert!(s.preview_target([0.4, -0.3, 1.0], [0.0, 0.0, 0.3]));
             s.commit_target().unwrap();
         }
+        5_000 => s.set_payload_mass(0.2).unwrap(),
         6_000 => {
             let _ = s.pick();
         }
@@ -251,13 +252,20 @@ fn a_scenario_that_is_not_built_in_travels_as_its_text() {
 fn every_kind_of_damaged_link_gets_its_own_error() {
     let rec = Recording::of(&a_few_edits(), 1000, None);
     let good = link::link(link::DEFAULT_BASE_URL, &rec);
-    // Truncated.
-    let cut = &good[..good.len() - 12];
-    assert!(
-        matches!(link::decode(cut), Err(LinkError::Inflate(_))),
-        "{:?}",
-        link::decode(cut)
-    );
+    // Truncated: at a whole number of base64 groups the data decode and do not inflate;
+    // anywhere else base64 itself may refuse the tail. Either says the link is damaged.
+    let data_at = good.find("#run=").unwrap() + 5;
+    let whole = data_at + (good.len() - data_at - 12) / 4 * 4;
+    let e = link::decode(&good[..whole]).unwrap_err();
+    assert!(matches!(e, LinkError::Inflate(_)), "{e:?}");
+    for cut in 1..8 {
+        let e = link::decode(&good[..good.len() - cut]).unwrap_err();
+        assert!(
+            matches!(e, LinkError::Inflate(_) | LinkError::Base64(_)),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("damaged"), "{e}");
+    }
     // One character changed in the middle: the checksum (or the inflater) catches it.
     let mut flipped = good.clone().into_bytes();
     let i = flipped.len() - 40;

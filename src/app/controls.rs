@@ -16,11 +16,15 @@ impl QmsApp {
             {
                 s.playing = !s.playing;
             }
-            if ui.button("step").on_hover_text("one plant step").clicked() {
+            if ui.button("step").on_hover_text("one plant step (1 ms), then paused").clicked() {
                 s.playing = false;
                 s.step_once();
             }
-            if ui.button("reset").clicked() {
+            if ui
+                .button("reset")
+                .on_hover_text("back to the scenario's start, keeping the controllers and gains (a new recording starts)")
+                .clicked()
+            {
                 s.reset();
             }
         });
@@ -28,8 +32,15 @@ impl QmsApp {
             egui::Slider::new(&mut s.time_scale, 0.1..=10.0)
                 .logarithmic(true)
                 .text("time scale"),
+        )
+        .on_hover_text(
+            "simulated seconds per real second, 0.1 to 10 (the physics is the same at any scale)",
         );
-        if ui.button("run the paper scenario").clicked() {
+        if ui
+            .button("run the paper scenario")
+            .on_hover_text("the built-in scenario of the paper's section 6: pick 150 g at 15 s, place at 65 s, 100 s")
+            .clicked()
+        {
             let kind = s.kind;
             *s = Session::new(Scenario::paper());
             s.switch_controller(kind);
@@ -65,7 +76,10 @@ impl QmsApp {
         if changed {
             s.preview_target(pos, rpy);
         }
-        ui.add(egui::Slider::new(&mut s.move_duration_s, 0.5..=30.0).text("move duration (s)"));
+        ui.add(egui::Slider::new(&mut s.move_duration_s, 0.5..=30.0).text("move duration (s)"))
+            .on_hover_text(
+                "how long a move to a new target takes: a quintic (rest to rest), s, 0.5 to 30",
+            );
         match &s.target.problem {
             None => {
                 ui.label(RichText::new("reachable").color(Color32::from_rgb(20, 140, 60)));
@@ -74,7 +88,11 @@ impl QmsApp {
                 ui.label(RichText::new(format!("unreachable: {p}")).color(Color32::RED));
             }
         }
-        if ui.button("fly there").clicked() {
+        if ui
+            .button("fly there")
+            .on_hover_text("fly the end effector to the target above (refused when unreachable)")
+            .clicked()
+        {
             let _ = s.commit_target();
         }
         ui.label("Drag the green marker in the view (hold Shift to move it vertically).");
@@ -91,15 +109,28 @@ impl QmsApp {
             s.gripper_to_payload_m()
         ));
         if !s.payload.carried {
-            ui.add(egui::Slider::new(&mut s.payload.mass_kg, 0.01..=0.5).text("mass (kg)"));
+            let mut mass = s.payload.mass_kg;
+            let r = ui
+                .add(egui::Slider::new(&mut mass, 0.01..=0.5).text("mass (kg)"))
+                .on_hover_text("the resting payload's mass, kg, in [0.01, 0.5] (every vehicle's in compare mode); the controller does not know it");
+            if r.changed()
+                && let Err(e) = s.set_payload_mass(mass)
+            {
+                s.message = e;
+            }
         }
-        ui.add(egui::Slider::new(&mut s.pick_tolerance_m, 0.01..=0.3).text("pick tolerance (m)"));
+        ui.add(egui::Slider::new(&mut s.pick_tolerance_m, 0.01..=0.3).text("pick tolerance (m)"))
+            .on_hover_text("a pick needs the gripper this close to the payload, m, 0.01 to 0.3");
         ui.horizontal(|ui| {
-            let pick = ui.button("pick (P)");
+            let pick = ui.button("pick (P)").on_hover_text(
+                "attach the payload if the gripper is within the tolerance (momentum conserved)",
+            );
             if pick.clicked() {
                 let _ = s.pick();
             }
-            let place = ui.button("place (L)");
+            let place = ui
+                .button("place (L)")
+                .on_hover_text("release the payload where the gripper is");
             if place.clicked() {
                 let _ = s.place();
             }
@@ -152,7 +183,11 @@ impl QmsApp {
             {
                 self.load_scenario();
             }
-            if ui.button("save as…").clicked() {
+            if ui
+                .button("save as…")
+                .on_hover_text("save the scenario with the gains in use, choosing where")
+                .clicked()
+            {
                 self.save_as(false);
             }
             if ui
@@ -169,7 +204,11 @@ impl QmsApp {
                 .labelled_by(label.id);
         });
         ui.horizontal(|ui| {
-            if ui.button("export recorded run (CSV)…").clicked() {
+            if ui
+                .button("export recorded run (CSV)…")
+                .on_hover_text("the plot window's samples as CSV, choosing where")
+                .clicked()
+            {
                 self.save_as(true);
             }
             let export = ui.button("export").on_hover_text("to the file named above");
@@ -180,8 +219,13 @@ impl QmsApp {
         });
         ui.separator();
         ui.heading("View");
-        ui.checkbox(&mut self.follow, "follow the vehicle");
-        if ui.button("reset view").clicked() {
+        ui.checkbox(&mut self.follow, "follow the vehicle")
+            .on_hover_text("the camera keeps looking at the vehicle as it flies");
+        if ui
+            .button("reset view")
+            .on_hover_text("the default camera")
+            .clicked()
+        {
             self.camera = OrbitCamera::default();
         }
     }

@@ -37,6 +37,11 @@ pub enum Input {
     },
     /// Every vehicle places its payload.
     Place,
+    /// The mass of every vehicle's resting payload (what the next pick attaches).
+    PayloadMass {
+        /// The mass, kg.
+        mass_kg: f64,
+    },
     /// The focused vehicle switches its controller (bumpless).
     Controller {
         /// The new controller.
@@ -132,6 +137,7 @@ impl Input {
             }
             Input::Pick { .. } => "pick".into(),
             Input::Place => "place".into(),
+            Input::PayloadMass { mass_kg } => format!("payload {mass_kg:.3} kg"),
             Input::Controller { kind } => format!("controller {}", kind.name().to_uppercase()),
             Input::Compare { kinds } => format!(
                 "compare {}",
@@ -213,6 +219,7 @@ impl Session {
                 self.pick()
             }
             Input::Place => self.place(),
+            Input::PayloadMass { mass_kg } => self.set_payload_mass(mass_kg),
             Input::Controller { kind } => {
                 self.switch_controller(kind);
                 Ok(())

@@ -432,6 +432,24 @@ impl Session {
         focused
     }
 
+    /// The mass of every vehicle's resting payload, kg, in [0.01, 0.5] (a carried one keeps
+    /// its mass: refused).
+    pub fn set_payload_mass(&mut self, mass_kg: f64) -> Result<(), String> {
+        if !(mass_kg.is_finite() && (0.01..=0.5).contains(&mass_kg)) {
+            return Err(format!(
+                "payload: the mass must be in [0.01, 0.5] kg, got {mass_kg}"
+            ));
+        }
+        if self.vehicles.iter().any(|v| v.payload.carried) {
+            return Err("payload: its mass can change only while it rests".into());
+        }
+        for v in &mut self.vehicles {
+            v.payload.mass_kg = mass_kg;
+        }
+        self.log(Input::PayloadMass { mass_kg });
+        Ok(())
+    }
+
     /// Every vehicle places its payload where its gripper is. Ok when the focused vehicle
     /// placed.
     pub fn place(&mut self) -> Result<(), String> {

@@ -341,6 +341,13 @@ fn check_input(input: &Input) -> Result<(), String> {
                 "tolerance_m must be in [0, 10] m, got {tolerance_m}"
             ));
         }
+        Input::PayloadMass { mass_kg }
+            if !(mass_kg.is_finite() && (0.01..=0.5).contains(mass_kg)) =>
+        {
+            return Err(format!(
+                "payload: the mass must be in [0.01, 0.5] kg, got {mass_kg}"
+            ));
+        }
         Input::Compare { kinds } if kinds.is_empty() => {
             return Err("compare: choose at least one controller".into());
         }
