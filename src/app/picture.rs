@@ -263,31 +263,20 @@ impl QmsApp {
         if samples.len() < 2 {
             return "no samples to plot yet".into();
         }
-        let mut trace = crate::run::FigureTrace::new(self.session.kind, samples.len() as u64);
-        for sample in samples {
-            trace.add(sample, &self.session.state.event_log);
-        }
-        let dir = std::path::Path::new("qms-plots");
-        let disturbed = self.session.sim.disturbances.is_some();
         let name = format!(
             "{} (the plot window, t = {:.1} to {:.1} s)",
             self.session.scenario.file.name,
             samples.front().map_or(0.0, |s| s.time_s),
             samples.back().map_or(0.0, |s| s.time_s)
         );
-        if let Err(e) = std::fs::create_dir_all(dir) {
-            return format!("qms-plots: {e}");
-        }
-        match crate::figures::write_figures(dir, &name, &[trace], disturbed) {
-            Ok(files) => format!(
-                "wrote {}",
-                files
-                    .iter()
-                    .map(|f| f.display().to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            Err(e) => format!("qms-plots: {e}"),
-        }
+        crate::figures::write_sample_figures(
+            std::path::Path::new("qms-plots"),
+            &name,
+            self.session.kind,
+            samples.iter(),
+            &self.session.state.event_log,
+            self.session.sim.disturbances.is_some(),
+        )
+        .unwrap_or_else(|e| format!("qms-plots: {e}"))
     }
 }

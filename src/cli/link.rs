@@ -52,24 +52,20 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
         path.display()
     );
     if run.samples.len() >= 2 {
-        let mut trace = qms::run::FigureTrace::new(session.kind, run.samples.len() as u64);
-        for s in &run.samples {
-            trace.add(s, &run.events);
-        }
         let name = format!(
             "{} (a recorded run, to t = {:.2} s)",
             session.scenario.file.name,
             recording.at_step as f64 * dt
         );
-        let files = qms::figures::write_figures(out, &name, &[trace], run.air)?;
-        println!(
-            "wrote {}",
-            files
-                .iter()
-                .map(|f| f.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
+        let said = qms::figures::write_sample_figures(
+            out,
+            &name,
+            session.kind,
+            run.samples.iter(),
+            &run.events,
+            run.air,
+        )?;
+        println!("{said}");
     }
     Ok(())
 }

@@ -394,6 +394,32 @@ where
     Ok(())
 }
 
+/// [`write_figures`] of one run given as its samples (the app's plot window, a replayed
+/// recording): `dir` created if missing; returns what was written, for the user.
+pub fn write_sample_figures<'a>(
+    dir: &Path,
+    scenario_name: &str,
+    kind: crate::control::ControllerKind,
+    samples: impl ExactSizeIterator<Item = &'a Sample>,
+    events: &[crate::simulation::EventRecord],
+    disturbed: bool,
+) -> Result<String, String> {
+    let mut trace = FigureTrace::new(kind, samples.len() as u64);
+    for s in samples {
+        trace.add(s, events);
+    }
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let files = write_figures(dir, scenario_name, &[trace], disturbed)?;
+    Ok(format!(
+        "wrote {}",
+        files
+            .iter()
+            .map(|f| f.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    ))
+}
+
 /// Write `fig3.png`, `fig3.svg`, `fig4.png`, `fig4.svg` into `dir`, and with `disturbed`
 /// (the run had disturbances) `disturbances.png` and `disturbances.svg`. Returns the paths.
 pub fn write_figures(

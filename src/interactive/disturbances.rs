@@ -5,8 +5,8 @@
 
 use super::{Session, Vehicle};
 use crate::disturbance::{
-    DisturbanceState, Disturbances, Gust, NoiseLevels, PushPoint, RotorFault, Sensors, SpringPush,
-    Turbulence, WindField,
+    DisturbanceState, Disturbances, Gust, NoiseLevels, PushPoint, Sensors, SpringPush, Turbulence,
+    WindField,
 };
 use crate::kinematics::Q;
 
@@ -82,14 +82,7 @@ impl Session {
 
     /// Set the mean wind of every vehicle's world, {E}, m/s (each component within +-30 m/s).
     pub fn set_wind(&mut self, mean_m_s: [f64; 3]) -> Result<(), String> {
-        if let Some(v) = mean_m_s
-            .iter()
-            .find(|v| !(v.is_finite() && v.abs() <= 30.0))
-        {
-            return Err(format!(
-                "wind: each component must be in [-30, 30] m/s, got {v}"
-            ));
-        }
+        super::limits::wind(&mean_m_s)?;
         for v in &mut self.vehicles {
             rebuild_wind(v, &|c| c.mean_m_s = mean_m_s);
         }
@@ -102,13 +95,7 @@ impl Session {
     /// Set the Dryden turbulence by its 20 ft wind speed, m/s (`None`: off). The scales are
     /// the scenario's (or 10 ft and the mean wind's speed, at least 1 m/s, as advection).
     pub fn set_turbulence(&mut self, wind20_m_s: Option<f64>) -> Result<(), String> {
-        if let Some(w) = wind20_m_s
-            && !(w.is_finite() && (0.0..=60.0).contains(&w))
-        {
-            return Err(format!(
-                "turbulence: must be in [0, 60] m/s at 20 ft, got {w}"
-            ));
-        }
+        super::limits::turbulence(wind20_m_s)?;
         let edit = |c: &mut crate::disturbance::WindConfig| {
             let [mx, my, _] = c.mean_m_s;
             let previous = c.turbulence;
@@ -178,9 +165,7 @@ impl Session {
 
     /// Sensor noise as a multiple of the `mocap` preset, in [0, 10].
     pub fn set_noise_scale(&mut self, k: f64) -> Result<(), String> {
-        if !(k.is_finite() && (0.0..=10.0).contains(&k)) {
-            return Err(format!("noise: the scale must be in [0, 10], got {k}"));
-        }
+        super::limits::noise_scale(k)?;
         let delay = self.sensors().map_or(0, |s| s.delay_steps);
         for v in &mut self.vehicles {
             rebuild_sensors(v, NoiseLevels::MOCAP.scaled(k), delay);
@@ -192,9 +177,7 @@ impl Session {
 
     /// The measurement delay, ms, in [0, 200] (rounded to whole plant steps).
     pub fn set_delay_ms(&mut self, ms: f64) -> Result<(), String> {
-        if !(ms.is_finite() && (0.0..=200.0).contains(&ms)) {
-            return Err(format!("delay: must be in [0, 200] ms, got {ms}"));
-        }
+        super::limits::delay_ms(ms)?;
         let steps = (ms * 1e-3 / self.sim.plant_dt_s).round() as usize;
         let noise = self.sensors().map_or(NoiseLevels::NONE, |s| s.noise);
         for v in &mut self.vehicles {
@@ -212,14 +195,7 @@ impl Session {
 
     /// Rotor `rotor` (1 to 4) at `effectiveness` in [0, 1] from now on, on every vehicle.
     pub fn set_rotor_effectiveness(&mut self, rotor: u8, effectiveness: f64) -> Result<(), String> {
-        let fault = RotorFault {
-            rotor,
-            effectiveness,
-            start_s: self.state.plant.time_s,
-        };
-        fault
-            .check(f64::INFINITY)
-            .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
+        let fault = super::limits::rotor_fault(rotor, effectiveness, self.state.plant.time_s)?;
         for v in &mut self.vehicles {
             let faults = &mut disturbances_mut(v).0.faults;
             // Faults of this rotor that started by now are overridden for good (the last one

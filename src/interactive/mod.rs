@@ -15,6 +15,7 @@ use std::collections::VecDeque;
 
 mod disturbances;
 mod journal;
+pub mod limits;
 mod snapshot;
 mod vehicle;
 pub use disturbances::LIVE_GUST;
@@ -435,11 +436,7 @@ impl Session {
     /// The mass of every vehicle's resting payload, kg, in [0.01, 0.5] (a carried one keeps
     /// its mass: refused).
     pub fn set_payload_mass(&mut self, mass_kg: f64) -> Result<(), String> {
-        if !(mass_kg.is_finite() && (0.01..=0.5).contains(&mass_kg)) {
-            return Err(format!(
-                "payload: the mass must be in [0.01, 0.5] kg, got {mass_kg}"
-            ));
-        }
+        limits::payload_mass(mass_kg)?;
         if self.vehicles.iter().any(|v| v.payload.carried) {
             return Err("payload: its mass can change only while it rests".into());
         }

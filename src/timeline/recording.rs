@@ -314,6 +314,7 @@ impl RunSamples {
 /// they are applied).
 fn check_input(input: &Input) -> Result<(), String> {
     use crate::control::{CHANNELS, FmrlcGains, RicGains, check_gain};
+    use crate::interactive::limits;
     let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
     match input {
         Input::FlyTo {
@@ -341,13 +342,7 @@ fn check_input(input: &Input) -> Result<(), String> {
                 "tolerance_m must be in [0, 10] m, got {tolerance_m}"
             ));
         }
-        Input::PayloadMass { mass_kg }
-            if !(mass_kg.is_finite() && (0.01..=0.5).contains(mass_kg)) =>
-        {
-            return Err(format!(
-                "payload: the mass must be in [0.01, 0.5] kg, got {mass_kg}"
-            ));
-        }
+        Input::PayloadMass { mass_kg } => limits::payload_mass(*mass_kg)?,
         Input::Compare { kinds } if kinds.is_empty() => {
             return Err("compare: choose at least one controller".into());
         }
@@ -383,33 +378,16 @@ fn check_input(input: &Input) -> Result<(), String> {
         Input::Push { anchor_world_m, .. } if !finite(anchor_world_m) => {
             return Err("the push's anchor must be finite".into());
         }
-        // The session's own ranges (wind, turbulence, noise, delay, rotor).
-        Input::Wind { mean_m_s } if !mean_m_s.iter().all(|v| v.is_finite() && v.abs() <= 30.0) => {
-            return Err("wind: each component must be in [-30, 30] m/s".into());
-        }
-        Input::Turbulence {
-            wind20_m_s: Some(w),
-        } if !(w.is_finite() && (0.0..=60.0).contains(w)) => {
-            return Err(format!(
-                "turbulence: must be in [0, 60] m/s at 20 ft, got {w}"
-            ));
-        }
-        Input::Noise { scale } if !(scale.is_finite() && (0.0..=10.0).contains(scale)) => {
-            return Err(format!("noise: the scale must be in [0, 10], got {scale}"));
-        }
-        Input::Delay { ms } if !(ms.is_finite() && (0.0..=200.0).contains(ms)) => {
-            return Err(format!("delay: must be in [0, 200] ms, got {ms}"));
-        }
+        // The session's own ranges.
+        Input::Wind { mean_m_s } => limits::wind(mean_m_s)?,
+        Input::Turbulence { wind20_m_s } => limits::turbulence(*wind20_m_s)?,
+        Input::Noise { scale } => limits::noise_scale(*scale)?,
+        Input::Delay { ms } => limits::delay_ms(*ms)?,
         Input::Rotor {
             rotor,
             effectiveness,
-        } if !((1..=4).contains(rotor)
-            && effectiveness.is_finite()
-            && (0.0..=1.0).contains(effectiveness)) =>
-        {
-            return Err(format!(
-                "rotor fault: rotor must be 1 to 4 and effectiveness in [0, 1], got rotor {rotor} at {effectiveness}"
-            ));
+        } => {
+            limits::rotor_fault(*rotor, *effectiveness, 0.0)?;
         }
         _ => {}
     }

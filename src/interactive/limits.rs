@@ -1,0 +1,71 @@
+//! The ranges the session's live settings accept, one check each: the session's setters and
+//! a recording's check ([`crate::timeline::recording`]) both call these.
+
+/// The mean wind: each component finite, within +-30 m/s.
+pub fn wind(mean_m_s: &[f64; 3]) -> Result<(), String> {
+    match mean_m_s
+        .iter()
+        .find(|v| !(v.is_finite() && v.abs() <= 30.0))
+    {
+        Some(v) => Err(format!(
+            "wind: each component must be in [-30, 30] m/s, got {v}"
+        )),
+        None => Ok(()),
+    }
+}
+
+/// The turbulence's 20 ft wind speed, m/s, in [0, 60] (none: off).
+pub fn turbulence(wind20_m_s: Option<f64>) -> Result<(), String> {
+    match wind20_m_s {
+        Some(w) if !(w.is_finite() && (0.0..=60.0).contains(&w)) => Err(format!(
+            "turbulence: must be in [0, 60] m/s at 20 ft, got {w}"
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The sensor noise's multiple of the mocap preset, in [0, 10].
+pub fn noise_scale(k: f64) -> Result<(), String> {
+    if k.is_finite() && (0.0..=10.0).contains(&k) {
+        Ok(())
+    } else {
+        Err(format!("noise: the scale must be in [0, 10], got {k}"))
+    }
+}
+
+/// The measurement delay, ms, in [0, 200].
+pub fn delay_ms(ms: f64) -> Result<(), String> {
+    if ms.is_finite() && (0.0..=200.0).contains(&ms) {
+        Ok(())
+    } else {
+        Err(format!("delay: must be in [0, 200] ms, got {ms}"))
+    }
+}
+
+/// The resting payload's mass, kg, in [0.01, 0.5].
+pub fn payload_mass(mass_kg: f64) -> Result<(), String> {
+    if mass_kg.is_finite() && (0.01..=0.5).contains(&mass_kg) {
+        Ok(())
+    } else {
+        Err(format!(
+            "payload: the mass must be in [0.01, 0.5] kg, got {mass_kg}"
+        ))
+    }
+}
+
+/// A rotor's effectiveness from `start_s` on: rotor 1 to 4, effectiveness in [0, 1].
+pub fn rotor_fault(
+    rotor: u8,
+    effectiveness: f64,
+    start_s: f64,
+) -> Result<crate::disturbance::RotorFault, String> {
+    let fault = crate::disturbance::RotorFault {
+        rotor,
+        effectiveness,
+        start_s,
+    };
+    fault
+        .check(f64::INFINITY)
+        .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
+    Ok(fault)
+}
