@@ -107,7 +107,8 @@ fn requested_backends() -> Result<eframe::wgpu::Backends, String> {
 }
 
 /// Whether the address asks for `flag` (`?flag`, `?flag=1`, `?flag=true`): `compare` (compare
-/// mode), `robustness` (the Robustness window with its default sweep running), `bench` (the
+/// mode), `robustness` (the Robustness window with its default sweep running),
+/// `identification` (the Identification window, its default experiment fitted), `bench` (the
 /// core's speed, before the app starts).
 fn requested(flag: &str) -> bool {
     let search = web_sys::window()
@@ -183,6 +184,9 @@ pub fn start() {
                     }
                     if requested("robustness") {
                         app.start_robustness();
+                    }
+                    if requested("identification") {
+                        app.start_identification();
                     }
                     // A share link: `#run=...` in the address (a bad one is refused with a
                     // notice; the default scenario stays).

@@ -241,3 +241,84 @@ fn the_payload_mass_is_an_input_of_the_run() {
     assert!(s.set_payload_mass(0.2).unwrap_err().contains("rests"));
     assert!(s.vehicles.iter().all(|v| v.payload.mass_kg == 0.3));
 }
+
+#[test]
+fn identified_coefficients_reach_the_mixer_not_the_plant_and_replay() {
+    use qms::control::ControllerKind;
+    use qms::interactive::Input;
+    use qms::scenario::MixerOverride;
+    use qms::simulation::MixerModel;
+    let mut s = Session::new(Scenario::paper());
+    s.set_compare(&[ControllerKind::Ric, ControllerKind::Fmrlc])
+        .unwrap();
+    let plant = s.sim.plant.rotors.clone();
+    assert_eq!(s.mixer_coefficients(), (plant.kf, plant.km));
+    // The mixer assumes rotor 1 makes 20% more thrust than it does.
+    let mut kf = plant.kf;
+    kf[0] *= 1.2;
+    let model = MixerOverride {
+        thrust_coefficients_n_s2: kf,
+        drag_coefficients_n_m_s2: plant.km,
+    };
+    let demand = (9.0, [0.0, 0.0, 0.0]);
+    let before = s.sim.mixer.mix(demand.0, demand.1).speeds_rad_s;
+    s.set_mixer(Some(model.clone())).unwrap();
+    for v in &s.vehicles {
+        assert_eq!(v.sim.plant.rotors, plant, "the plant keeps its own");
+        assert!(matches!(v.sim.mixer_model, MixerModel::Given { .. }));
+        let after = v.sim.mixer.mix(demand.0, demand.1).speeds_rad_s;
+        // A stronger rotor 1 is assumed: it is commanded slower, its partner 3 faster.
+        assert!(
+            after[0] < before[0] && after[2] > before[2],
+            "{after:?} {before:?}"
+        );
+    }
+    assert_eq!(s.mixer_coefficients(), (kf, plant.km));
+    assert_eq!(
+        s.journal().last().map(|e| e.input.clone()),
+        Some(Input::Mixer {
+            model: Some(model.clone())
+        })
+    );
+    // Out of range: refused, nothing changes.
+    let mut bad = model.clone();
+    bad.drag_coefficients_n_m_s2[2] = -1e-7;
+    let e = s.set_mixer(Some(bad)).unwrap_err();
+    assert!(e.contains("KM3") && e.contains("(0, 0.01]"), "{e}");
+    assert_eq!(s.mixer_coefficients(), (kf, plant.km));
+    // It flies differently, and a replay of the journal flies the same.
+    for _ in 0..2000 {
+        s.step_once();
+    }
+    let mut plain = Session::new(Scenario::paper());
+    plain
+        .set_compare(&[ControllerKind::Ric, ControllerKind::Fmrlc])
+        .unwrap();
+    for _ in 0..2000 {
+        plain.step_once();
+    }
+    assert_ne!(s.state.plant.q, plain.state.plant.q);
+    let mut again = Session::new(Scenario::paper());
+    let journal = s.journal().to_vec();
+    let mut next = 0;
+    for step in 0..=2000u64 {
+        while next < journal.len() && journal[next].step == step {
+            again.apply(&journal[next].input).unwrap();
+            next += 1;
+        }
+        if step < 2000 {
+            again.step_once();
+        }
+    }
+    assert_eq!(again.state.plant.q, s.state.plant.q);
+    // A reset keeps the identified mixer; back to the scenario's.
+    s.reset();
+    assert_eq!(s.mixer_coefficients(), (kf, plant.km));
+    s.set_mixer(None).unwrap();
+    assert_eq!(s.mixer_coefficients(), (plant.kf, plant.km));
+    assert!(
+        s.vehicles
+            .iter()
+            .all(|v| v.sim.mixer_model == MixerModel::Plant)
+    );
+}

@@ -163,6 +163,18 @@ impl QmsApp {
             let (done, total) = l.progress();
             ui.label(format!("sweeping: {done} / {total} runs"));
         }
+        let label = if self.identification.open {
+            "hide the identification"
+        } else {
+            "rotor identification..."
+        };
+        let r = ui.button(label).on_hover_text(
+            "the paper's section 4: a rotor on a virtual test stand, KF and KM fitted with their 95% intervals, or your own stand's CSV; apply them to the controller's mixer",
+        );
+        self.widgets.insert("button/identification".into(), r.rect);
+        if r.clicked() {
+            self.identification.open = !self.identification.open;
+        }
         ui.separator();
         ui.heading("Files");
         ui.horizontal(|ui| {

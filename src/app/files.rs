@@ -119,7 +119,18 @@ impl QmsApp {
     /// scenario).
     #[cfg(target_arch = "wasm32")]
     pub(super) fn browser_pick(&self, kind: &'static str, ext: &'static str) {
-        let inbox = self.upload.clone();
+        self.browser_pick_into(self.upload.clone(), kind, ext);
+    }
+
+    /// The browser's file picker for `kind` files (`ext`), the file's name and text put in
+    /// `inbox` on a later frame.
+    #[cfg(target_arch = "wasm32")]
+    pub(super) fn browser_pick_into(
+        &self,
+        inbox: super::Inbox,
+        kind: &'static str,
+        ext: &'static str,
+    ) {
         wasm_bindgen_futures::spawn_local(async move {
             if let Some(file) = rfd::AsyncFileDialog::new()
                 .add_filter(kind, &[ext])

@@ -90,6 +90,7 @@ impl QmsApp {
             "widgets": widgets,
             "disturbances": self.disturbances_json(),
             "sweep": self.sweep_json(),
+            "identification": self.identification_json(),
             "frame_cpu_ms": self.frame_cpu_s * 1000.0,
             "frame_interval_ms": self.frame_interval_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),
@@ -184,6 +185,35 @@ impl QmsApp {
             "took_ms": p.took_ms,
             "message": p.message,
             "points": points,
+        })
+    }
+
+    /// The Identification window: the stand's progress, the fit, what the mixer assumes.
+    fn identification_json(&self) -> Value {
+        let p = &self.identification;
+        let (kf, km) = self.session.mixer_coefficients();
+        json!({
+            "open": p.open,
+            "running": p.running(),
+            "stand_time_s": p.run.as_ref().map(|r| r.state.time_s),
+            "samples": p.run.as_ref().map_or(0, |r| r.state.samples.len()),
+            "result": p.result.as_ref().map(|r| json!({
+                "source": r.source,
+                "rotor": r.rotor,
+                "kf": r.report.kf,
+                "kf_ci95": r.report.kf_ci95,
+                "km": r.report.km,
+                "km_ci95": r.report.km_ci95,
+                "kf_true": r.report.kf_true,
+                "km_true": r.report.km_true,
+                "points": r.report.points,
+            })),
+            "message": p.message,
+            "mixer": {
+                "identified": self.session.mixer_override().is_some(),
+                "kf": kf,
+                "km": km,
+            },
         })
     }
 

@@ -14,6 +14,7 @@ mod controls;
 mod disturbances_panel;
 mod files;
 mod hook;
+pub mod identification_panel;
 pub mod picture;
 mod plots;
 pub mod push;
@@ -109,10 +110,19 @@ pub struct QmsApp {
     pub notice: Option<String>,
     /// Pictures and video.
     pub pictures: picture::Pictures,
+    /// The Identification window (the virtual test stand, fits, apply to the mixer).
+    pub identification: identification_panel::IdentificationPanel,
     /// A scenario file picked in the browser, waiting for the next frame.
     #[cfg(target_arch = "wasm32")]
-    upload: std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>,
+    upload: Inbox,
+    /// A rotor data file picked in the browser for the Identification window.
+    #[cfg(target_arch = "wasm32")]
+    identification_upload: Inbox,
 }
+
+/// A file picked in the browser (its name and text), waiting for the next frame.
+#[cfg(target_arch = "wasm32")]
+type Inbox = std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>;
 
 /// The controllers' clock: nanoseconds since the first call (the page's `performance.now()`
 /// in the browser: its coarse ticks still give an unbiased mean over many steps).
@@ -199,8 +209,11 @@ impl QmsApp {
             last_link: None,
             notice: None,
             pictures: Default::default(),
+            identification: Default::default(),
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
+            #[cfg(target_arch = "wasm32")]
+            identification_upload: Default::default(),
         }
     }
 
@@ -276,6 +289,7 @@ impl QmsApp {
             .show(ui, |ui| self.plots(ui));
         egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
         self.robustness_window(&ui.ctx().clone());
+        self.identification_window(&ui.ctx().clone(), dt);
         self.notice_window(&ui.ctx().clone());
         self.poll_pictures(&ui.ctx().clone());
         if self.session.playing && self.session.state.plant.status.is_running() {

@@ -38,6 +38,10 @@ struct Cli {
     /// to 0.4 kg, the three controllers) in the background.
     #[arg(long)]
     robustness: bool,
+    /// App only: open the Identification window with the virtual test stand's default
+    /// experiment on rotor 1 run and fitted.
+    #[arg(long)]
+    identification: bool,
     /// App only: open a share link (the URL the app's "copy link" gives, or its `#run=...`
     /// part): the recorded run replayed, shown at the link's instant.
     #[arg(long, value_name = "URL", conflicts_with = "recording")]
@@ -692,12 +696,20 @@ fn write_out(dir: &std::path::Path, file: &str, bytes: &[u8]) -> Result<(), Stri
     qms::params::write_atomically(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// What the app opens with (the app's flags).
+#[derive(Clone, Copy, Debug)]
+#[cfg_attr(not(feature = "app"), allow(dead_code))]
+struct StartWith {
+    compare: bool,
+    robustness: bool,
+    identification: bool,
+}
+
 /// Open the native app (feature `app`), optionally to take one screenshot and exit.
 #[cfg(feature = "app")]
 fn run_app(
     screenshot: Option<(PathBuf, u64)>,
-    compare: bool,
-    robustness: bool,
+    start: StartWith,
     open: Option<qms::timeline::recording::Recording>,
 ) -> ExitCode {
     let options = eframe::NativeOptions {
@@ -715,11 +727,14 @@ fn run_app(
         Box::new(move |cc| {
             let mut app = qms::app::QmsApp::new(cc);
             app.capture = capture;
-            if compare {
+            if start.compare {
                 let _ = app.session.set_compare(&qms::control::ControllerKind::ALL);
             }
-            if robustness {
+            if start.robustness {
                 app.start_robustness();
+            }
+            if start.identification {
+                app.start_identification();
             }
             if let Some(recording) = &open
                 && let Err(e) = app.open_recording(recording)
@@ -757,8 +772,7 @@ fn run_app(
 #[cfg(not(feature = "app"))]
 fn run_app(
     _screenshot: Option<(PathBuf, u64)>,
-    _compare: bool,
-    _robustness: bool,
+    _start: StartWith,
     _open: Option<qms::timeline::recording::Recording>,
 ) -> ExitCode {
     eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
@@ -792,21 +806,22 @@ pub fn main() -> ExitCode {
         } else {
             None
         };
-        return run_app(
-            cli.screenshot.map(|p| (p, cli.frames)),
-            cli.compare,
-            cli.robustness,
-            open,
-        );
+        let start = StartWith {
+            compare: cli.compare,
+            robustness: cli.robustness,
+            identification: cli.identification,
+        };
+        return run_app(cli.screenshot.map(|p| (p, cli.frames)), start, open);
     };
     if cli.screenshot.is_some()
         || cli.compare
         || cli.robustness
+        || cli.identification
         || cli.link.is_some()
         || cli.recording.is_some()
     {
         eprintln!(
-            "qms: --screenshot, --compare, --robustness, --link and --recording are for the app; leave out the subcommand (qms run --link replays a link headless)"
+            "qms: --screenshot, --compare, --robustness, --identification, --link and --recording are for the app; leave out the subcommand (qms run --link replays a link headless)"
         );
         return ExitCode::from(2);
     }

@@ -116,6 +116,12 @@ pub enum Input {
     },
     /// The push let go.
     Release,
+    /// The rotor coefficients every vehicle's mixer assumes from now on (identified ones);
+    /// none: the scenario's. The plant keeps its own.
+    Mixer {
+        /// KF1..KF4 and KM1..KM4 (none: the scenario's mixer).
+        model: Option<crate::scenario::MixerOverride>,
+    },
 }
 
 /// An input and the plant step it came at (the number of steps taken when it was applied).
@@ -178,6 +184,8 @@ impl Input {
             } => format!("rotor {rotor} at {:.0}%", effectiveness * 100.0),
             Input::Push { .. } => "push".into(),
             Input::Release => "push released".into(),
+            Input::Mixer { model: Some(_) } => "mixer: identified coefficients".into(),
+            Input::Mixer { model: None } => "mixer: the scenario's coefficients".into(),
         }
     }
 
@@ -263,6 +271,7 @@ impl Session {
                 self.release_push();
                 Ok(())
             }
+            Input::Mixer { model } => self.set_mixer(model),
         }
     }
 
@@ -317,6 +326,10 @@ impl Session {
                 inputs.push(Input::Focus { vehicle: i });
                 inputs.extend(gains);
             }
+        }
+        let mixer = self.mixer_override();
+        if mixer != self.scenario.file.mixer {
+            inputs.push(Input::Mixer { model: mixer });
         }
         if self.focus != 0 || inputs.iter().any(|i| matches!(i, Input::Focus { .. })) {
             inputs.push(Input::Focus {

@@ -69,3 +69,26 @@ pub fn rotor_fault(
         .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
     Ok(fault)
 }
+
+/// The rotor coefficients a mixer may assume: each KF and KM positive, finite and at most
+/// 0.01 (N s^2, N m s^2; the paper's are near 1e-5 and 1e-7), so `G~` stays invertible.
+pub fn mixer(model: &crate::scenario::MixerOverride) -> Result<(), String> {
+    let named = model
+        .thrust_coefficients_n_s2
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (format!("KF{}", i + 1), *v))
+        .chain(
+            model
+                .drag_coefficients_n_m_s2
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (format!("KM{}", i + 1), *v)),
+        );
+    for (name, v) in named {
+        if !(v.is_finite() && v > 0.0 && v <= 0.01) {
+            return Err(format!("mixer: {name} must be in (0, 0.01], got {v}"));
+        }
+    }
+    Ok(())
+}

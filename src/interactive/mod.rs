@@ -16,6 +16,7 @@ use std::collections::VecDeque;
 mod disturbances;
 mod journal;
 pub mod limits;
+mod mixer;
 mod snapshot;
 mod vehicle;
 pub use disturbances::LIVE_GUST;
@@ -232,6 +233,8 @@ impl Session {
                 );
                 v.sim.disturbances = focused.sim.disturbances.clone();
                 v.sim.plant = focused.sim.plant.clone();
+                v.sim.mixer = focused.sim.mixer.clone();
+                v.sim.mixer_model = focused.sim.mixer_model.clone();
                 v.state.disturbance = focused.state.disturbance.clone();
                 v.sim.plan = focused.sim.plan.clone();
                 vehicles.push(v);

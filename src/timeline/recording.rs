@@ -343,6 +343,7 @@ fn check_input(input: &Input) -> Result<(), String> {
             ));
         }
         Input::PayloadMass { mass_kg } => limits::payload_mass(*mass_kg)?,
+        Input::Mixer { model: Some(m) } => limits::mixer(m)?,
         Input::Compare { kinds } if kinds.is_empty() => {
             return Err("compare: choose at least one controller".into());
         }
