@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::ui::{app, harness};
+use common::ui::{app, click_at, harness};
 
 use egui_kittest::kittest::Queryable;
 
@@ -140,4 +140,183 @@ fn a_measured_csv_is_fitted_and_a_bad_one_says_where() {
         Some(r.report.kf)
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The app at a screen size, paused, no renderer.
+fn sized(width: f32, height: f32) -> egui_kittest::Harness<'static, qms::app::QmsApp> {
+    egui_kittest::Harness::builder()
+        .with_size(eframe::egui::vec2(width, height))
+        .with_step_dt(0.02)
+        .with_max_steps(4)
+        .build_ui_state(|ui, app: &mut qms::app::QmsApp| app.frame(ui), app())
+}
+
+/// Every widget the last frame recorded lies across the screen's width (nothing cut off at
+/// the sides; a drawer taller than the screen scrolls).
+fn widgets_inside(h: &egui_kittest::Harness<'static, qms::app::QmsApp>, width: f32, what: &str) {
+    for (name, r) in &h.state().widgets {
+        assert!(
+            r.min.x >= -0.5 && r.max.x <= width + 0.5,
+            "{what}: {name} at {r:?} is cut off at {width} wide"
+        );
+    }
+}
+
+#[test]
+fn a_phone_gets_a_full_width_view_and_drawers_that_fit() {
+    use qms::app::layout::Drawer;
+    let (w, hgt) = (390.0, 844.0);
+    let mut h = sized(w, hgt);
+    h.run();
+    assert!(h.state().narrow);
+    let view = h.state().view_rect.unwrap();
+    let share = view.width() * view.height() / (w * hgt);
+    assert!(
+        share >= 0.6,
+        "the view is {:.0}% of the screen",
+        share * 100.0
+    );
+    // Full width (the test harness's own root has a margin of 8 on each side).
+    assert!(view.width() >= w - 16.5, "full width: {view:?}");
+    widgets_inside(&h, w, "closed");
+    // Touch-sized buttons on a narrow screen.
+    let tab = h.state().widgets["tab/simulation"];
+    assert!(
+        tab.height() >= qms::app::layout::TOUCH_HEIGHT - 0.5,
+        "{tab:?}"
+    );
+    let tab = |h: &mut egui_kittest::Harness<'static, qms::app::QmsApp>, d: Drawer| {
+        let at = h.state().widgets[&format!("tab/{}", d.key())].center();
+        click_at(h, at);
+        h.run();
+    };
+    for d in Drawer::ALL {
+        tab(&mut h, d);
+        assert_eq!(h.state().drawer, Some(d));
+        let rect = h.state().widgets[&format!("drawer/{}", d.key())];
+        assert!(
+            rect.min.x >= 0.0 && rect.max.x <= w && rect.min.y >= 0.0 && rect.max.y <= hgt,
+            "{d:?} drawer at {rect:?}"
+        );
+        widgets_inside(&h, w, d.label());
+    }
+    // The Simulation drawer's buttons work from there.
+    tab(&mut h, Drawer::Simulation);
+    assert!(h.state().widgets.contains_key("button/pick"));
+    assert!(!h.state().session.playing);
+    h.get_by_label("play").click();
+    h.step();
+    assert!(h.state().session.playing);
+    h.state_mut().session.playing = false;
+    h.run();
+    tab(&mut h, Drawer::Simulation);
+    assert_eq!(h.state().drawer, None);
+    // The status line stays.
+    assert!(h.query_all_by_label_contains("t = ").next().is_some());
+    assert!(h.state().widgets.contains_key("button/help"));
+}
+
+#[test]
+fn a_tablet_upright_uses_drawers_and_a_laptop_the_side_panels() {
+    let mut h = sized(768.0, 1024.0);
+    h.run();
+    assert!(h.state().narrow);
+    widgets_inside(&h, 768.0, "768 x 1024");
+    let mut h = sized(1280.0, 800.0);
+    h.run();
+    assert!(!h.state().narrow);
+    assert!(
+        h.state().widgets.contains_key("button/pick"),
+        "the left panel is shown"
+    );
+    widgets_inside(&h, 1280.0, "1280 x 800");
+    let view = h.state().view_rect.unwrap();
+    assert!(view.width() > 500.0, "{view:?}");
+}
+
+#[test]
+fn the_first_run_guide_is_remembered_once_closed_and_comes_back_with_help() {
+    use qms::app::settings::{Settings, Store};
+    let dir = std::env::temp_dir().join(format!("qms-guide-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let store = Store::File(dir.join("qms").join("settings.toml"));
+    // A first start: nothing stored, the guide shows.
+    assert_eq!(store.load(), Settings::default());
+    let mut first = app();
+    first.settings = store.load();
+    first.settings_store = Some(store.clone());
+    first.guide_open = !first.settings.guide_dismissed;
+    let mut h = harness(first);
+    h.run();
+    assert!(h.state().widgets.contains_key("guide/window"));
+    assert!(h.query_by_label_contains("aerial manipulator").is_some());
+    // Its buttons do what they say.
+    h.get_by_label("try FMRLC").click();
+    h.run();
+    assert_eq!(h.state().session.kind, qms::control::ControllerKind::Fmrlc);
+    h.get_by_label("got it").click();
+    h.run();
+    assert!(!h.state().guide_open);
+    assert!(!h.state().widgets.contains_key("guide/window"));
+    assert!(store.load().guide_dismissed, "remembered in {store:?}");
+    // "?" brings it back; Esc closes it.
+    h.get_by_label(" ? ").click();
+    h.run();
+    assert!(h.state().guide_open);
+    h.key_press(eframe::egui::Key::Escape);
+    h.run();
+    assert!(!h.state().guide_open);
+    // A second start remembers.
+    let mut second = app();
+    second.settings = store.load();
+    assert!(second.settings.guide_dismissed);
+    second.guide_open = !second.settings.guide_dismissed;
+    assert!(!second.guide_open);
+    // A damaged settings file is the defaults, not an error in the way.
+    std::fs::write(
+        dir.join("qms").join("settings.toml"),
+        "guide_dismissed = \"maybe\"",
+    )
+    .unwrap();
+    assert_eq!(store.load(), Settings::default());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_arm() {
+    let mut h = harness(app());
+    h.run();
+    let app = h.state();
+    let view = app.view_rect.unwrap();
+    let body = app.body_screen.unwrap();
+    let ee = app.ee_screen.unwrap();
+    let p = app.session.payload.position_world_m;
+    let size = [f64::from(view.width()), f64::from(view.height())];
+    let payload = app.camera.project([p.x, p.y, p.z], size).unwrap();
+    let payload = view.min + eframe::egui::vec2(payload[0] as f32, payload[1] as f32);
+    for (name, s) in [("body", body), ("gripper", ee), ("payload", payload)] {
+        assert!(
+            view.shrink(10.0).contains(s),
+            "{name} at {s:?} outside {view:?}"
+        );
+    }
+    // Close: the body and the payload span a good part of the view's height.
+    assert!(
+        (payload.y - body.y).abs() > 0.25 * view.height(),
+        "body {body:?} payload {payload:?} in {view:?}"
+    );
+    // Follow: the camera looks between the body and the gripper as the vehicle moves.
+    h.state_mut().follow = true;
+    h.state_mut().session.playing = true;
+    for _ in 0..20 {
+        h.step();
+    }
+    let app = h.state();
+    let q = app.session.state.plant.q;
+    let ee = app.session.sim.ee_actual(&app.session.state).position;
+    let t = app.camera.target;
+    assert!(
+        (t[2] - 0.5 * (q[2] + ee[2])).abs() < 0.05,
+        "{t:?} {q:?} {ee:?}"
+    );
 }

@@ -148,6 +148,44 @@ impl OrbitCamera {
         self.target = [t.x, t.y, t.z];
     }
 
+    /// The camera at this one's yaw and pitch that frames `points` in a viewport of
+    /// `aspect` (width / height): looking at the middle of their bounding box, from a
+    /// distance where the sphere around it fits the narrower field of view with a margin.
+    pub fn framing(&self, points: &[[f64; 3]], aspect: f64) -> OrbitCamera {
+        let finite: Vec<[f64; 3]> = points
+            .iter()
+            .copied()
+            .filter(|p| p.iter().all(|x| x.is_finite()))
+            .collect();
+        if finite.is_empty() {
+            return *self;
+        }
+        let mut lo = finite[0];
+        let mut hi = finite[0];
+        for p in &finite {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let centre = [0, 1, 2].map(|k| 0.5 * (lo[k] + hi[k]));
+        // Half the box's diagonal, at least the vehicle's size.
+        let radius = (0..3)
+            .map(|k| (hi[k] - lo[k]) * 0.5)
+            .map(|h| h * h)
+            .sum::<f64>()
+            .sqrt()
+            .max(0.6);
+        let half_v = self.fov_y_rad / 2.0;
+        let half_h = (half_v.tan() * aspect.clamp(0.2, 5.0)).atan();
+        let half = half_v.min(half_h);
+        OrbitCamera {
+            target: centre,
+            distance_m: (1.25 * radius / half.sin()).clamp(0.3, 60.0),
+            ..*self
+        }
+    }
+
     /// Zoom by a factor (> 1: closer).
     pub fn zoom(&mut self, factor: f64) {
         if factor.is_finite() && factor > 0.0 {
@@ -159,6 +197,33 @@ impl OrbitCamera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn framing_keeps_every_point_in_the_view_at_any_aspect() {
+        let points = [[0.0, 0.0, 1.0], [1.2, -0.8, 0.1], [0.3, 0.2, 0.8]];
+        for aspect in [0.46, 1.0, 1.6, 2.4] {
+            let cam = OrbitCamera::default().framing(&points, aspect);
+            let size = [1000.0 * aspect, 1000.0];
+            for p in points {
+                let s = cam.project(p, size).unwrap();
+                assert!(
+                    (0.0..size[0]).contains(&s[0]) && (0.0..size[1]).contains(&s[1]),
+                    "aspect {aspect}: {p:?} at {s:?}"
+                );
+            }
+            // And not from far away: the points span a good part of the view.
+            let xs: Vec<f64> = points
+                .iter()
+                .map(|p| cam.project(*p, size).unwrap()[0])
+                .collect();
+            let span = xs.iter().copied().fold(f64::MIN, f64::max)
+                - xs.iter().copied().fold(f64::MAX, f64::min);
+            assert!(span > 0.2 * size[0], "aspect {aspect}: span {span}");
+        }
+        // Nothing finite to frame: the camera stays.
+        let cam = OrbitCamera::default();
+        assert_eq!(cam.framing(&[[f64::NAN; 3]], 1.0), cam);
+    }
 
     #[test]
     fn the_target_projects_to_the_centre_and_rays_go_back_through_points() {

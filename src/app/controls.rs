@@ -6,6 +6,16 @@
 use super::*;
 
 impl QmsApp {
+    /// The paper's scenario from its start, playing, on the focused vehicle's controller.
+    pub fn run_paper_scenario(&mut self) {
+        let s = &mut self.session;
+        let (kind, clock) = (s.kind, s.clock);
+        *s = Session::new(Scenario::paper());
+        s.clock = clock;
+        s.switch_controller(kind);
+        s.playing = true;
+    }
+
     pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.session;
         ui.heading("Simulation");
@@ -36,15 +46,14 @@ impl QmsApp {
         .on_hover_text(
             "simulated seconds per real second, 0.1 to 10 (the physics is the same at any scale)",
         );
-        if ui
+        let paper = ui
             .button("run the paper scenario")
-            .on_hover_text("the built-in scenario of the paper's section 6: pick 150 g at 15 s, place at 65 s, 100 s")
-            .clicked()
-        {
-            let kind = s.kind;
-            *s = Session::new(Scenario::paper());
-            s.switch_controller(kind);
+            .on_hover_text("the built-in scenario of the paper's section 6: pick 150 g at 15 s, place at 65 s, 100 s");
+        self.widgets.insert("button/paper".into(), paper.rect);
+        if paper.clicked() {
+            self.run_paper_scenario();
         }
+        let s = &mut self.session;
         ui.separator();
         ui.heading("Target (end effector)");
         let mut pos = s.target.position_m;
@@ -233,12 +242,21 @@ impl QmsApp {
         ui.heading("View");
         ui.checkbox(&mut self.follow, "follow the vehicle")
             .on_hover_text("the camera keeps looking at the vehicle as it flies");
-        if ui
-            .button("reset view")
-            .on_hover_text("the default camera")
-            .clicked()
-        {
-            self.camera = OrbitCamera::default();
-        }
+        ui.horizontal(|ui| {
+            let frame = ui.button("frame the vehicle").on_hover_text(
+                "look at the vehicle and the payload from where both fit the view (F)",
+            );
+            self.widgets.insert("button/frame".into(), frame.rect);
+            if frame.clicked() {
+                self.frame_pending = true;
+            }
+            if ui
+                .button("reset view")
+                .on_hover_text("the default camera over the whole grid")
+                .clicked()
+            {
+                self.camera = OrbitCamera::default();
+            }
+        });
     }
 }

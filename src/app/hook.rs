@@ -91,6 +91,17 @@ impl QmsApp {
             "disturbances": self.disturbances_json(),
             "sweep": self.sweep_json(),
             "identification": self.identification_json(),
+            "guide": {
+                "open": self.guide_open,
+                "dismissed": self.settings.guide_dismissed,
+            },
+            "camera": {
+                "target_m": self.camera.target,
+                "yaw_rad": self.camera.yaw_rad,
+                "pitch_rad": self.camera.pitch_rad,
+                "distance_m": self.camera.distance_m,
+                "follow": self.follow,
+            },
             "frame_cpu_ms": self.frame_cpu_s * 1000.0,
             "frame_interval_ms": self.frame_interval_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),

@@ -238,8 +238,13 @@ impl QmsApp {
         let mut open = self.identification.open;
         egui::Window::new("Identification")
             .open(&mut open)
-            .default_width(620.0)
-            .default_pos(egui::pos2(320.0, 40.0))
+            .default_width(super::layout::window_width(ctx, 620.0))
+            .max_width(super::layout::window_width(ctx, f32::INFINITY))
+            .default_pos(if self.narrow {
+                egui::pos2(8.0, 40.0)
+            } else {
+                egui::pos2(320.0, 40.0)
+            })
             .default_height(780.0)
             .resizable(true)
             .show(ctx, |ui| {
@@ -284,7 +289,7 @@ impl QmsApp {
             ui.label(&self.identification.message);
         }
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             self.stand_drawing(ui);
             ui.vertical(|ui| self.readings_plots(ui));
         });
@@ -610,7 +615,7 @@ impl QmsApp {
             .map(|(x, r)| [*x, r * 1e3])
             .collect();
         let width = (ui.available_width() / 3.0 - 8.0).clamp(150.0, 260.0);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let fit_plot = Plot::new("ident/fit/thrust")
                 .height(150.0)
                 .width(width)

@@ -13,8 +13,10 @@ mod controller_panel;
 mod controls;
 mod disturbances_panel;
 mod files;
+mod guide;
 mod hook;
 pub mod identification_panel;
+pub mod layout;
 pub mod picture;
 mod plots;
 pub mod push;
@@ -22,6 +24,7 @@ pub mod render;
 pub mod robustness;
 pub mod scene;
 mod scoreboard;
+pub mod settings;
 mod share;
 mod status;
 pub mod timeline_bar;
@@ -110,6 +113,26 @@ pub struct QmsApp {
     pub notice: Option<String>,
     /// Pictures and video.
     pub pictures: picture::Pictures,
+    /// Whether the first-run guide (the help) is shown.
+    pub guide_open: bool,
+    /// What the app remembers between runs.
+    pub settings: settings::Settings,
+    /// Where it keeps them (none: nowhere, as in the headless tests).
+    pub settings_store: Option<settings::Store>,
+    /// Frame the vehicle and the payload in the next frame (at start, F, "frame").
+    pub frame_pending: bool,
+    /// Whether the last frame was laid out for a narrow screen (drawers, not side panels).
+    pub narrow: bool,
+    /// The drawer open on a narrow screen, if any.
+    pub drawer: Option<layout::Drawer>,
+    /// "Move target" mode: a one-finger drag anywhere in the view moves the target.
+    pub touch_target: bool,
+    /// Whether a touch was ever seen (touch-sized widgets from then on).
+    pub touch_seen: bool,
+    /// Which spacing the style has: the touch-sized one or egui's (none before the first frame).
+    spacing_for_touch: Option<bool>,
+    /// egui's own spacing, kept to go back to it.
+    base_spacing: Option<egui::style::Spacing>,
     /// The Identification window (the virtual test stand, fits, apply to the mixer).
     pub identification: identification_panel::IdentificationPanel,
     /// A scenario file picked in the browser, waiting for the next frame.
@@ -158,6 +181,11 @@ impl QmsApp {
         });
         let mut app = Self::with_session(Session::new(Scenario::paper()), renderer_info.is_some());
         app.renderer_info = renderer_info;
+        app.settings_store = settings::Store::default_location();
+        if let Some(store) = &app.settings_store {
+            app.settings = store.load();
+        }
+        app.guide_open = !app.settings.guide_dismissed;
         app
     }
 
@@ -209,6 +237,16 @@ impl QmsApp {
             last_link: None,
             notice: None,
             pictures: Default::default(),
+            guide_open: false,
+            settings: Default::default(),
+            settings_store: None,
+            frame_pending: true,
+            narrow: false,
+            drawer: None,
+            touch_target: false,
+            touch_seen: false,
+            spacing_for_touch: None,
+            base_spacing: None,
             identification: Default::default(),
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
@@ -263,34 +301,11 @@ impl QmsApp {
             *p = (*p + w * sim_dt * 0.05) % std::f64::consts::TAU;
         }
         self.keys(ui);
-        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
-        egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
-        // While a recorded instant is shown, nothing may change it: resume or go back first.
-        let editable = !self.reviewing();
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(290.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.add_enabled_ui(editable, |ui| self.controls(ui));
-                });
-            });
-        egui::Panel::right("controller")
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.add_enabled_ui(editable, |ui| self.controller_panel(ui));
-                });
-            });
-        egui::Panel::bottom("plots")
-            .resizable(true)
-            .default_size(230.0)
-            .show(ui, |ui| self.plots(ui));
-        egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
+        self.panels(ui);
         self.robustness_window(&ui.ctx().clone());
         self.identification_window(&ui.ctx().clone(), dt);
         self.notice_window(&ui.ctx().clone());
+        self.guide_window(&ui.ctx().clone());
         self.poll_pictures(&ui.ctx().clone());
         if self.session.playing && self.session.state.plant.status.is_running() {
             ui.ctx().request_repaint();
@@ -316,7 +331,39 @@ impl QmsApp {
     }
 
     fn keys(&mut self, ui: &mut egui::Ui) {
-        if ui.ctx().memory(|m| m.focused().is_some()) || self.reviewing() {
+        // Esc closes the guide or the drawer, F1 opens the help, wherever the focus is.
+        let (f1, escape) = ui.input(|i| {
+            (
+                i.key_pressed(egui::Key::F1),
+                i.key_pressed(egui::Key::Escape),
+            )
+        });
+        if f1 {
+            self.open_guide();
+        }
+        if escape {
+            if self.guide_open {
+                self.dismiss_guide();
+            } else {
+                self.drawer = None;
+            }
+        }
+        if ui.ctx().memory(|m| m.focused().is_some()) {
+            return;
+        }
+        let (help, frame) = ui.input(|i| {
+            (
+                i.key_pressed(egui::Key::Questionmark),
+                i.key_pressed(egui::Key::F),
+            )
+        });
+        if help {
+            self.open_guide();
+        }
+        if frame {
+            self.frame_pending = true;
+        }
+        if self.reviewing() {
             return;
         }
         let (pick, place, space) = ui.input(|i| {

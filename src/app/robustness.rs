@@ -176,7 +176,8 @@ impl QmsApp {
         let mut open = self.robustness.open;
         egui::Window::new("Robustness sweep")
             .open(&mut open)
-            .default_width(560.0)
+            .default_width(super::layout::window_width(ctx, 560.0))
+            .max_width(super::layout::window_width(ctx, f32::INFINITY))
             .resizable(true)
             .show(ctx, |ui| self.robustness_ui(ui));
         self.robustness.open = open;

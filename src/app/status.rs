@@ -9,6 +9,13 @@ use super::*;
 impl QmsApp {
     pub(super) fn status_line(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
+            let help = ui
+                .button(" ? ")
+                .on_hover_text("the guide: what to try first, the keys and gestures (F1)");
+            self.widgets.insert("button/help".into(), help.rect);
+            if help.clicked() {
+                self.guide_open = !self.guide_open;
+            }
             // A stopped run's ways back come first, where they stay put from frame to frame
             // (the numbers after them change width every frame and the line wraps).
             if !self.session.state.plant.status.is_running() {

@@ -104,9 +104,6 @@ impl QmsApp {
         let dt = live.sim.plant_dt_s;
         let shown = self.session.steps();
         let markers = self.timeline.markers(live);
-        let kept = self.timeline.bytes(live);
-        let snapshots = self.timeline.snapshots();
-        let per_minute = kept as f64 / ((b - a).max(1) as f64 * dt / 60.0);
         ui.horizontal(|ui| {
             let reviewing = self.review.is_some();
             if reviewing {
@@ -138,7 +135,9 @@ impl QmsApp {
                         "the run is recorded as it goes; drag the timeline to look back",
                     );
             }
-            let width = (ui.available_width() - 330.0).max(120.0);
+            // Room for the time and the review's buttons after the bar.
+            let room = if self.narrow { 130.0 } else { 330.0 };
+            let width = (ui.available_width() - room).max(80.0);
             let (rect, response) =
                 ui.allocate_exact_size(egui::vec2(width, 22.0), egui::Sense::click_and_drag());
             self.widgets.insert("timeline/bar".into(), rect);
@@ -230,19 +229,30 @@ impl QmsApp {
                 }
             }
         });
-        ui.horizontal_wrapped(|ui| {
-            ui.label(
-                RichText::new(format!(
-                    "recorded {:.1} to {:.1} s: {snapshots} snapshots, {:.2} MB ({:.2} MB per simulated minute; a snapshot a second for 5 min, one per 10 s back to 30 min)",
-                    a as f64 * dt,
-                    b as f64 * dt,
-                    kept as f64 / 1e6,
-                    per_minute / 1e6
-                ))
-                .small(),
-            );
-            ui.separator();
-            self.share_buttons(ui);
-        });
+        // On a narrow screen the summary and the share buttons are in the Share drawer.
+        if !self.narrow {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(RichText::new(self.timeline_summary()).small());
+                ui.separator();
+                self.share_buttons(ui);
+            });
+        }
+    }
+
+    /// What the timeline keeps, in a line.
+    pub(super) fn timeline_summary(&self) -> String {
+        let live = self.live();
+        let (a, b) = self.timeline.range_steps(live);
+        let dt = live.sim.plant_dt_s;
+        let kept = self.timeline.bytes(live);
+        let per_minute = kept as f64 / ((b - a).max(1) as f64 * dt / 60.0);
+        format!(
+            "recorded {:.1} to {:.1} s: {} snapshots, {:.2} MB ({:.2} MB per simulated minute; a snapshot a second for 5 min, one per 10 s back to 30 min)",
+            a as f64 * dt,
+            b as f64 * dt,
+            self.timeline.snapshots(),
+            kept as f64 / 1e6,
+            per_minute / 1e6
+        )
     }
 }

@@ -7,6 +7,20 @@
 use super::*;
 
 impl QmsApp {
+    /// What "frame the vehicle" keeps in view: every vehicle's body and gripper, the target,
+    /// the payloads.
+    fn framed_points(&self) -> Vec<[f64; 3]> {
+        let mut points = vec![self.session.target.position_m];
+        for v in &self.session.vehicles {
+            let q = v.state.plant.q;
+            points.push([q[0], q[1], q[2]]);
+            points.push(v.sim.ee_actual(&v.state).position);
+            let p = v.payload.position_world_m;
+            points.push([p.x, p.y, p.z]);
+        }
+        points
+    }
+
     pub(super) fn view_3d(&mut self, ui: &mut egui::Ui) {
         let (rect, response) =
             ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
@@ -15,9 +29,21 @@ impl QmsApp {
             f64::from(rect.width()).max(1.0),
             f64::from(rect.height()).max(1.0),
         ];
+        if self.frame_pending {
+            self.frame_pending = false;
+            self.camera = self
+                .camera
+                .framing(&self.framed_points(), size[0] / size[1]);
+        }
         if self.follow {
+            // Between the body and the gripper: the arm stays in the view.
             let q = self.session.state.plant.q;
-            self.camera.target = [q[0], q[1], q[2] - 0.1];
+            let ee = self.session.sim.ee_actual(&self.session.state).position;
+            self.camera.target = [
+                0.5 * (q[0] + ee[0]),
+                0.5 * (q[1] + ee[1]),
+                0.5 * (q[2] + ee[2]),
+            ];
         }
         let to_local = |p: egui::Pos2| [f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y)];
         let on_screen = |p: [f64; 2]| rect.min + egui::vec2(p[0] as f32, p[1] as f32);
@@ -48,15 +74,24 @@ impl QmsApp {
         let press = ui
             .input(|i| i.pointer.press_origin())
             .or(response.interact_pointer_pos());
+        // Two fingers: pan (their common motion) and zoom (their spread, below); no orbit.
+        let multi = ui.input(|i| i.multi_touch());
+        // A finger is wider than a mouse pointer: a larger marker to hit.
+        let grab_radius = if self.touch_seen { 32.0 } else { 18.0 };
         if response.drag_started_by(egui::PointerButton::Primary)
             && !pushing
             && !reviewing
+            && multi.is_none()
             && let (Some(pos), Some(marker)) = (press, self.target_screen)
         {
-            self.dragging_target = pos.distance(marker) < 18.0;
+            // In "move target" mode any drag in the view moves the target.
+            self.dragging_target = self.touch_target || pos.distance(marker) < grab_radius;
         }
         let shift = ui.input(|i| i.modifiers.shift);
-        if self.dragging_target && response.dragged_by(egui::PointerButton::Primary) {
+        if let Some(touch) = multi {
+            let d = touch.translation_delta;
+            self.camera.pan(f64::from(d.x), f64::from(d.y), size[1]);
+        } else if self.dragging_target && response.dragged_by(egui::PointerButton::Primary) {
             let mut p = self.session.target.position_m;
             if shift {
                 p[2] -= f64::from(response.drag_delta().y) * self.camera.distance_m * 0.002;
@@ -85,7 +120,10 @@ impl QmsApp {
             self.dragging_target = false;
             let _ = self.session.commit_target();
         }
-        if response.hovered() {
+        if response.hovered()
+            || response.dragged()
+            || multi.is_some_and(|m| rect.contains(m.center_pos))
+        {
             let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
             self.camera
                 .zoom(f64::from(zoom) * (f64::from(scroll) * 0.002).exp());
@@ -136,7 +174,11 @@ impl QmsApp {
         }
         self.disturbance_overlays(&painter, rect, size);
         self.compare_legend(&painter, rect);
-        let hint = "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause";
+        let hint = if self.narrow || self.touch_seen {
+            "one finger: orbit   two: pan   pinch: zoom   ?: help"
+        } else {
+            "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause   ?: help"
+        };
         painter.text(
             rect.left_bottom() + egui::vec2(8.0, -8.0),
             egui::Align2::LEFT_BOTTOM,

@@ -1,0 +1,241 @@
+//! The frame's layout for the screen it is on. Wide screens: the controls on the left, the
+//! controller on the right, the plots under the 3D view. Narrow screens (below
+//! [`NARROW_WIDTH`] points, a phone or a tablet held upright): a full-width 3D view, a row of
+//! tabs over it that open one drawer at a time (simulation, controller, plots, share) and a
+//! "move target" mode for touch; the status line and the timeline stay at the bottom. Touch
+//! screens get widgets large enough to hit.
+
+use super::*;
+
+/// Below this width (egui points, CSS pixels in the browser) the side panels become drawers.
+pub const NARROW_WIDTH: f32 = 800.0;
+
+/// The height of a button on a touch screen, points (the spacing's interact height; 36 CSS
+/// pixels is about 9.5 mm on a phone, near the 9 mm that touch guidelines ask for).
+pub const TOUCH_HEIGHT: f32 = 36.0;
+
+/// A drawer of the narrow layout.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Drawer {
+    /// The left panel's controls: simulation, target, payload, disturbances, files, view.
+    Simulation,
+    /// The controller, its gains, compare mode.
+    Controller,
+    /// The live plots.
+    Plots,
+    /// Links, recordings, pictures, the run's CSV.
+    Share,
+}
+
+impl Drawer {
+    /// Every drawer, in the tabs' order.
+    pub const ALL: [Drawer; 4] = [
+        Drawer::Simulation,
+        Drawer::Controller,
+        Drawer::Plots,
+        Drawer::Share,
+    ];
+
+    /// The tab's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Drawer::Simulation => "Simulation",
+            Drawer::Controller => "Controller",
+            Drawer::Plots => "Plots",
+            Drawer::Share => "Share",
+        }
+    }
+
+    /// The name the state hook gives its tab and its rectangle (`tab/simulation`,
+    /// `drawer/simulation`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Drawer::Simulation => "simulation",
+            Drawer::Controller => "controller",
+            Drawer::Plots => "plots",
+            Drawer::Share => "share",
+        }
+    }
+}
+
+/// A window's width: `wanted`, or the screen's width less a margin when that is narrower.
+pub(super) fn window_width(ctx: &egui::Context, wanted: f32) -> f32 {
+    wanted.min(ctx.content_rect().width() - 16.0).max(160.0)
+}
+
+impl QmsApp {
+    /// The panels of this frame, for the screen's width.
+    pub(super) fn panels(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        if ui.input(|i| i.any_touches()) {
+            self.touch_seen = true;
+        }
+        self.narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        self.touch_spacing(&ctx, self.narrow || self.touch_seen);
+        if self.narrow {
+            self.narrow_panels(ui);
+        } else {
+            self.drawer = None;
+            self.wide_panels(ui);
+        }
+    }
+
+    /// Touch-sized widgets, or egui's own sizes back.
+    fn touch_spacing(&mut self, ctx: &egui::Context, touch: bool) {
+        if self.spacing_for_touch == Some(touch) {
+            return;
+        }
+        let base = self
+            .base_spacing
+            .get_or_insert_with(|| ctx.global_style().spacing.clone())
+            .clone();
+        ctx.all_styles_mut(|style| {
+            style.spacing = base.clone();
+            if touch {
+                let s = &mut style.spacing;
+                s.interact_size = egui::vec2(48.0, TOUCH_HEIGHT);
+                s.button_padding = egui::vec2(10.0, 8.0);
+                s.item_spacing = egui::vec2(10.0, 8.0);
+                s.icon_width = 22.0;
+                s.icon_width_inner = 12.0;
+                s.slider_width = 140.0;
+                s.scroll = egui::style::ScrollStyle::solid();
+            }
+        });
+        self.spacing_for_touch = Some(touch);
+    }
+
+    fn wide_panels(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
+        // While a recorded instant is shown, nothing may change it: resume or go back first.
+        let editable = !self.reviewing();
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(290.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.add_enabled_ui(editable, |ui| self.controls(ui));
+                });
+            });
+        egui::Panel::right("controller")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.add_enabled_ui(editable, |ui| self.controller_panel(ui));
+                });
+            });
+        egui::Panel::bottom("plots")
+            .resizable(true)
+            .default_size(230.0)
+            .show(ui, |ui| self.plots(ui));
+        egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
+    }
+
+    fn narrow_panels(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::top("tabs").show(ui, |ui| self.tabs(ui));
+        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
+        // The view from edge to edge: no margin around it.
+        egui::CentralPanel::default()
+            .frame(egui::Frame::central_panel(ui.style()).inner_margin(0.0))
+            .show(ui, |ui| self.view_3d(ui));
+        if let (Some(drawer), Some(view)) = (self.drawer, self.view_rect) {
+            self.drawer_area(&ui.ctx().clone(), drawer, view);
+        }
+    }
+
+    /// The tabs over the view, and the target's height in "move target" mode.
+    fn tabs(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            for d in Drawer::ALL {
+                let on = self.drawer == Some(d);
+                let r = ui.selectable_label(on, d.label());
+                self.widgets.insert(format!("tab/{}", d.key()), r.rect);
+                if r.clicked() {
+                    self.drawer = if on { None } else { Some(d) };
+                }
+            }
+            let r = ui
+                .selectable_label(self.touch_target, "move target")
+                .on_hover_text("a one-finger drag in the view moves the end effector's target; the vehicle flies there when you let go");
+            self.widgets.insert("tab/move_target".into(), r.rect);
+            if r.clicked() {
+                self.touch_target = !self.touch_target;
+                self.drawer = None;
+            }
+        });
+        if self.touch_target && !self.reviewing() {
+            ui.horizontal(|ui| {
+                let mut z = self.session.target.position_m[2];
+                let label = ui.label("height");
+                let r = ui
+                    .add(
+                        egui::Slider::new(&mut z, 0.0..=3.0)
+                            .suffix(" m")
+                            .fixed_decimals(2),
+                    )
+                    .labelled_by(label.id)
+                    .on_hover_text("the target's height; the vehicle flies there when you let go");
+                self.widgets.insert("target/height".into(), r.rect);
+                if r.changed() {
+                    let mut p = self.session.target.position_m;
+                    p[2] = z;
+                    let rpy = self.session.target.gripper_rpy_rad;
+                    self.session.preview_target(p, rpy);
+                }
+                if r.drag_stopped() || (r.changed() && !r.dragged()) {
+                    let _ = self.session.commit_target();
+                }
+            });
+        }
+    }
+
+    /// One drawer over the left of the view, as tall as the view, scrolled when its content
+    /// is taller.
+    fn drawer_area(&mut self, ctx: &egui::Context, drawer: Drawer, view: egui::Rect) {
+        let width = view.width().min(420.0);
+        let editable = !self.reviewing();
+        let shown = egui::Area::new(egui::Id::unique("drawer"))
+            .order(egui::Order::Middle)
+            .fixed_pos(view.min)
+            .show(ctx, |ui| {
+                egui::Frame::window(ui.style())
+                    .corner_radius(0.0)
+                    .show(ui, |ui| {
+                        let inner = width - 2.0 * ui.style().spacing.window_margin.leftf() - 2.0;
+                        ui.set_width(inner);
+                        ui.set_max_width(inner);
+                        let height =
+                            view.height() - 2.0 * ui.style().spacing.window_margin.topf() - 2.0;
+                        if drawer == Drawer::Plots {
+                            ui.allocate_ui(egui::vec2(inner, height.min(420.0)), |ui| {
+                                self.plots(ui)
+                            });
+                            return;
+                        }
+                        egui::ScrollArea::vertical()
+                            .max_height(height)
+                            .show(ui, |ui| {
+                                ui.add_enabled_ui(editable, |ui| match drawer {
+                                    Drawer::Simulation => self.controls(ui),
+                                    Drawer::Controller => self.controller_panel(ui),
+                                    Drawer::Plots => {}
+                                    Drawer::Share => self.share_drawer(ui),
+                                });
+                            });
+                    });
+            });
+        self.widgets
+            .insert(format!("drawer/{}", drawer.key()), shown.response.rect);
+    }
+
+    /// The Share drawer: what the timeline's second row holds on a wide screen.
+    fn share_drawer(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Share");
+        ui.horizontal_wrapped(|ui| self.share_buttons(ui));
+        ui.separator();
+        ui.label(RichText::new(self.timeline_summary()).small());
+    }
+}
