@@ -2,7 +2,8 @@
 // Chromium, driven by playwright-core, once on WebGPU and once on WebGL2. Everything is read
 // through the app's read-only state hook `window.qms.state()` and checked in screenshots.
 //
-// Usage: node e2e/browser.mjs DIST_DIR OUT_DIR [webgpu|gl ...]   (default: both backends)
+// Usage: node e2e/browser.mjs DIST_DIR OUT_DIR [webgpu|gl ...]   (default: both backends;
+// with gl, the every-screen checks too; `screens` alone runs only those)
 // Env: QMS_CHROMIUM (default /usr/bin/chromium).
 import { createServer } from "node:http";
 import { readFile, mkdir, writeFile, rm, mkdtemp, stat } from "node:fs/promises";
@@ -18,7 +19,9 @@ if (!distArg || !outArg) {
 }
 const dist = resolve(distArg);
 const outDir = resolve(outArg);
-const backends = backendArgs.length ? backendArgs : ["webgpu", "gl"];
+// `screens` alone: only the every-screen checks (they run with `gl`).
+const onlyScreens = backendArgs.length === 1 && backendArgs[0] === "screens";
+const backends = onlyScreens ? [] : backendArgs.length ? backendArgs : ["webgpu", "gl"];
 const executablePath = process.env.QMS_CHROMIUM || "/usr/bin/chromium";
 
 /** The bound on loading: navigation to the first frame the app draws (measured here: about 1 s). */
@@ -78,6 +81,16 @@ const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 const dist3 = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
 
+// The pages of the main run start with the first-run guide already dismissed (it would lie
+// over the view); the screens run below checks the guide itself on a fresh page.
+const dismissGuide = () => {
+  try {
+    localStorage.setItem("qms.settings", "guide_dismissed = true\n");
+  } catch (e) {
+    // about:blank has no storage.
+  }
+};
+
 class Check {
   constructor(backend) {
     this.backend = backend;
@@ -106,6 +119,7 @@ async function runBackend(backend, port) {
   });
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    await page.addInitScript(dismissGuide);
     page.on("console", (msg) => {
       if (msg.type() === "error") errors.push(`console error: ${msg.text()} (${msg.location().url})`);
     });
@@ -392,6 +406,7 @@ async function runBackend(backend, port) {
     check.measured.link_chars = shared.link.length;
     {
       const other = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+      await other.addInitScript(dismissGuide);
       other.on("pageerror", (e) => errors.push(`page error (link page): ${e.message}`));
       await other.goto(shared.link);
       const t1 = Date.now();
@@ -495,6 +510,241 @@ async function runBackend(backend, port) {
   return check;
 }
 
+// Every screen, on WebGL2 (what phones have): a phone (390 x 844 at 3 device pixels per CSS
+// pixel, touch), a tablet upright (768 x 1024 at 2) and a laptop (1280 x 800 at 1). The
+// layout, the drawers' widgets inside the viewport, the canvas at the device's resolution,
+// the first-run guide, touch orbit, pinch, two-finger pan and moving the target by touch,
+// and the Identification window.
+async function runScreens(port) {
+  const check = new Check("screens");
+  const errors = [];
+  const browsers = [];
+  const taps = { retried: 0 };
+  // Each size its own browser, at its device pixel ratio: Playwright's deviceScaleFactor
+  // emulation leaves ResizeObserver's devicePixelContentBoxSize in CSS pixels (measured with
+  // this Chromium: 374 for a 374 CSS px canvas at 1, 2 and 3), which would hand eframe a canvas
+  // of CSS size at 3 pixels per point. Chromium's --force-device-scale-factor and a metrics
+  // override without a scale factor give what a real phone gives.
+  const open = async (name, width, height, dpr, hasTouch, query = "") => {
+    const profile = await mkdtemp(join(tmpdir(), "qms-chromium-"));
+    const browser = await chromium.launch({
+      executablePath,
+      headless: true,
+      args: [...BASE_FLAGS, ...BACKEND_FLAGS.gl, `--force-device-scale-factor=${dpr}`],
+      env: { ...process.env, HOME: profile },
+    });
+    browsers.push([browser, profile]);
+    const context = await browser.newContext({ viewport: null, hasTouch });
+    const page = await context.newPage();
+    page.on("pageerror", (e) => errors.push(`page error (${name}): ${e.message}`));
+    const cdp = await context.newCDPSession(page);
+    await cdp.send("Emulation.setDeviceMetricsOverride", { width, height, deviceScaleFactor: 0, mobile: false });
+    await page.goto(`http://127.0.0.1:${port}/?backend=gl${query}`);
+    const state = () => page.evaluate(() => window.qms && window.qms.state());
+    const waitState = async (what, pred, timeoutS) => {
+      const t0 = Date.now();
+      let s = null;
+      while (Date.now() - t0 < timeoutS * 1000) {
+        s = await state();
+        if (s && pred(s)) return s;
+        await sleep(100);
+      }
+      throw new Error(`${name}: timed out after ${timeoutS} s waiting for ${what}; last: ${JSON.stringify(s && { t: s.time_s, layout: s.layout, message: s.message })}`);
+    };
+    // Touches through the browser's input pipeline, a frame apart (3-4 fps here).
+    const touch = async (type, points) =>
+      cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    // Held until a whole frame has seen the press (a frame that sees the press and the release
+    // also sees the finger gone, and egui then finds nothing under it), but not past egui's
+    // long press (0.8 s, a context menu's gesture rather than a tap).
+    const tap = async (x, y) => {
+      const f0 = (await state()).frames;
+      await touch("touchStart", [[x, y]]);
+      await touch("touchMove", [[x, y]]);
+      const t0 = Date.now();
+      while (Date.now() - t0 < 600 && (await state()).frames < f0 + 2) await sleep(20);
+      await touch("touchEnd", []);
+      await sleep(500);
+    };
+    // Where the widget is once the layout has settled (two reads a few frames apart agree).
+    const tapWidget = async (widget) => {
+      let r = null;
+      for (let i = 0; i < 20; i++) {
+        const a = (await state()).widgets[widget];
+        await sleep(400);
+        const b = (await state()).widgets[widget];
+        if (Array.isArray(a) && Array.isArray(b) && a.every((x, k) => Math.abs(x - b[k]) < 0.5)) {
+          r = b;
+          break;
+        }
+      }
+      if (!r) throw new Error(`${name}: no settled widget ${widget}`);
+      await tap(...centre(r));
+    };
+    // A tap on a widget until `pred` holds of the state (a software-rendered page at 3-4 fps
+    // sometimes drops a tap; the number of tries is reported).
+    const tapUntil = async (widget, what, pred) => {
+      for (let tries = 1; tries <= 3; tries++) {
+        await tapWidget(widget);
+        const t0 = Date.now();
+        while (Date.now() - t0 < 4000) {
+          const s = await state();
+          if (s && pred(s)) {
+            if (tries > 1) check.info(`${what}: ${tries} taps`);
+            taps.retried += tries - 1;
+            return s;
+          }
+          await sleep(100);
+        }
+      }
+      throw new Error(`${name}: three taps on ${widget} and still not ${what}`);
+    };
+    // A gesture: every finger from its start to its end in `steps` moves.
+    const gesture = async (from, to, steps = 8) => {
+      await touch("touchStart", from);
+      await sleep(250);
+      for (let k = 1; k <= steps; k++) {
+        const f = k / steps;
+        await touch("touchMove", from.map((p, i) => [p[0] + (to[i][0] - p[0]) * f, p[1] + (to[i][1] - p[1]) * f]));
+        await sleep(180);
+      }
+      await sleep(250);
+      await touch("touchEnd", []);
+      await sleep(400);
+    };
+    const canvas = () =>
+      page.evaluate(() => {
+        const c = document.getElementById("the_canvas_id");
+        return { width: c.width, height: c.height, css_width: c.clientWidth, css_height: c.clientHeight };
+      });
+    return { context, page, state, waitState, tap, tapWidget, tapUntil, gesture, canvas };
+  };
+  const inside = (s, width, height, what) => {
+    const out = Object.entries(s.widgets).filter(([, r]) => r[0] < -0.5 || r[2] > width + 0.5);
+    check.that(out.length === 0, `${what}: every widget within the ${width} px width${out.length ? ": " + out.map(([k, r]) => `${k} ${r}`).join(", ") : ""}`);
+  };
+  try {
+    // The phone.
+    {
+      const [W, H] = [390, 844];
+      const p = await open("phone", W, H, 3, true);
+      let s = await p.waitState("the first frames", (s) => s.frames > 3, 60);
+      check.that(s.layout.narrow && s.layout.guide.open, `390 x 844: the narrow layout, the first-run guide open on a first visit`);
+      const g = s.widgets["guide/window"];
+      check.that(g && g[0] >= 0 && g[2] <= W && g[1] >= 0 && g[3] <= H, `the guide lies inside the screen: ${g}`);
+      await p.page.screenshot({ path: join(outDir, "browser-phone-guide.png") });
+      s = await p.tapUntil("guide/close", "the guide closed", (s) => !s.layout.guide.open);
+      check.that(s.layout.guide.dismissed && s.layout.touch_seen, `a tap on "got it" closes the guide and it is remembered`);
+      await p.page.reload();
+      s = await p.waitState("the first frames after a reload", (s) => s.frames > 3, 60);
+      check.that(!s.layout.guide.open, `after a reload the guide stays closed (local storage)`);
+      const c = await p.canvas();
+      check.that(s.pixels_per_point === 3 && c.width === W * 3 && c.css_width === W, `device pixel ratio 3: ${s.pixels_per_point} pixels per point, canvas ${c.width} x ${c.height} pixels for ${c.css_width} x ${c.css_height} CSS px`);
+      check.measured.phone_canvas = c;
+      const v = s.screen.view;
+      const share = ((v[2] - v[0]) * (v[3] - v[1])) / (W * H);
+      check.that(share >= 0.6 && v[2] - v[0] >= W - 1, `the 3D view is ${(share * 100).toFixed(0)}% of the screen, ${(v[2] - v[0]).toFixed(0)} px wide`);
+      check.measured.phone_view_share = share;
+      const tabHeight = s.widgets["tab/simulation"][3] - s.widgets["tab/simulation"][1];
+      check.that(tabHeight >= 35.5, `touch-sized tabs: ${tabHeight.toFixed(1)} CSS px tall`);
+      check.measured.phone_tab_height_px = tabHeight;
+      inside(s, W, H, "phone, drawers closed");
+      await p.page.screenshot({ path: join(outDir, "browser-phone.png") });
+      for (const d of ["simulation", "controller", "plots", "share"]) {
+        s = await p.tapUntil(`tab/${d}`, `the ${d} drawer`, (s) => s.layout.drawer === d && s.widgets[`drawer/${d}`]);
+        const r = s.widgets[`drawer/${d}`];
+        check.that(r[0] >= -0.5 && r[2] <= W + 0.5 && r[1] >= -0.5 && r[3] <= H + 0.5, `the ${d} drawer opens inside the screen: ${r.map((x) => x.toFixed(1))}`);
+        inside(s, W, H, `phone, ${d} drawer`);
+        await p.page.screenshot({ path: join(outDir, `browser-phone-${d}.png`) });
+      }
+      s = await p.tapUntil("tab/share", "the drawers closed", (s) => s.layout.drawer === null);
+      // Orbit: one finger across an empty part of the view (away from the marker and the vehicle).
+      const [x0, y0] = [v[0] + 60, v[3] - 80];
+      const yaw0 = s.layout.camera.yaw_rad;
+      await p.gesture([[x0, y0]], [[x0 + 160, y0 - 20]]);
+      s = await p.state();
+      check.that(Math.abs(s.layout.camera.yaw_rad - yaw0) > 0.3, `a one-finger drag orbits: yaw ${yaw0.toFixed(2)} -> ${s.layout.camera.yaw_rad.toFixed(2)} rad`);
+      // Move the target by touch: the mode, then a drag; the vehicle flies there.
+      s = await p.tapUntil("tab/move_target", "move-target mode", (s) => s.layout.move_target && s.widgets["target/height"]);
+      const before = s.target.position_m.slice();
+      // Anywhere in the view: from its middle, not from the marker.
+      const [mx, my] = [(v[0] + v[2]) / 2, (v[1] + v[3]) / 2];
+      await p.gesture([[mx, my]], [[mx + 110, my + 50]]);
+      s = await p.waitState("the target moved by touch", (s) => dist3(s.target.position_m, before) > 0.1, 15);
+      const goal = s.target.position_m;
+      check.that(s.target.reachable, `a drag in move-target mode moves the target ${dist3(goal, before).toFixed(2)} m`);
+      s = await p.waitState("the vehicle at the touched target", (s) => dist3(s.ee_position_m, goal) < 0.05, 120);
+      check.that(s.status === "running", `the vehicle flies there: end effector ${dist3(s.ee_position_m, goal).toFixed(3)} m from it`);
+      await p.page.screenshot({ path: join(outDir, "browser-phone-moved.png") });
+      s = await p.tapUntil("tab/move_target", "move-target mode off", (s) => !s.layout.move_target);
+      // Pinch out: closer.
+      const d0 = s.layout.camera.distance_m;
+      const [cx, cy] = [(v[0] + v[2]) / 2, (v[1] + v[3]) / 2 + 60];
+      await p.gesture([[cx - 40, cy], [cx + 40, cy]], [[cx - 140, cy], [cx + 140, cy]]);
+      s = await p.state();
+      check.that(s.layout.camera.distance_m < 0.8 * d0, `a pinch zooms: distance ${d0.toFixed(2)} -> ${s.layout.camera.distance_m.toFixed(2)} m`);
+      // Two fingers together: pan.
+      const t0 = s.layout.camera.target_m;
+      const yaw1 = s.layout.camera.yaw_rad;
+      await p.gesture([[cx - 50, cy], [cx + 50, cy]], [[cx - 50, cy - 120], [cx + 50, cy - 120]]);
+      s = await p.state();
+      const moved = dist3(s.layout.camera.target_m, t0);
+      check.that(moved > 0.1 && Math.abs(s.layout.camera.yaw_rad - yaw1) < 0.05, `a two-finger drag pans: the camera's target moved ${moved.toFixed(2)} m, yaw kept`);
+
+      await p.context.close();
+    }
+    // The tablet upright and the laptop.
+    for (const [name, W, H, dpr, narrow] of [["tablet", 768, 1024, 2, true], ["laptop", 1280, 800, 1, false]]) {
+      const p = await open(name, W, H, dpr, name === "tablet");
+      let s = await p.waitState("the first frames", (s) => s.frames > 3, 60);
+      const c = await p.canvas();
+      check.that(s.layout.narrow === narrow && s.pixels_per_point === dpr && c.width === W * dpr, `${W} x ${H} at ${dpr}: ${narrow ? "drawers" : "side panels"}, ${s.pixels_per_point} pixels per point, canvas ${c.width} pixels wide`);
+      if (s.layout.guide.open) {
+        s = await p.tapUntil("guide/close", "the guide closed", (s) => !s.layout.guide.open);
+      }
+      inside(s, W, H, name);
+      if (narrow) {
+        s = await p.tapUntil("tab/controller", "the controller drawer", (s) => s.layout.drawer === "controller");
+        inside(s, W, H, `${name}, controller drawer`);
+      }
+      await p.page.screenshot({ path: join(outDir, `browser-${name}.png`) });
+      await p.context.close();
+    }
+    // The Identification window in the page: the default experiment fitted, applied to the mixer.
+    {
+      const p = await open("identification", 1280, 800, 1, false, "&identification");
+      await p.page.evaluate(dismissGuide);
+      let s = await p.waitState("the identification result", (s) => s.identification.result, 60);
+      const r = s.identification.result;
+      check.that(r.points === 15 && r.kf_ci95[0] < r.kf_true && r.kf_true < r.kf_ci95[1], `?identification fits rotor 1 from ${r.points} points: KF ${r.kf.toExponential(4)} in [${r.kf_ci95.map((x) => x.toExponential(4))}], true ${r.kf_true.toExponential(4)}`);
+      if (s.layout.guide.open) {
+        await p.tapWidget("guide/close");
+        s = await p.waitState("the guide closed", (s) => !s.layout.guide.open, 10);
+      }
+      const apply = s.widgets["ident/apply"];
+      await p.page.mouse.move(...centre(apply));
+      await sleep(350);
+      await p.page.mouse.down();
+      await sleep(150);
+      await p.page.mouse.up();
+      s = await p.waitState("the mixer identified", (s) => s.identification.mixer.identified, 10);
+      check.that(s.identification.mixer.kf[0] === r.kf, `apply to the mixer: rotor 1's KF is now ${s.identification.mixer.kf[0].toExponential(4)}`);
+      await p.page.screenshot({ path: join(outDir, "browser-identification.png") });
+      await p.context.close();
+    }
+    check.measured.taps_retried = taps.retried;
+    check.that(errors.length === 0, `no page error${errors.length ? ": " + errors.join(" | ") : ""}`);
+  } catch (e) {
+    check.that(false, `${e.message}${errors.length ? " (errors: " + errors.join(" | ") + ")" : ""}`);
+  } finally {
+    for (const [browser, profile] of browsers) {
+      await browser.close();
+      await rm(profile, { recursive: true, force: true });
+    }
+  }
+  return check;
+}
+
 await mkdir(outDir, { recursive: true });
 const server = await serve(dist);
 const port = server.address().port;
@@ -509,6 +759,12 @@ for (const backend of backends) {
   const t0 = Date.now();
   const c = await runBackend(backend, port);
   report[backend] = { ...c.measured, wall_s: (Date.now() - t0) / 1000, failures: c.failures };
+  if (c.failures.length) failed++;
+}
+if (backends.includes("gl") || onlyScreens) {
+  const t0 = Date.now();
+  const c = await runScreens(port);
+  report.screens = { ...c.measured, wall_s: (Date.now() - t0) / 1000, failures: c.failures };
   if (c.failures.length) failed++;
 }
 server.close();

@@ -2,7 +2,7 @@
 // `--screenshot`; checks that the picture it saved shows the vehicle where its state says.
 // Usage: node e2e/desktop.mjs PATH/TO/qms OUT_DIR
 import { spawnSync } from "node:child_process";
-import { readFileSync, mkdirSync, rmSync } from "node:fs";
+import { readFileSync, writeFileSync, mkdirSync, rmSync } from "node:fs";
 import { join } from "node:path";
 import { decodePng, checkVehicle } from "./pixels.mjs";
 
@@ -17,12 +17,22 @@ const json = join(outDir, "desktop.json");
 rmSync(png, { force: true });
 rmSync(json, { force: true });
 
+// The app's settings: the first-run guide dismissed (it would lie over the view) for the
+// runs that check the picture; a fresh settings folder for the one that checks the guide.
+const config = join(outDir, "config");
+const freshConfig = join(outDir, "config-fresh");
+rmSync(config, { recursive: true, force: true });
+rmSync(freshConfig, { recursive: true, force: true });
+mkdirSync(join(config, "qms"), { recursive: true });
+writeFileSync(join(config, "qms", "settings.toml"), "guide_dismissed = true\n");
+const env = { ...process.env, XDG_CONFIG_HOME: config };
+
 const frames = 60;
 const t0 = Date.now();
 const run = spawnSync(
   "xvfb-run",
   ["-a", "-s", "-screen 0 1280x800x24", qms, "--screenshot", png, "--frames", String(frames)],
-  { encoding: "utf8", timeout: 180_000 },
+  { encoding: "utf8", timeout: 180_000, env },
 );
 const seconds = (Date.now() - t0) / 1000;
 process.stdout.write(run.stdout || "");
@@ -53,7 +63,7 @@ rmSync(linkJson, { force: true });
 const opened = spawnSync(
   "xvfb-run",
   ["-a", "-s", "-screen 0 1280x800x24", qms, "--link", link, "--screenshot", linkPng, "--frames", "20"],
-  { encoding: "utf8", timeout: 180_000 },
+  { encoding: "utf8", timeout: 180_000, env },
 );
 if (opened.status !== 0) {
   failures.push(`qms --link exited with ${opened.status}: ${opened.stderr}`);
@@ -68,6 +78,28 @@ if (opened.status !== 0) {
     failures.push(`qms --link: ${e.message}`);
   }
   console.log(`qms --link opened the paper scenario at t = ${ls.time_s} s (${link.length} characters): ${linkPng}`);
+}
+// A first start (no settings yet): the guide is open; nothing is remembered until it is closed.
+{
+  const guidePng = join(outDir, "desktop-guide.png");
+  const guideJson = join(outDir, "desktop-guide.json");
+  rmSync(guidePng, { force: true });
+  rmSync(guideJson, { force: true });
+  const first = spawnSync(
+    "xvfb-run",
+    ["-a", "-s", "-screen 0 1280x800x24", qms, "--screenshot", guidePng, "--frames", "10"],
+    { encoding: "utf8", timeout: 180_000, env: { ...process.env, XDG_CONFIG_HOME: freshConfig } },
+  );
+  if (first.status !== 0) {
+    failures.push(`qms on a first start exited with ${first.status}: ${first.stderr}`);
+  } else {
+    const gs = JSON.parse(readFileSync(guideJson, "utf8"));
+    if (!(gs.layout.guide.open === true && gs.layout.guide.dismissed === false && gs.widgets["guide/window"])) {
+      failures.push(`a first start does not show the guide: ${JSON.stringify(gs.layout.guide)}`);
+    } else {
+      console.log(`a first start shows the first-run guide at ${gs.widgets["guide/window"].map((x) => x.toFixed(0))}: ${guidePng}`);
+    }
+  }
 }
 if (failures.length) {
   console.error("desktop test FAILED:\n  " + failures.join("\n  "));

@@ -61,7 +61,7 @@ impl QmsApp {
             .open(&mut open)
             .collapsible(false)
             .resizable(false)
-            .default_width(width)
+            .min_width(width)
             .max_width(width)
             .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
             .show(ctx, |ui| {
@@ -141,16 +141,13 @@ impl QmsApp {
         egui::CollapsingHeader::new("Keys and gestures")
             .default_open(true)
             .show(ui, |ui| {
-                egui::Grid::new("guide/shortcuts")
-                    .num_columns(2)
-                    .striped(true)
-                    .show(ui, |ui| {
-                        for (key, what) in SHORTCUTS {
-                            ui.label(RichText::new(key).strong());
-                            ui.label(what);
-                            ui.end_row();
-                        }
+                // Wrapped lines, not a grid: a grid's cells do not wrap on a phone.
+                for (key, what) in SHORTCUTS {
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(RichText::new(key).strong());
+                        ui.label(what);
                     });
+                }
             });
     }
 }

@@ -91,17 +91,7 @@ impl QmsApp {
             "disturbances": self.disturbances_json(),
             "sweep": self.sweep_json(),
             "identification": self.identification_json(),
-            "guide": {
-                "open": self.guide_open,
-                "dismissed": self.settings.guide_dismissed,
-            },
-            "camera": {
-                "target_m": self.camera.target,
-                "yaw_rad": self.camera.yaw_rad,
-                "pitch_rad": self.camera.pitch_rad,
-                "distance_m": self.camera.distance_m,
-                "follow": self.follow,
-            },
+            "layout": self.layout_json(),
             "frame_cpu_ms": self.frame_cpu_s * 1000.0,
             "frame_interval_ms": self.frame_interval_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),
@@ -196,6 +186,27 @@ impl QmsApp {
             "took_ms": p.took_ms,
             "message": p.message,
             "points": points,
+        })
+    }
+
+    /// The screen's layout, the guide and the camera.
+    fn layout_json(&self) -> Value {
+        json!({
+            "narrow": self.narrow,
+            "drawer": self.drawer.map(|d| d.key()),
+            "touch_seen": self.touch_seen,
+            "move_target": self.touch_target,
+            "guide": {
+                "open": self.guide_open,
+                "dismissed": self.settings.guide_dismissed,
+            },
+            "camera": {
+                "target_m": self.camera.target,
+                "yaw_rad": self.camera.yaw_rad,
+                "pitch_rad": self.camera.pitch_rad,
+                "distance_m": self.camera.distance_m,
+                "follow": self.follow,
+            },
         })
     }
 

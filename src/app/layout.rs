@@ -46,6 +46,18 @@ impl Drawer {
         }
     }
 
+    /// The tab's tooltip.
+    pub fn help(self) -> &'static str {
+        match self {
+            Drawer::Simulation => {
+                "play, reset, the target, the payload, disturbances, robustness, identification, files, the view"
+            }
+            Drawer::Controller => "the controller, its gains, compare mode",
+            Drawer::Plots => "the live plots",
+            Drawer::Share => "copy a link, recordings, pictures, video, the run as CSV",
+        }
+    }
+
     /// The name the state hook gives its tab and its rectangle (`tab/simulation`,
     /// `drawer/simulation`).
     pub fn key(self) -> &'static str {
@@ -151,7 +163,9 @@ impl QmsApp {
         ui.horizontal_wrapped(|ui| {
             for d in Drawer::ALL {
                 let on = self.drawer == Some(d);
-                let r = ui.selectable_label(on, d.label());
+                let r = ui
+                    .selectable_label(on, d.label())
+                    .on_hover_text(d.help());
                 self.widgets.insert(format!("tab/{}", d.key()), r.rect);
                 if r.clicked() {
                     self.drawer = if on { None } else { Some(d) };
@@ -216,7 +230,9 @@ impl QmsApp {
                             return;
                         }
                         egui::ScrollArea::vertical()
+                            .auto_shrink([false, true])
                             .max_height(height)
+                            .min_scrolled_height(height)
                             .show(ui, |ui| {
                                 ui.add_enabled_ui(editable, |ui| match drawer {
                                     Drawer::Simulation => self.controls(ui),
