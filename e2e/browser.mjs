@@ -284,10 +284,14 @@ async function runBackend(backend, port) {
     s = await waitState("2 s in the wind", (s) => s.time_s > tWind + 2, 30);
     check.that(s.status === "running" && Math.hypot(...s.disturbances.wind_at_vehicle_m_s) > 1, `flying in ${Math.hypot(...s.disturbances.wind_at_vehicle_m_s).toFixed(1)} m/s of wind`);
     await shot("wind");
-    const [bx, by] = s.screen.body;
     await page.keyboard.down("Control");
-    await page.mouse.move(bx, by);
+    await page.mouse.move(...s.screen.body);
     await sleep(350);
+    // A fresh read: the vehicle drifts in the wind (and the framed camera is close).
+    s = await state();
+    const [bx, by] = s.screen.body;
+    await page.mouse.move(bx, by);
+    await sleep(150);
     await page.mouse.down();
     for (let k = 1; k <= 8; k++) {
       await page.mouse.move(bx - 12 * k, by);
@@ -770,8 +774,10 @@ if (backends.includes("gl") || onlyScreens) {
 server.close();
 await writeFile(join(outDir, "browser.json"), JSON.stringify(report, null, 2));
 for (const [b, r] of Object.entries(report)) {
-  console.log(
-    `${b}: ${r.failures.length ? "FAILED" : "passed"} in ${r.wall_s.toFixed(1)} s; first frame ${r.first_frame_s?.toFixed(1)} s, ${r.fps?.toFixed(1)} fps, ${r.renderer}`,
-  );
+  const what =
+    b === "screens"
+      ? `phone view ${((r.phone_view_share ?? 0) * 100).toFixed(0)}% of the screen, ${r.taps_retried ?? "-"} tap(s) tried again`
+      : `first frame ${r.first_frame_s?.toFixed(1)} s, ${r.fps?.toFixed(1)} fps, ${r.renderer}`;
+  console.log(`${b}: ${r.failures.length ? "FAILED" : "passed"} in ${r.wall_s.toFixed(1)} s; ${what}`);
 }
 process.exit(failed ? 1 : 0);
