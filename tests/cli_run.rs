@@ -70,6 +70,7 @@ fn a_run_writes_csv_figures_and_metrics() {
     for f in ["fig3.svg", "fig4.svg"] {
         let text = std::fs::read_to_string(dir.join(f)).unwrap();
         assert!(text.contains("<svg") && text.contains("time (s)"));
+        labels_inside(&text, f);
     }
     // No disturbance, no disturbance figure.
     assert!(!dir.join("disturbances.png").exists());
@@ -261,4 +262,42 @@ fn qms_link_prints_a_link_that_qms_run_link_replays_and_bad_links_are_refused() 
     let (ok, _, err) = qms(&["link", "--at=-1"]);
     assert!(!ok && err.contains("--at"), "{err}");
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Every text of an SVG figure lies within its width (the last tick label of the time axis,
+/// "100.0", centred on the plot's right edge, was cut): a label's extent is estimated at
+/// 0.55 of its font size per character (a sans-serif digit), on the side its anchor puts it.
+fn labels_inside(svg: &str, name: &str) {
+    let attr = |tag: &str, key: &str| -> Option<String> {
+        let at = tag.find(&format!(" {key}=\""))? + key.len() + 3;
+        Some(tag[at..].split('"').next()?.to_owned())
+    };
+    let width: f64 = attr(&svg[svg.find("<svg").unwrap()..], "width")
+        .unwrap()
+        .parse()
+        .unwrap();
+    let mut checked = 0;
+    let mut last_tick = false;
+    for part in svg.split("<text").skip(1) {
+        let (tag, rest) = part.split_once('>').unwrap();
+        let label = rest.split("</text>").next().unwrap().trim();
+        let x: f64 = attr(tag, "x").unwrap().parse().unwrap();
+        let size: f64 = attr(tag, "font-size").unwrap().parse().unwrap();
+        let extent = label.chars().count() as f64 * size * 0.55;
+        let right = match attr(tag, "text-anchor").as_deref() {
+            Some("middle") => x + extent / 2.0,
+            Some("end") => x,
+            _ => x + extent,
+        };
+        assert!(
+            right <= width,
+            "{name}: the label `{label}` reaches x = {right:.0}, past the figure's width {width}"
+        );
+        last_tick |= label == "100.0" || label == "100";
+        checked += 1;
+    }
+    assert!(
+        checked > 20 && last_tick,
+        "{name}: {checked} labels, the last tick among them: {last_tick}"
+    );
 }
