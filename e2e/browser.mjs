@@ -91,6 +91,24 @@ const dismissGuide = () => {
   }
 };
 
+/** The page's state once `pred` holds of it, polled every 100 ms for at most `timeoutS`; the
+ *  page's error panel shown meanwhile ends the wait with its text. */
+async function waitForState(page, label, what, pred, timeoutS, summary) {
+  const t0 = Date.now();
+  let s = null;
+  while (Date.now() - t0 < timeoutS * 1000) {
+    s = await page.evaluate(() => window.qms && window.qms.state());
+    if (s && pred(s)) return s;
+    const panel = await page.evaluate(() => {
+      const e = document.getElementById("qms_error");
+      return e && e.style.display === "block" ? e.textContent : null;
+    });
+    if (panel) throw new Error(`${label}the page shows an error while waiting for ${what}: ${panel}`);
+    await sleep(100);
+  }
+  throw new Error(`${label}timed out after ${timeoutS} s waiting for ${what}; last state: ${JSON.stringify(s && summary(s))}`);
+}
+
 class Check {
   constructor(backend) {
     this.backend = backend;
@@ -125,21 +143,8 @@ async function runBackend(backend, port) {
     });
     page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
     const state = () => page.evaluate(() => window.qms && window.qms.state());
-    const waitState = async (what, pred, timeoutS) => {
-      const t0 = Date.now();
-      let s = null;
-      while (Date.now() - t0 < timeoutS * 1000) {
-        s = await state();
-        if (s && pred(s)) return s;
-        const panel = await page.evaluate(() => {
-          const e = document.getElementById("qms_error");
-          return e && e.style.display === "block" ? e.textContent : null;
-        });
-        if (panel) throw new Error(`the page shows an error while waiting for ${what}: ${panel}`);
-        await sleep(100);
-      }
-      throw new Error(`timed out after ${timeoutS} s waiting for ${what}; last state: ${JSON.stringify(s && { t: s.time_s, message: s.message, target: s.target, payload: s.payload, controller: s.controller, status: s.status })}`);
-    };
+    const waitState = (what, pred, timeoutS) =>
+      waitForState(page, "", what, pred, timeoutS, (s) => ({ t: s.time_s, message: s.message, target: s.target, payload: s.payload, controller: s.controller, status: s.status }));
     const shot = async (name) => {
       const buf = await page.screenshot({ path: join(outDir, `browser-${backend}-${name}.png`) });
       return decodePng(buf);
@@ -545,16 +550,8 @@ async function runScreens(port) {
     await cdp.send("Emulation.setDeviceMetricsOverride", { width, height, deviceScaleFactor: 0, mobile: false });
     await page.goto(`http://127.0.0.1:${port}/?backend=gl${query}`);
     const state = () => page.evaluate(() => window.qms && window.qms.state());
-    const waitState = async (what, pred, timeoutS) => {
-      const t0 = Date.now();
-      let s = null;
-      while (Date.now() - t0 < timeoutS * 1000) {
-        s = await state();
-        if (s && pred(s)) return s;
-        await sleep(100);
-      }
-      throw new Error(`${name}: timed out after ${timeoutS} s waiting for ${what}; last: ${JSON.stringify(s && { t: s.time_s, layout: s.layout, message: s.message })}`);
-    };
+    const waitState = (what, pred, timeoutS) =>
+      waitForState(page, `${name}: `, what, pred, timeoutS, (s) => ({ t: s.time_s, layout: s.layout, message: s.message }));
     // Touches through the browser's input pipeline, a frame apart (3-4 fps here).
     const touch = async (type, points) =>
       cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });

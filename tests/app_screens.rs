@@ -320,3 +320,24 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
         "{t:?} {q:?} {ee:?}"
     );
 }
+
+#[test]
+fn the_identification_window_fits_a_phone() {
+    let mut h = sized(390.0, 844.0);
+    h.run();
+    h.state_mut().start_identification();
+    h.run();
+    assert!(h.state().narrow && h.state().identification.result.is_some());
+    let widgets = &h.state().widgets;
+    for name in [
+        "ident/run",
+        "ident/stand",
+        "ident/plot/thrust",
+        "ident/fit_table",
+        "ident/apply",
+        "ident/mixer_table",
+    ] {
+        assert!(widgets.contains_key(name), "{name} is drawn");
+    }
+    widgets_inside(&h, 390.0, "the Identification window at 390 x 844");
+}

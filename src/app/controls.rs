@@ -154,36 +154,26 @@ impl QmsApp {
             .insert("disturbance/header".into(), header.header_response.rect);
         ui.separator();
         ui.heading("Robustness");
-        let label = if self.robustness.open {
-            "hide the robustness sweep"
-        } else {
-            "robustness sweep..."
-        };
-        let r = ui.button(label).on_hover_text(
+        let r = window_toggle(
+            ui,
+            &mut self.robustness.open,
+            ["robustness sweep...", "hide the robustness sweep"],
             "run this scenario many times over a range of payload mass, wind, delay or a rotor's effectiveness, per controller, in the background; see success rate and error",
         );
-        self.widgets.insert("button/robustness".into(), r.rect);
-        if r.clicked() {
-            self.robustness.open = !self.robustness.open;
-        }
+        self.widgets.insert("button/robustness".into(), r);
         if let Some(l) = &self.robustness.live
             && l.running()
         {
             let (done, total) = l.progress();
             ui.label(format!("sweeping: {done} / {total} runs"));
         }
-        let label = if self.identification.open {
-            "hide the identification"
-        } else {
-            "rotor identification..."
-        };
-        let r = ui.button(label).on_hover_text(
+        let r = window_toggle(
+            ui,
+            &mut self.identification.open,
+            ["rotor identification...", "hide the identification"],
             "the paper's section 4: a rotor on a virtual test stand, KF and KM fitted with their 95% intervals, or your own stand's CSV; apply them to the controller's mixer",
         );
-        self.widgets.insert("button/identification".into(), r.rect);
-        if r.clicked() {
-            self.identification.open = !self.identification.open;
-        }
+        self.widgets.insert("button/identification".into(), r);
         ui.separator();
         ui.heading("Files");
         ui.horizontal(|ui| {
@@ -259,4 +249,13 @@ impl QmsApp {
             }
         });
     }
+}
+
+/// A button that opens a window (`labels[0]`) or hides it (`labels[1]`); its rectangle.
+fn window_toggle(ui: &mut egui::Ui, open: &mut bool, labels: [&str; 2], help: &str) -> egui::Rect {
+    let r = ui.button(labels[usize::from(*open)]).on_hover_text(help);
+    if r.clicked() {
+        *open = !*open;
+    }
+    r.rect
 }

@@ -289,10 +289,16 @@ impl QmsApp {
             ui.label(&self.identification.message);
         }
         ui.separator();
-        ui.horizontal_wrapped(|ui| {
+        // The stand and its readings side by side, or one under the other when narrow.
+        if ui.available_width() < 200.0 + 16.0 + 300.0 {
             self.stand_drawing(ui);
-            ui.vertical(|ui| self.readings_plots(ui));
-        });
+            self.readings_plots(ui);
+        } else {
+            ui.horizontal(|ui| {
+                self.stand_drawing(ui);
+                ui.vertical(|ui| self.readings_plots(ui));
+            });
+        }
         if self.identification.result.is_some() {
             ui.separator();
             self.fit_results(ui);
@@ -304,9 +310,16 @@ impl QmsApp {
     }
 
     fn stand_settings(&mut self, ui: &mut egui::Ui) {
+        let narrow = self.narrow;
         let p = &mut self.identification;
+        // Two settings a row, one on a phone.
+        let pair_done = |ui: &mut egui::Ui| {
+            if narrow {
+                ui.end_row();
+            }
+        };
         egui::Grid::new("ident/settings")
-            .num_columns(4)
+            .num_columns(if narrow { 2 } else { 4 })
             .show(ui, |ui| {
                 ui.label("rotor");
                 egui::ComboBox::from_id_salt("ident/rotor")
@@ -318,6 +331,7 @@ impl QmsApp {
                     })
                     .response
                     .on_hover_text("which of the plant's four rotors goes on the stand");
+                pair_done(ui);
                 ui.label("dwell");
                 ui.add(
                     egui::DragValue::new(&mut p.schedule.dwell_s)
@@ -334,6 +348,7 @@ impl QmsApp {
                         .suffix(" rad/s"),
                 )
                 .on_hover_text("the first speed, rad/s");
+                pair_done(ui);
                 ui.label("to");
                 ui.add(
                     egui::DragValue::new(&mut p.schedule.to_rad_s)
@@ -349,6 +364,7 @@ impl QmsApp {
                         .suffix(" rad/s"),
                 )
                 .on_hover_text("between speeds, rad/s");
+                pair_done(ui);
                 ui.label("seed");
                 ui.add(egui::DragValue::new(&mut p.sensor.seed))
                     .on_hover_text(
@@ -363,6 +379,7 @@ impl QmsApp {
                         .suffix(" N"),
                 )
                 .on_hover_text("the force sensor's noise, standard deviation per sample, N");
+                pair_done(ui);
                 ui.label("moment noise");
                 ui.add(
                     egui::DragValue::new(&mut p.sensor.moment_noise_sd_nm)
@@ -550,38 +567,68 @@ impl QmsApp {
         };
         let r = &res.report;
         ui.label(RichText::new(format!("Fit: {} ({} points)", res.source, r.points)).strong());
-        egui::Grid::new("ident/fit")
-            .num_columns(5)
-            .striped(true)
-            .show(ui, |ui| {
-                for h in ["", "estimate", "95% interval", "true (plant)", "error"] {
-                    ui.label(RichText::new(h).strong());
-                }
-                ui.end_row();
-                let row =
-                    |ui: &mut egui::Ui, name: &str, est: f64, ci: [f64; 2], truth: Option<f64>| {
-                        ui.label(name);
-                        ui.monospace(format!("{est:.4e}"));
-                        ui.monospace(format!("[{:.4e}, {:.4e}]", ci[0], ci[1]));
-                        match truth {
-                            Some(t) => {
-                                ui.monospace(format!("{t:.4e}"));
-                                ui.monospace(format!("{:+.4}%", (est / t - 1.0) * 100.0));
-                            }
-                            None => {
-                                ui.label("unknown");
-                                ui.label("");
-                            }
-                        }
+        let narrow = self.narrow;
+        let value = |est: f64, truth: Option<f64>| -> [String; 2] {
+            match truth {
+                Some(t) => [
+                    format!("{t:.4e}"),
+                    format!("{:+.4}%", (est / t - 1.0) * 100.0),
+                ],
+                None => ["unknown".into(), String::new()],
+            }
+        };
+        let kf_truth = value(r.kf, r.kf_true);
+        let km_truth = value(r.km, r.km_true);
+        let ci = |c: [f64; 2]| format!("[{:.4e}, {:.4e}]", c[0], c[1]);
+        let table = egui::Grid::new("ident/fit").striped(true).show(ui, |ui| {
+            if narrow {
+                // A phone: one coefficient after the other, a quantity per row.
+                for (name, est, interval, truth, r2) in [
+                    ("KF (N s^2)", r.kf, ci(r.kf_ci95), &kf_truth, r.r2_thrust),
+                    ("KM (N m s^2)", r.km, ci(r.km_ci95), &km_truth, r.r2_moment),
+                ] {
+                    ui.label(RichText::new(name).strong());
+                    ui.monospace(format!("{est:.4e}"));
+                    ui.end_row();
+                    for (what, v) in [
+                        ("95% interval", interval),
+                        ("true (plant)", truth[0].clone()),
+                        ("error", truth[1].clone()),
+                        ("R^2", format!("{r2:.6}")),
+                    ] {
+                        ui.label(what);
+                        ui.monospace(v);
                         ui.end_row();
-                    };
-                row(ui, "KF (N s^2)", r.kf, r.kf_ci95, r.kf_true);
-                row(ui, "KM (N m s^2)", r.km, r.km_ci95, r.km_true);
-                ui.label("R^2");
-                ui.monospace(format!("thrust {:.6}", r.r2_thrust));
-                ui.monospace(format!("moment {:.6}", r.r2_moment));
+                    }
+                }
+                return;
+            }
+            for h in [
+                "",
+                "estimate",
+                "95% interval",
+                "true (plant)",
+                "error",
+                "R^2",
+            ] {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            for (name, est, interval, truth, r2) in [
+                ("KF (N s^2)", r.kf, ci(r.kf_ci95), &kf_truth, r.r2_thrust),
+                ("KM (N m s^2)", r.km, ci(r.km_ci95), &km_truth, r.r2_moment),
+            ] {
+                ui.label(name);
+                ui.monospace(format!("{est:.4e}"));
+                ui.monospace(interval);
+                ui.monospace(&truth[0]);
+                ui.monospace(&truth[1]);
+                ui.monospace(format!("{r2:.6}"));
                 ui.end_row();
-            });
+            }
+        });
+        self.widgets
+            .insert("ident/fit_table".into(), table.response.rect);
     }
 
     /// The data and the fitted lines against W^2, and the residuals.
@@ -709,25 +756,25 @@ impl QmsApp {
         });
         let (kf, km) = self.session.mixer_coefficients();
         let plant = &self.session.sim.plant.rotors;
-        egui::Grid::new("ident/mixer")
-            .num_columns(5)
+        let table = egui::Grid::new("ident/mixer")
+            .num_columns(3)
             .striped(true)
             .show(ui, |ui| {
-                ui.label("");
-                for i in 1..=4 {
-                    ui.label(RichText::new(format!("rotor {i}")).strong());
+                for h in ["", "mixer KF (vs plant)", "mixer KM (vs plant)"] {
+                    ui.label(RichText::new(h).strong());
                 }
                 ui.end_row();
-                let row = |ui: &mut egui::Ui, name: &str, assumed: &[f64; 4], truth: &[f64; 4]| {
-                    ui.label(name);
-                    for i in 0..4 {
-                        let d = (assumed[i] / truth[i] - 1.0) * 100.0;
-                        ui.monospace(format!("{:.4e} ({d:+.2}%)", assumed[i]));
-                    }
-                    ui.end_row();
+                let cell = |assumed: f64, truth: f64| {
+                    format!("{assumed:.4e} ({:+.2}%)", (assumed / truth - 1.0) * 100.0)
                 };
-                row(ui, "mixer KF (vs plant)", &kf, &plant.kf);
-                row(ui, "mixer KM (vs plant)", &km, &plant.km);
+                for i in 0..4 {
+                    ui.label(format!("rotor {}", i + 1));
+                    ui.monospace(cell(kf[i], plant.kf[i]));
+                    ui.monospace(cell(km[i], plant.km[i]));
+                    ui.end_row();
+                }
             });
+        self.widgets
+            .insert("ident/mixer_table".into(), table.response.rect);
     }
 }
