@@ -126,7 +126,7 @@ fn the_screenshot_flags_are_checked_before_any_window_opens() {
     assert!(out.is_empty(), "{out}");
     assert!(
         err.contains(
-            "--screenshot, --compare, --robustness, --link and --recording are for the app"
+            "--screenshot, --compare, --robustness, --identification, --link and --recording are for the app"
         ),
         "{err}"
     );

@@ -186,6 +186,10 @@ impl QmsApp {
                 .collect(),
         };
         let plot_vars = &self.plot_vars;
+        // About a point per pixel of the plot's width: each run of `bucket` samples drawn as
+        // its lowest and highest (the line's envelope is kept, spikes included).
+        let longest = series.iter().map(|(_, s)| s.len()).max().unwrap_or(0);
+        let bucket = envelope_bucket(longest, ui.available_width());
         Plot::new("live plots")
             .legend(Legend::default())
             .x_axis_label("time (s)")
@@ -204,8 +208,7 @@ impl QmsApp {
                         } else {
                             (v.label.to_owned(), None)
                         };
-                        let actual: PlotPoints =
-                            samples.iter().map(|s| [s.time_s, (v.read)(s).1]).collect();
+                        let actual = PlotPoints::from(envelope(samples, |s| (v.read)(s).1, bucket));
                         let mut line = Line::new(name.clone(), actual);
                         if let Some(c) = colour {
                             line = line.color(c);
@@ -219,10 +222,11 @@ impl QmsApp {
                         if samples.first().is_some_and(|s| (v.read)(s).0.is_some())
                             && (focused || own_desired)
                         {
-                            let desired: PlotPoints = samples
-                                .iter()
-                                .map(|s| [s.time_s, (v.read)(s).0.unwrap_or(f64::NAN)])
-                                .collect();
+                            let desired = PlotPoints::from(envelope(
+                                samples,
+                                |s| (v.read)(s).0.unwrap_or(f64::NAN),
+                                bucket,
+                            ));
                             let mut line = Line::new(format!("{name} desired"), desired)
                                 .style(LineStyle::dashed_loose());
                             if let Some(c) = colour {
@@ -243,5 +247,115 @@ impl QmsApp {
                     );
                 }
             });
+    }
+}
+
+/// The run of samples [`envelope`] draws as two points, for `n` samples across `width_px`
+/// pixels: one point per pixel or so; 1 (every sample) when they are fewer.
+pub fn envelope_bucket(n: usize, width_px: f32) -> usize {
+    let width = f64::from(width_px.max(50.0));
+    ((2 * n) as f64 / width).ceil().max(1.0) as usize
+}
+
+/// The samples' values as plot points: every one when `bucket` is 1 or 2, else per run of
+/// `bucket` samples its lowest and its highest value, in time order (a non-finite value, a
+/// gap in the line, is kept as it is). The first and the last sample are always kept.
+pub fn envelope(
+    samples: &[crate::run::Sample],
+    read: impl Fn(&crate::run::Sample) -> f64,
+    bucket: usize,
+) -> Vec<[f64; 2]> {
+    if bucket <= 2 {
+        return samples.iter().map(|s| [s.time_s, read(s)]).collect();
+    }
+    let mut out = Vec::with_capacity(2 * samples.len() / bucket + 2);
+    for run in samples.chunks(bucket) {
+        let points = run.iter().map(|s| [s.time_s, read(s)]);
+        if let Some(gap) = points.clone().find(|p| !p[1].is_finite()) {
+            out.push(gap);
+            continue;
+        }
+        let lo = points.clone().min_by(|a, b| a[1].total_cmp(&b[1]));
+        let hi = points.clone().max_by(|a, b| a[1].total_cmp(&b[1]));
+        if let (Some(lo), Some(hi)) = (lo, hi) {
+            if lo[0] == hi[0] {
+                out.push(lo);
+            } else if lo[0] < hi[0] {
+                out.extend([lo, hi]);
+            } else {
+                out.extend([hi, lo]);
+            }
+        }
+    }
+    if let (Some(last), Some(s)) = (out.last(), samples.last())
+        && last[0] != s.time_s
+    {
+        out.push([s.time_s, read(s)]);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sample of the paper scenario, its time and Z replaced.
+    fn samples(values: &[f64]) -> Vec<crate::run::Sample> {
+        let mut session = Session::new(Scenario::paper());
+        for _ in 0..40 {
+            session.step_once();
+        }
+        let one = *session
+            .history
+            .samples
+            .back()
+            .expect("a sample every 20 ms");
+        values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let mut s = one;
+                s.time_s = i as f64 * 0.02;
+                s.q[2] = *v;
+                s
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_envelope_keeps_each_runs_extremes_in_time_order_and_the_last_sample() {
+        // A spike in one sample of 1500 survives the thinning.
+        let mut values: Vec<f64> = (0..1500).map(|i| (i as f64 * 0.01).sin()).collect();
+        values[777] = 9.0;
+        let s = samples(&values);
+        let bucket = envelope_bucket(s.len(), 700.0);
+        assert_eq!(bucket, 5);
+        let e = envelope(&s, |x| x.q[2], bucket);
+        assert!(e.len() <= 2 * 1500 / bucket + 1, "{} points", e.len());
+        assert!(e.iter().any(|p| p[1] == 9.0), "the spike is kept");
+        assert!(e.windows(2).all(|w| w[0][0] < w[1][0]), "time increases");
+        assert_eq!(e.last().unwrap()[0], s.last().unwrap().time_s);
+        let (lo, hi) = values
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
+        let (elo, ehi) = e
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
+        assert_eq!((elo, ehi), (lo, hi));
+        // A flat run: its first and last sample (the first lowest, the last highest).
+        let flat = envelope(&samples(&[1.0; 10]), |x| x.q[2], 5);
+        assert_eq!(flat.len(), 4);
+        assert!(flat.windows(2).all(|w| w[0][0] < w[1][0]));
+        // Few samples: every one.
+        let few = samples(&values[..300]);
+        assert_eq!(
+            envelope(&few, |x| x.q[2], envelope_bucket(300, 700.0)).len(),
+            300
+        );
+        // A gap (NaN: no desired value) stays a gap.
+        let mut gap = values.clone();
+        gap[40] = f64::NAN;
+        let e = envelope(&samples(&gap), |x| x.q[2], 5);
+        assert!(e.iter().any(|p| p[1].is_nan()));
     }
 }
