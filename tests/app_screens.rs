@@ -341,3 +341,27 @@ fn the_identification_window_fits_a_phone() {
     }
     widgets_inside(&h, 390.0, "the Identification window at 390 x 844");
 }
+
+#[test]
+fn the_robustness_window_fits_a_phone() {
+    let mut h = sized(390.0, 844.0);
+    h.run();
+    h.state_mut().start_robustness();
+    for _ in 0..5 {
+        h.step();
+    }
+    assert!(h.state().narrow && h.state().robustness.open);
+    let widgets = &h.state().widgets;
+    for name in [
+        "robustness/from",
+        "robustness/step",
+        "robustness/progress",
+        "robustness/error",
+    ] {
+        assert!(widgets.contains_key(name), "{name} is drawn");
+    }
+    widgets_inside(&h, 390.0, "the Robustness window at 390 x 844");
+    if let Some(l) = &mut h.state_mut().robustness.live {
+        l.cancel();
+    }
+}

@@ -187,7 +187,7 @@ impl QmsApp {
         let running = self.robustness.running();
         let p = &mut self.robustness;
         ui.add_enabled_ui(!running, |ui| {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("sweep");
                 let before = p.axis;
                 egui::ComboBox::from_id_salt("robustness/axis")
@@ -203,7 +203,7 @@ impl QmsApp {
                     p.range = AXES[p.axis].2;
                 }
             });
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for (k, name) in ["from", "to", "step"].iter().enumerate() {
                     let label = ui.label(*name);
                     let r = ui
@@ -217,7 +217,7 @@ impl QmsApp {
                         .labelled_by(label.id);
                 }
             });
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for (k, on) in ControllerKind::ALL.iter().zip(p.controllers.iter_mut()) {
                     ui.checkbox(on, k.name().to_uppercase());
                 }
@@ -231,7 +231,7 @@ impl QmsApp {
                     .on_hover_text("each run's length, s (0: the scenario's)");
             });
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if running {
                 let r = ui.button("cancel");
                 self.widgets.insert("robustness/cancel".into(), r.rect);
