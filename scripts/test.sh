@@ -11,7 +11,7 @@ need_cargo
 
 # The web bundle's size budget: the wasm the page loads, KiB (measured: see the README; 6656
 # before the timeline, links and video, which added 306 KiB; 6784 before the Identification
-# window, the narrow layout and the guide, which added 163 KiB).
+# window, the narrow layout and the guide, which added 168 KiB).
 WASM_BUDGET_KB=6912
 
 step "toolchain: rustfmt and clippy components"
