@@ -360,7 +360,14 @@ pub fn build_scene(
     frame.line(&o, &(o + Vec3::y()), [0.1, 0.7, 0.1, 1.0]);
     frame.line(&o, &(o + Vec3::z()), [0.1, 0.2, 0.9, 1.0]);
     let comparing = session.comparing();
-    for (i, v) in session.vehicles.iter().enumerate() {
+    // The focused vehicle last: where the vehicles coincide (compare mode's start, the same
+    // state), its opaque surfaces are drawn over the translucent ones at the same depth.
+    let mut order: Vec<usize> = (0..session.vehicles.len())
+        .filter(|&i| i != session.focus)
+        .collect();
+    order.push(session.focus);
+    for i in order {
+        let v = &session.vehicles[i];
         let look = if comparing {
             Look {
                 tint: Some(controller_rgba(v.kind)),
