@@ -156,6 +156,27 @@ pub struct MixerOverride {
     pub drag_coefficients_n_m_s2: [f64; 4],
 }
 
+/// The controller's mixer for a plant's rotors: built from the given coefficients (identified
+/// ones; the plant's arm length, inertia and limit kept) or from the plant's own. `None` if
+/// `G~` is singular (never for positive coefficients).
+pub fn mixer_for(plant: &RotorModel, model: Option<&MixerOverride>) -> Option<(Mixer, MixerModel)> {
+    match model {
+        Some(m) => {
+            let assumed = RotorModel {
+                kf: m.thrust_coefficients_n_s2,
+                km: m.drag_coefficients_n_m_s2,
+                ..plant.clone()
+            };
+            let given = MixerModel::Given {
+                thrust_coefficients_n_s2: m.thrust_coefficients_n_s2,
+                drag_coefficients_n_m_s2: m.drag_coefficients_n_m_s2,
+            };
+            Some((Mixer::new(&assumed)?, given))
+        }
+        None => Some((Mixer::new(plant)?, MixerModel::Plant)),
+    }
+}
+
 /// A scenario file as written.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -712,22 +733,9 @@ impl Scenario {
             ControllerKind::Fmrlc | ControllerKind::Dflc => rates.fmrlc_dt_s,
         };
         let controller = Controller::new(kind, self.ric, self.fmrlc, self.cascade, period);
-        let mut model = plant.rotors.clone();
-        let mixer_model = match mixer_override.or(self.file.mixer.as_ref()) {
-            Some(m) => {
-                model = RotorModel {
-                    kf: m.thrust_coefficients_n_s2,
-                    km: m.drag_coefficients_n_m_s2,
-                    ..model
-                };
-                MixerModel::Given {
-                    thrust_coefficients_n_s2: m.thrust_coefficients_n_s2,
-                    drag_coefficients_n_m_s2: m.drag_coefficients_n_m_s2,
-                }
-            }
-            None => MixerModel::Plant,
-        };
-        let mixer = Mixer::new(&model).expect("positive coefficients give an invertible G~");
+        let (mixer, mixer_model) =
+            mixer_for(&plant.rotors, mixer_override.or(self.file.mixer.as_ref()))
+                .expect("positive coefficients give an invertible G~");
         Simulation {
             plant,
             controller,

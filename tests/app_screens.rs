@@ -144,11 +144,7 @@ fn a_measured_csv_is_fitted_and_a_bad_one_says_where() {
 
 /// The app at a screen size, paused, no renderer.
 fn sized(width: f32, height: f32) -> egui_kittest::Harness<'static, qms::app::QmsApp> {
-    egui_kittest::Harness::builder()
-        .with_size(eframe::egui::vec2(width, height))
-        .with_step_dt(0.02)
-        .with_max_steps(4)
-        .build_ui_state(|ui, app: &mut qms::app::QmsApp| app.frame(ui), app())
+    common::ui::harness_sized(app(), width, height)
 }
 
 /// Every widget the last frame recorded lies across the screen's width (nothing cut off at

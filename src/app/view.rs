@@ -35,10 +35,10 @@ impl QmsApp {
                 .camera
                 .framing(&self.framed_points(), size[0] / size[1]);
         }
+        let q = self.session.state.plant.q;
+        let ee = self.session.sim.ee_actual(&self.session.state).position;
         if self.follow {
             // Between the body and the gripper: the arm stays in the view.
-            let q = self.session.state.plant.q;
-            let ee = self.session.sim.ee_actual(&self.session.state).position;
             self.camera.target = [
                 0.5 * (q[0] + ee[0]),
                 0.5 * (q[1] + ee[1]),
@@ -51,9 +51,7 @@ impl QmsApp {
             .camera
             .project(self.session.target.position_m, size)
             .map(on_screen);
-        let q = self.session.state.plant.q;
         self.body_screen = self.camera.project([q[0], q[1], q[2]], size).map(on_screen);
-        let ee = self.session.sim.ee_actual(&self.session.state).position;
         self.ee_screen = self.camera.project(ee, size).map(on_screen);
         self.vehicle_screens = self
             .session

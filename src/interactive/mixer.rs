@@ -3,8 +3,7 @@
 //! true coefficients either way, so a wrong identification shows as a tracking error.
 
 use super::{Input, Session, limits};
-use crate::rotors::{Mixer, RotorModel};
-use crate::scenario::MixerOverride;
+use crate::scenario::{MixerOverride, mixer_for};
 use crate::simulation::MixerModel;
 
 impl Session {
@@ -17,25 +16,10 @@ impl Session {
         let effective = model.clone().or_else(|| self.scenario.file.mixer.clone());
         let mut built = Vec::with_capacity(self.vehicles.len());
         for v in &self.vehicles {
-            let plant = &v.sim.plant.rotors;
-            let assumed = match &effective {
-                Some(m) => RotorModel {
-                    kf: m.thrust_coefficients_n_s2,
-                    km: m.drag_coefficients_n_m_s2,
-                    ..plant.clone()
-                },
-                None => plant.clone(),
-            };
-            let mixer =
-                Mixer::new(&assumed).ok_or("mixer: these coefficients give a singular G~")?;
-            let mixer_model = match &effective {
-                Some(m) => MixerModel::Given {
-                    thrust_coefficients_n_s2: m.thrust_coefficients_n_s2,
-                    drag_coefficients_n_m_s2: m.drag_coefficients_n_m_s2,
-                },
-                None => MixerModel::Plant,
-            };
-            built.push((mixer, mixer_model));
+            built.push(
+                mixer_for(&v.sim.plant.rotors, effective.as_ref())
+                    .ok_or("mixer: these coefficients give a singular G~")?,
+            );
         }
         // Nothing changes unless every vehicle's mixer was built.
         for (v, (mixer, mixer_model)) in self.vehicles.iter_mut().zip(built) {

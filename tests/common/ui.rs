@@ -8,8 +8,13 @@ use qms::scenario::Scenario;
 
 /// The real app UI at 1400 x 900 points, 20 ms per frame.
 pub fn harness(app: QmsApp) -> Harness<'static, QmsApp> {
+    harness_sized(app, 1400.0, 900.0)
+}
+
+/// The real app UI on a screen of `width` x `height` points, 20 ms per frame.
+pub fn harness_sized(app: QmsApp, width: f32, height: f32) -> Harness<'static, QmsApp> {
     Harness::builder()
-        .with_size(eframe::egui::vec2(1400.0, 900.0))
+        .with_size(eframe::egui::vec2(width, height))
         .with_step_dt(0.02)
         .with_max_steps(4)
         .build_ui_state(|ui, app: &mut QmsApp| app.frame(ui), app)
