@@ -534,7 +534,8 @@ async function runScreens(port) {
   // this Chromium: 374 for a 374 CSS px canvas at 1, 2 and 3), which would hand eframe a canvas
   // of CSS size at 3 pixels per point. Chromium's --force-device-scale-factor and a metrics
   // override without a scale factor give what a real phone gives.
-  const open = async (name, width, height, dpr, hasTouch, query = "") => {
+  // `returning`: a visitor who closed the first-run guide before (set before the page loads).
+  const open = async (name, width, height, dpr, hasTouch, query = "", returning = false) => {
     const profile = await mkdtemp(join(tmpdir(), "qms-chromium-"));
     const browser = await chromium.launch({
       executablePath,
@@ -545,6 +546,7 @@ async function runScreens(port) {
     browsers.push([browser, profile]);
     const context = await browser.newContext({ viewport: null, hasTouch });
     const page = await context.newPage();
+    if (returning) await page.addInitScript(dismissGuide);
     page.on("pageerror", (e) => errors.push(`page error (${name}): ${e.message}`));
     const cdp = await context.newCDPSession(page);
     await cdp.send("Emulation.setDeviceMetricsOverride", { width, height, deviceScaleFactor: 0, mobile: false });
@@ -567,8 +569,20 @@ async function runScreens(port) {
       await touch("touchEnd", []);
       await sleep(500);
     };
-    // Where the widget is once the layout has settled (two reads a few frames apart agree).
-    const tapWidget = async (widget) => {
+    // A mouse click, held like the tap until a frame has seen the press.
+    const click = async (x, y) => {
+      await page.mouse.move(x, y);
+      await sleep(350);
+      const f0 = (await state()).frames;
+      await page.mouse.down();
+      const t0 = Date.now();
+      while (Date.now() - t0 < 600 && (await state()).frames < f0 + 2) await sleep(20);
+      await page.mouse.up();
+      await sleep(500);
+    };
+    // Where the widget is once the layout has settled (two reads a few frames apart agree),
+    // pressed there (a touch tap, or a mouse click with `press = click`).
+    const tapWidget = async (widget, press = tap) => {
       let r = null;
       for (let i = 0; i < 20; i++) {
         const a = (await state()).widgets[widget];
@@ -580,13 +594,13 @@ async function runScreens(port) {
         }
       }
       if (!r) throw new Error(`${name}: no settled widget ${widget}`);
-      await tap(...centre(r));
+      await press(...centre(r));
     };
-    // A tap on a widget until `pred` holds of the state (a software-rendered page at 3-4 fps
-    // sometimes drops a tap; the number of tries is reported).
-    const tapUntil = async (widget, what, pred) => {
+    // A tap (or `press`) on a widget until `pred` holds of the state (a software-rendered page
+    // at 3-4 fps sometimes drops a tap; the number of tries is reported).
+    const tapUntil = async (widget, what, pred, press = tap) => {
       for (let tries = 1; tries <= 3; tries++) {
-        await tapWidget(widget);
+        await tapWidget(widget, press);
         const t0 = Date.now();
         while (Date.now() - t0 < 4000) {
           const s = await state();
@@ -598,7 +612,7 @@ async function runScreens(port) {
           await sleep(100);
         }
       }
-      throw new Error(`${name}: three taps on ${widget} and still not ${what}`);
+      throw new Error(`${name}: three presses on ${widget} and still not ${what}`);
     };
     // A gesture: every finger from its start to its end in `steps` moves.
     const gesture = async (from, to, steps = 8) => {
@@ -618,7 +632,7 @@ async function runScreens(port) {
         const c = document.getElementById("the_canvas_id");
         return { width: c.width, height: c.height, css_width: c.clientWidth, css_height: c.clientHeight };
       });
-    return { context, page, state, waitState, tap, tapWidget, tapUntil, gesture, canvas };
+    return { context, page, state, waitState, tap, click, tapWidget, tapUntil, gesture, canvas };
   };
   const inside = (s, width, height, what) => {
     const out = Object.entries(s.widgets).filter(([, r]) => r[0] < -0.5 || r[2] > width + 0.5);
@@ -713,22 +727,17 @@ async function runScreens(port) {
     }
     // The Identification window in the page: the default experiment fitted, applied to the mixer.
     {
-      const p = await open("identification", 1280, 800, 1, false, "&identification");
-      await p.page.evaluate(dismissGuide);
+      const p = await open("identification", 1280, 800, 1, false, "&identification", true);
       let s = await p.waitState("the identification result", (s) => s.identification.result, 60);
       const r = s.identification.result;
       check.that(r.points === 15 && r.kf_ci95[0] < r.kf_true && r.kf_true < r.kf_ci95[1], `?identification fits rotor 1 from ${r.points} points: KF ${r.kf.toExponential(4)} in [${r.kf_ci95.map((x) => x.toExponential(4))}], true ${r.kf_true.toExponential(4)}`);
       if (s.layout.guide.open) {
-        await p.tapWidget("guide/close");
-        s = await p.waitState("the guide closed", (s) => !s.layout.guide.open, 10);
+        // A click (not a tap: a touch turns on the touch-sized layout and moves every widget).
+        s = await p.tapUntil("guide/close", "the guide closed", (s) => !s.layout.guide.open, p.click);
       }
-      const apply = s.widgets["ident/apply"];
-      await p.page.mouse.move(...centre(apply));
-      await sleep(350);
-      await p.page.mouse.down();
-      await sleep(150);
-      await p.page.mouse.up();
-      s = await p.waitState("the mixer identified", (s) => s.identification.mixer.identified, 10);
+      // The window grows as the fit's table and plots come in: the button is clicked where it
+      // has settled (a click at the place read with the first result missed it once in CI).
+      s = await p.tapUntil("ident/apply", "the mixer identified", (s) => s.identification.mixer.identified, p.click);
       check.that(s.identification.mixer.kf[0] === r.kf, `apply to the mixer: rotor 1's KF is now ${s.identification.mixer.kf[0].toExponential(4)}`);
       await p.page.screenshot({ path: join(outDir, "browser-identification.png") });
       await p.context.close();
