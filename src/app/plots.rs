@@ -225,7 +225,7 @@ impl QmsApp {
                             let desired = PlotPoints::from(envelope(
                                 samples,
                                 |s| (v.read)(s).0.unwrap_or(f64::NAN),
-                                bucket,
+                                bucket * DESIRED_THINNING,
                             ));
                             let mut line = Line::new(format!("{name} desired"), desired)
                                 .style(LineStyle::dashed_loose());
@@ -249,6 +249,12 @@ impl QmsApp {
             });
     }
 }
+
+/// How many times coarser than the measured lines the desired ones are drawn. They are the
+/// planned trajectories (quintics, continuous), and dashed: egui cuts a dashed line into a
+/// segment per point it passes, so at a point per pixel a dashed line was about 500 shapes
+/// to tessellate, the most of any shape in the frame.
+const DESIRED_THINNING: usize = 4;
 
 /// The run of samples [`envelope`] draws as two points, for `n` samples across `width_px`
 /// pixels: one point per pixel or so; 1 (every sample) when they are fewer.
