@@ -11,8 +11,9 @@ need_cargo
 
 # The web bundle's size budget: the wasm the page loads, KiB (measured: see the README; 6656
 # before the timeline, links and video, which added 306 KiB; 6784 before the Identification
-# window, the narrow layout and the guide, which added 168 KiB).
-WASM_BUDGET_KB=6912
+# window, the narrow layout and the guide, which added 168 KiB; 6912 before the app's one text
+# font, which took 294 KiB off: 6,748,852 bytes, 6591 KiB).
+WASM_BUDGET_KB=6656
 
 step "toolchain: rustfmt and clippy components"
 rust_components

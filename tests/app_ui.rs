@@ -169,6 +169,7 @@ fn an_unreachable_target_is_flagged() {
 fn a_panic_in_a_frame_shows_a_message_and_a_way_back() {
     let mut h = Harness::builder()
         .with_size(eframe::egui::vec2(1400.0, 900.0))
+        .with_context_setup(qms::app::fonts::install)
         .build_ui_state(
             |ui, app: &mut QmsApp| {
                 if app.session.message == "boom" && app.crash.is_none() {

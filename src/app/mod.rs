@@ -13,6 +13,7 @@ mod controller_panel;
 mod controls;
 mod disturbances_panel;
 mod files;
+pub mod fonts;
 mod guide;
 mod hook;
 pub mod identification_panel;
@@ -169,6 +170,7 @@ fn clock_ns() -> f64 {
 impl QmsApp {
     /// The app on eframe, with the renderer's GPU resources built once.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        fonts::install(&cc.egui_ctx);
         let renderer_info = cc.wgpu_render_state.as_ref().map(|rs| {
             let r = render::SceneRenderer::new(
                 &rs.device,

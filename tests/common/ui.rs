@@ -17,6 +17,7 @@ pub fn harness_sized(app: QmsApp, width: f32, height: f32) -> Harness<'static, Q
         .with_size(eframe::egui::vec2(width, height))
         .with_step_dt(0.02)
         .with_max_steps(4)
+        .with_context_setup(qms::app::fonts::install)
         .build_ui_state(|ui, app: &mut QmsApp| app.frame(ui), app)
 }
 
