@@ -596,10 +596,11 @@ async function runScreens(port) {
       if (!r) throw new Error(`${name}: no settled widget ${widget}`);
       await press(...centre(r));
     };
-    // A tap (or `press`) on a widget until `pred` holds of the state (a software-rendered page
-    // at 3-4 fps sometimes drops a tap; the number of tries is reported).
+    // A tap (or `press`) on a widget until `pred` holds of the state, at most six times (a
+    // software-rendered page at 1 to 4 fps drops a tap now and then: CI's runs needed up to
+    // three; the number of tries is reported).
     const tapUntil = async (widget, what, pred, press = tap) => {
-      for (let tries = 1; tries <= 3; tries++) {
+      for (let tries = 1; tries <= 6; tries++) {
         await tapWidget(widget, press);
         const t0 = Date.now();
         while (Date.now() - t0 < 4000) {
@@ -612,16 +613,21 @@ async function runScreens(port) {
           await sleep(100);
         }
       }
-      throw new Error(`${name}: three presses on ${widget} and still not ${what}`);
+      throw new Error(`${name}: six presses on ${widget} and still not ${what}`);
     };
     // A gesture: every finger from its start to its end in `steps` moves.
+    // The first move waits until a frame has seen the press: moves that reach egui in the
+    // press's own frame are not part of the drag (a move-target drag once moved the target by
+    // under 0.1 m). A step a frame or so at this page's 2.5 to 3 fps.
     const gesture = async (from, to, steps = 8) => {
+      const f0 = (await state()).frames;
       await touch("touchStart", from);
-      await sleep(250);
+      const t0 = Date.now();
+      while (Date.now() - t0 < 1500 && (await state()).frames < f0 + 2) await sleep(50);
       for (let k = 1; k <= steps; k++) {
         const f = k / steps;
         await touch("touchMove", from.map((p, i) => [p[0] + (to[i][0] - p[0]) * f, p[1] + (to[i][1] - p[1]) * f]));
-        await sleep(180);
+        await sleep(300);
       }
       await sleep(250);
       await touch("touchEnd", []);
@@ -656,6 +662,12 @@ async function runScreens(port) {
       const c = await p.canvas();
       check.that(s.pixels_per_point === 3 && c.width === W * 3 && c.css_width === W, `device pixel ratio 3: ${s.pixels_per_point} pixels per point, canvas ${c.width} x ${c.height} pixels for ${c.css_width} x ${c.css_height} CSS px`);
       check.measured.phone_canvas = c;
+      {
+        const [f0, w0] = [s.frames, Date.now()];
+        await sleep(2000);
+        check.measured.phone_fps = (((await p.state()).frames - f0) * 1000) / (Date.now() - w0);
+        check.info(`phone: ${check.measured.phone_fps.toFixed(1)} fps`);
+      }
       const v = s.screen.view;
       const share = ((v[2] - v[0]) * (v[3] - v[1])) / (W * H);
       check.that(share >= 0.6 && v[2] - v[0] >= W - 1, `the 3D view is ${(share * 100).toFixed(0)}% of the screen, ${(v[2] - v[0]).toFixed(0)} px wide`);
@@ -714,6 +726,11 @@ async function runScreens(port) {
       let s = await p.waitState("the first frames", (s) => s.frames > 3, 60);
       const c = await p.canvas();
       check.that(s.layout.narrow === narrow && s.pixels_per_point === dpr && c.width === W * dpr, `${W} x ${H} at ${dpr}: ${narrow ? "drawers" : "side panels"}, ${s.pixels_per_point} pixels per point, canvas ${c.width} pixels wide`);
+      const [f0, w0] = [s.frames, Date.now()];
+      await sleep(2000);
+      const fps = (((await p.state()).frames - f0) * 1000) / (Date.now() - w0);
+      check.info(`${name}: ${fps.toFixed(1)} fps`);
+      check.measured[`${name}_fps`] = fps;
       if (s.layout.guide.open) {
         s = await p.tapUntil("guide/close", "the guide closed", (s) => !s.layout.guide.open);
       }
