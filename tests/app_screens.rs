@@ -158,6 +158,22 @@ fn widgets_inside(h: &egui_kittest::Harness<'static, qms::app::QmsApp>, width: f
     }
 }
 
+/// Each of `names` is drawn, and every widget lies within `width`.
+fn drawn_and_inside(
+    h: &egui_kittest::Harness<'static, qms::app::QmsApp>,
+    names: &[&str],
+    width: f32,
+    what: &str,
+) {
+    for name in names {
+        assert!(
+            h.state().widgets.contains_key(*name),
+            "{what}: {name} is drawn"
+        );
+    }
+    widgets_inside(h, width, what);
+}
+
 #[test]
 fn a_phone_gets_a_full_width_view_and_drawers_that_fit() {
     use qms::app::layout::Drawer;
@@ -324,18 +340,19 @@ fn the_identification_window_fits_a_phone() {
     h.state_mut().start_identification();
     h.run();
     assert!(h.state().narrow && h.state().identification.result.is_some());
-    let widgets = &h.state().widgets;
-    for name in [
-        "ident/run",
-        "ident/stand",
-        "ident/plot/thrust",
-        "ident/fit_table",
-        "ident/apply",
-        "ident/mixer_table",
-    ] {
-        assert!(widgets.contains_key(name), "{name} is drawn");
-    }
-    widgets_inside(&h, 390.0, "the Identification window at 390 x 844");
+    drawn_and_inside(
+        &h,
+        &[
+            "ident/run",
+            "ident/stand",
+            "ident/plot/thrust",
+            "ident/fit_table",
+            "ident/apply",
+            "ident/mixer_table",
+        ],
+        390.0,
+        "the Identification window at 390 x 844",
+    );
 }
 
 #[test]
@@ -347,16 +364,17 @@ fn the_robustness_window_fits_a_phone() {
         h.step();
     }
     assert!(h.state().narrow && h.state().robustness.open);
-    let widgets = &h.state().widgets;
-    for name in [
-        "robustness/from",
-        "robustness/step",
-        "robustness/progress",
-        "robustness/error",
-    ] {
-        assert!(widgets.contains_key(name), "{name} is drawn");
-    }
-    widgets_inside(&h, 390.0, "the Robustness window at 390 x 844");
+    drawn_and_inside(
+        &h,
+        &[
+            "robustness/from",
+            "robustness/step",
+            "robustness/progress",
+            "robustness/error",
+        ],
+        390.0,
+        "the Robustness window at 390 x 844",
+    );
     if let Some(l) = &mut h.state_mut().robustness.live {
         l.cancel();
     }
