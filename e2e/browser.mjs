@@ -638,7 +638,7 @@ async function runScreens(port) {
         const c = document.getElementById("the_canvas_id");
         return { width: c.width, height: c.height, css_width: c.clientWidth, css_height: c.clientHeight };
       });
-    return { context, page, state, waitState, tap, click, tapWidget, tapUntil, gesture, canvas };
+    return { context, page, state, waitState, click, tapWidget, tapUntil, gesture, canvas };
   };
   const inside = (s, width, height, what) => {
     const out = Object.entries(s.widgets).filter(([, r]) => r[0] < -0.5 || r[2] > width + 0.5);
