@@ -662,3 +662,25 @@ fn the_robustness_sweep_can_be_cancelled() {
     sliced.cancel();
     assert!(!sliced.running());
 }
+
+#[test]
+fn the_plots_variables_menu_adds_and_removes_lines() {
+    let mut h = harness(app());
+    h.run();
+    let plotted = |h: &Harness<'static, QmsApp>| h.state().state_json()["plotted"].clone();
+    assert_eq!(plotted(&h), serde_json::json!(["Z (m)", "ee z (m)"]));
+    // The 29 checkboxes are in the menu, not under the plot.
+    assert!(h.query_by_label("rotor 1 (rad/s)").is_none());
+    h.get_by_label_contains("variables (2 of 29)").click();
+    h.run();
+    h.get_by_label("rotor 1 (rad/s)").click();
+    h.run();
+    assert_eq!(
+        plotted(&h),
+        serde_json::json!(["Z (m)", "ee z (m)", "rotor 1 (rad/s)"])
+    );
+    assert!(h.query_by_label_contains("variables (3 of 29)").is_some());
+    h.get_by_label("none").click();
+    h.run();
+    assert_eq!(plotted(&h), serde_json::json!([]));
+}

@@ -11,6 +11,7 @@ pub mod capture;
 mod compare;
 mod controller_panel;
 mod controls;
+mod decimate;
 mod disturbances_panel;
 mod files;
 pub mod fonts;
@@ -59,6 +60,8 @@ pub struct QmsApp {
     wind_heading_deg: f64,
     plot_vars: [bool; PLOT_VARS.len()],
     plots_paused: bool,
+    /// The live plots' scale in the last frame, points of screen per unit of x and of y.
+    plots_scale: Option<[f64; 2]>,
     frozen: Option<Vec<(ControllerKind, Vec<crate::run::Sample>)>>,
     gain_channel: usize,
     view_channel: usize,
@@ -211,6 +214,7 @@ impl QmsApp {
             scene_instances: 0,
             plot_vars,
             plots_paused: false,
+            plots_scale: None,
             frozen: None,
             gain_channel: 2,
             view_channel: 2,

@@ -3,6 +3,7 @@
 // Drawing only: the platform's trigonometry is fine here (clippy.toml keeps it out of the core).
 #![allow(clippy::disallowed_methods)]
 
+use super::decimate::{TOLERANCE_PT, envelope, envelope_bucket, simplify};
 use super::*;
 
 /// A plottable variable: label and how to read (desired, actual) from a sample.
@@ -159,9 +160,19 @@ impl QmsApp {
                     v.history.window_s = window;
                 }
             }
-            for (k, v) in PLOT_VARS.iter().enumerate() {
-                ui.checkbox(&mut self.plot_vars[k], v.label);
-            }
+            let shown = self.plot_vars.iter().filter(|on| **on).count();
+            // Open until a click outside it: several variables are ticked in a row.
+            let (menu, _) = egui::containers::menu::MenuButton::new(format!(
+                "variables ({shown} of {})…",
+                PLOT_VARS.len()
+            ))
+            .config(
+                egui::containers::menu::MenuConfig::new()
+                    .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside),
+            )
+            .ui(ui, |ui| self.variables_menu(ui));
+            let menu = menu.on_hover_text("the variables the plots show");
+            self.widgets.insert("plots/variables".into(), menu.rect);
         });
         let events: Vec<f64> = self
             .session
@@ -185,56 +196,93 @@ impl QmsApp {
                 .map(|v| (v.kind, &*v.history.samples.make_contiguous()))
                 .collect(),
         };
-        let plot_vars = &self.plot_vars;
         // About a point per pixel of the plot's width: each run of `bucket` samples drawn as
         // its lowest and highest (the line's envelope is kept, spikes included).
         let longest = series.iter().map(|(_, s)| s.len()).max().unwrap_or(0);
-        let bucket = envelope_bucket(longest, ui.available_width());
-        Plot::new("live plots")
+        let size = ui.available_size();
+        let bucket = envelope_bucket(longest, size.x);
+        let mut lines: Vec<PlotLine> = Vec::new();
+        for (k, v) in PLOT_VARS.iter().enumerate() {
+            if !self.plot_vars[k] {
+                continue;
+            }
+            for (kind, samples) in &series {
+                let (name, colour) = if comparing {
+                    let [r, g, b] = kind.colour_rgb();
+                    (
+                        format!("{} {}", v.label, kind.name().to_uppercase()),
+                        Some(Color32::from_rgb(r, g, b)),
+                    )
+                } else {
+                    (v.label.to_owned(), None)
+                };
+                let actual = envelope(samples, |s| (v.read)(s).1, bucket);
+                lines.push(PlotLine {
+                    name: name.clone(),
+                    colour,
+                    dashed: false,
+                    points: actual,
+                });
+                // The desired line once (the focused vehicle's), except for roll and pitch:
+                // each controller's X/Y laws ask for their own.
+                let own_desired = v.label.starts_with("phi") || v.label.starts_with("theta (");
+                let focused = *kind == focused_kind;
+                if samples.first().is_some_and(|s| (v.read)(s).0.is_some())
+                    && (focused || own_desired)
+                {
+                    let desired = envelope(
+                        samples,
+                        |s| (v.read)(s).0.unwrap_or(f64::NAN),
+                        bucket * DESIRED_THINNING,
+                    );
+                    let colour = colour.map(|c| c.gamma_multiply(0.6));
+                    lines.push(PlotLine {
+                        name: format!("{name} desired"),
+                        colour,
+                        dashed: true,
+                        points: desired,
+                    });
+                }
+            }
+        }
+        // Each line without the points that change it by less than a fraction of a pixel, at
+        // the finer of two scales: the last frame's, and the view's size over the data's span
+        // (the plot shows at least the span, in at most the view: never coarser than it is).
+        let span = |axis: usize| {
+            let (lo, hi) = lines
+                .iter()
+                .flat_map(|l| l.points.iter())
+                .map(|p| p[axis])
+                .filter(|v| v.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(v), h.max(v))
+                });
+            hi - lo
+        };
+        let fitted = [f64::from(size.x) / span(0), f64::from(size.y) / span(1)];
+        let scale = [0, 1].map(|a| {
+            let last = self.plots_scale.map_or(0.0, |s| s[a]);
+            if fitted[a].is_finite() {
+                fitted[a].max(last)
+            } else {
+                last
+            }
+        });
+        let tolerance = TOLERANCE_PT / f64::from(ui.pixels_per_point().max(1.0));
+        let response = Plot::new("live plots")
             .legend(Legend::default())
             .x_axis_label("time (s)")
             .show(ui, |p| {
-                for (k, v) in PLOT_VARS.iter().enumerate() {
-                    if !plot_vars[k] {
-                        continue;
+                for l in lines {
+                    let points = simplify(&l.points, scale, tolerance);
+                    let mut line = Line::new(l.name, PlotPoints::from(points));
+                    if l.dashed {
+                        line = line.style(LineStyle::dashed_loose());
                     }
-                    for (kind, samples) in &series {
-                        let (name, colour) = if comparing {
-                            let [r, g, b] = kind.colour_rgb();
-                            (
-                                format!("{} {}", v.label, kind.name().to_uppercase()),
-                                Some(Color32::from_rgb(r, g, b)),
-                            )
-                        } else {
-                            (v.label.to_owned(), None)
-                        };
-                        let actual = PlotPoints::from(envelope(samples, |s| (v.read)(s).1, bucket));
-                        let mut line = Line::new(name.clone(), actual);
-                        if let Some(c) = colour {
-                            line = line.color(c);
-                        }
-                        p.line(line);
-                        // The desired line once (the focused vehicle's), except for roll and
-                        // pitch: each controller's X/Y laws ask for their own.
-                        let own_desired =
-                            v.label.starts_with("phi") || v.label.starts_with("theta (");
-                        let focused = *kind == focused_kind;
-                        if samples.first().is_some_and(|s| (v.read)(s).0.is_some())
-                            && (focused || own_desired)
-                        {
-                            let desired = PlotPoints::from(envelope(
-                                samples,
-                                |s| (v.read)(s).0.unwrap_or(f64::NAN),
-                                bucket * DESIRED_THINNING,
-                            ));
-                            let mut line = Line::new(format!("{name} desired"), desired)
-                                .style(LineStyle::dashed_loose());
-                            if let Some(c) = colour {
-                                line = line.color(c.gamma_multiply(0.6));
-                            }
-                            p.line(line);
-                        }
+                    if let Some(c) = l.colour {
+                        line = line.color(c);
                     }
+                    p.line(line);
                 }
                 for t in &events {
                     p.vline(VLine::new("payload event", *t));
@@ -247,6 +295,52 @@ impl QmsApp {
                     );
                 }
             });
+        let [sx, sy] = response.transform.dpos_dvalue();
+        self.plots_scale = Some([sx.abs(), sy.abs()]);
+    }
+}
+
+/// A line of the live plots, before it is simplified.
+struct PlotLine {
+    name: String,
+    colour: Option<Color32>,
+    dashed: bool,
+    /// Its envelope's points (time, value).
+    points: Vec<[f64; 2]>,
+}
+
+/// The groups of the variables menu: a heading and the range of [`PLOT_VARS`] under it.
+const VAR_GROUPS: [(&str, std::ops::Range<usize>); 4] = [
+    ("vehicle (body and arm)", 0..8),
+    ("end effector", 8..14),
+    ("actuators", 14..21),
+    ("payload, disturbances, sensors", 21..29),
+];
+
+impl QmsApp {
+    /// The variables menu: a checkbox per variable, in groups, and "none".
+    fn variables_menu(&mut self, ui: &mut egui::Ui) {
+        for (heading, range) in VAR_GROUPS {
+            ui.label(RichText::new(heading).strong());
+            for k in range {
+                let on = ui.checkbox(&mut self.plot_vars[k], PLOT_VARS[k].label);
+                self.widgets
+                    .insert(format!("plots/var/{}", PLOT_VARS[k].label), on.rect);
+            }
+            ui.separator();
+        }
+        if ui.button("none").clicked() {
+            self.plot_vars = [false; PLOT_VARS.len()];
+        }
+    }
+
+    /// The labels of the variables the plots show, in the menu's order.
+    pub(super) fn plotted_labels(&self) -> Vec<&'static str> {
+        PLOT_VARS
+            .iter()
+            .zip(self.plot_vars)
+            .filter_map(|(v, on)| on.then_some(v.label))
+            .collect()
     }
 }
 
@@ -256,112 +350,22 @@ impl QmsApp {
 /// to tessellate, the most of any shape in the frame.
 const DESIRED_THINNING: usize = 4;
 
-/// The run of samples [`envelope`] draws as two points, for `n` samples across `width_px`
-/// pixels: one point per pixel or so; 1 (every sample) when they are fewer.
-pub fn envelope_bucket(n: usize, width_px: f32) -> usize {
-    let width = f64::from(width_px.max(50.0));
-    ((2 * n) as f64 / width).ceil().max(1.0) as usize
-}
-
-/// The samples' values as plot points: every one when `bucket` is 1 or 2, else per run of
-/// `bucket` samples its lowest and its highest value, in time order (a non-finite value, a
-/// gap in the line, is kept as it is). The first and the last sample are always kept.
-pub fn envelope(
-    samples: &[crate::run::Sample],
-    read: impl Fn(&crate::run::Sample) -> f64,
-    bucket: usize,
-) -> Vec<[f64; 2]> {
-    if bucket <= 2 {
-        return samples.iter().map(|s| [s.time_s, read(s)]).collect();
-    }
-    let mut out = Vec::with_capacity(2 * samples.len() / bucket + 2);
-    for run in samples.chunks(bucket) {
-        let points = run.iter().map(|s| [s.time_s, read(s)]);
-        if let Some(gap) = points.clone().find(|p| !p[1].is_finite()) {
-            out.push(gap);
-            continue;
-        }
-        let lo = points.clone().min_by(|a, b| a[1].total_cmp(&b[1]));
-        let hi = points.clone().max_by(|a, b| a[1].total_cmp(&b[1]));
-        if let (Some(lo), Some(hi)) = (lo, hi) {
-            if lo[0] == hi[0] {
-                out.push(lo);
-            } else if lo[0] < hi[0] {
-                out.extend([lo, hi]);
-            } else {
-                out.extend([hi, lo]);
-            }
-        }
-    }
-    if let (Some(last), Some(s)) = (out.last(), samples.last())
-        && last[0] != s.time_s
-    {
-        out.push([s.time_s, read(s)]);
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// A sample of the paper scenario, its time and Z replaced.
-    fn samples(values: &[f64]) -> Vec<crate::run::Sample> {
-        let mut session = Session::new(Scenario::paper());
-        for _ in 0..40 {
-            session.step_once();
-        }
-        let one = *session
-            .history
-            .samples
-            .back()
-            .expect("a sample every 20 ms");
-        values
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                let mut s = one;
-                s.time_s = i as f64 * 0.02;
-                s.q[2] = *v;
-                s
-            })
-            .collect()
-    }
-
     #[test]
-    fn the_envelope_keeps_each_runs_extremes_in_time_order_and_the_last_sample() {
-        // A spike in one sample of 1500 survives the thinning.
-        let mut values: Vec<f64> = (0..1500).map(|i| (i as f64 * 0.01).sin()).collect();
-        values[777] = 9.0;
-        let s = samples(&values);
-        let bucket = envelope_bucket(s.len(), 700.0);
-        assert_eq!(bucket, 5);
-        let e = envelope(&s, |x| x.q[2], bucket);
-        assert!(e.len() <= 2 * 1500 / bucket + 1, "{} points", e.len());
-        assert!(e.iter().any(|p| p[1] == 9.0), "the spike is kept");
-        assert!(e.windows(2).all(|w| w[0][0] < w[1][0]), "time increases");
-        assert_eq!(e.last().unwrap()[0], s.last().unwrap().time_s);
-        let (lo, hi) = values
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
-        let (elo, ehi) = e
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
-        assert_eq!((elo, ehi), (lo, hi));
-        // A flat run: its first and last sample (the first lowest, the last highest).
-        let flat = envelope(&samples(&[1.0; 10]), |x| x.q[2], 5);
-        assert_eq!(flat.len(), 4);
-        assert!(flat.windows(2).all(|w| w[0][0] < w[1][0]));
-        // Few samples: every one.
-        let few = samples(&values[..300]);
-        assert_eq!(
-            envelope(&few, |x| x.q[2], envelope_bucket(300, 700.0)).len(),
-            300
-        );
-        // A gap (NaN: no desired value) stays a gap.
-        let mut gap = values.clone();
-        gap[40] = f64::NAN;
-        let e = envelope(&samples(&gap), |x| x.q[2], 5);
-        assert!(e.iter().any(|p| p[1].is_nan()));
+    fn the_menus_groups_hold_every_variable_once_in_order() {
+        let mut next = 0;
+        for (heading, range) in VAR_GROUPS {
+            assert_eq!(range.start, next, "{heading}");
+            assert!(!range.is_empty(), "{heading}");
+            next = range.end;
+        }
+        assert_eq!(next, PLOT_VARS.len());
+        // The groups' contents, by their labels.
+        assert_eq!(PLOT_VARS[VAR_GROUPS[1].1.start].label, "ee x (m)");
+        assert_eq!(PLOT_VARS[VAR_GROUPS[2].1.start].label, "rotor 1 (rad/s)");
+        assert_eq!(PLOT_VARS[VAR_GROUPS[3].1.start].label, "payload (kg)");
     }
 }
