@@ -132,16 +132,20 @@ impl QmsApp {
             ControllerState::Ric(_) => {
                 ui.label("RIC internal-loop compensation u_k");
                 let c = self.view_channel;
-                let pts: PlotPoints = self
-                    .session
-                    .history
-                    .samples
-                    .iter()
-                    .map(|s| [s.time_s, s.compensation[c]])
-                    .collect();
-                Plot::new("compensation")
+                // Thinned as the live plots are (`decimate`).
+                let samples = self.session.history.samples.make_contiguous();
+                let width = ui.available_width();
+                let bucket = decimate::envelope_bucket(samples.len(), width);
+                let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
+                let scale = self
+                    .compensation_scale
+                    .of(std::iter::once(points.as_slice()), [width, 160.0]);
+                let points =
+                    decimate::simplify(&points, scale, decimate::tolerance(ui.pixels_per_point()));
+                let response = Plot::new("compensation")
                     .height(160.0)
-                    .show(ui, |p| p.line(Line::new("u_k", pts)));
+                    .show(ui, |p| p.line(Line::new("u_k", PlotPoints::from(points))));
+                self.compensation_scale.remember(&response.transform);
             }
             ControllerState::Fuzzy(ch) => {
                 ui.label(format!(

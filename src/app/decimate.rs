@@ -8,6 +8,53 @@
 /// line is 1.5 points wide and anti-aliased: a fifth of a point is not visible.
 pub const TOLERANCE_PT: f64 = 0.2;
 
+/// The scale lines are simplified at, for one plot: the finer of the plot's in its last frame
+/// and the one that fits the lines' span into the space the plot may take (the plot shows at
+/// least their span, in at most that space: never coarser than the plot's own).
+#[derive(Debug, Default, Clone, Copy)]
+pub struct PlotScale {
+    /// Points of screen per unit of x and of y in the last frame.
+    last: Option<[f64; 2]>,
+}
+
+impl PlotScale {
+    /// The scale for `lines` (time, value) in a plot of at most `size` points.
+    pub fn of<'a>(
+        &self,
+        lines: impl Iterator<Item = &'a [[f64; 2]]> + Clone,
+        size: [f32; 2],
+    ) -> [f64; 2] {
+        [0, 1].map(|axis| {
+            let (lo, hi) = lines
+                .clone()
+                .flatten()
+                .map(|p| p[axis])
+                .filter(|v| v.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(v), h.max(v))
+                });
+            let fitted = f64::from(size[axis]) / (hi - lo);
+            let last = self.last.map_or(0.0, |s| s[axis]);
+            if fitted.is_finite() {
+                fitted.max(last)
+            } else {
+                last
+            }
+        })
+    }
+
+    /// Remembers the plot's scale in this frame.
+    pub fn remember(&mut self, transform: &egui_plot::PlotTransform) {
+        let [x, y] = transform.dpos_dvalue();
+        self.last = Some([x.abs(), y.abs()]);
+    }
+}
+
+/// The tolerance [`simplify`] takes, in the plot's points, for `pixels_per_point`.
+pub fn tolerance(pixels_per_point: f32) -> f64 {
+    TOLERANCE_PT / f64::from(pixels_per_point.max(1.0))
+}
+
 /// The run of samples [`envelope`] draws as two points, for `n` samples across `width_px`
 /// pixels: one point per pixel or so; 1 (every sample) when they are fewer.
 pub fn envelope_bucket(n: usize, width_px: f32) -> usize {

@@ -60,8 +60,9 @@ pub struct QmsApp {
     wind_heading_deg: f64,
     plot_vars: [bool; PLOT_VARS.len()],
     plots_paused: bool,
-    /// The live plots' scale in the last frame, points of screen per unit of x and of y.
-    plots_scale: Option<[f64; 2]>,
+    /// The scales the live plots and the compensation plot simplify their lines at.
+    plots_scale: decimate::PlotScale,
+    compensation_scale: decimate::PlotScale,
     frozen: Option<Vec<(ControllerKind, Vec<crate::run::Sample>)>>,
     gain_channel: usize,
     view_channel: usize,
@@ -214,7 +215,8 @@ impl QmsApp {
             scene_instances: 0,
             plot_vars,
             plots_paused: false,
-            plots_scale: None,
+            plots_scale: Default::default(),
+            compensation_scale: Default::default(),
             frozen: None,
             gain_channel: 2,
             view_channel: 2,

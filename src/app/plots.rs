@@ -3,7 +3,7 @@
 // Drawing only: the platform's trigonometry is fine here (clippy.toml keeps it out of the core).
 #![allow(clippy::disallowed_methods)]
 
-use super::decimate::{TOLERANCE_PT, envelope, envelope_bucket, simplify};
+use super::decimate::{self, envelope, envelope_bucket, simplify};
 use super::*;
 
 /// A plottable variable: label and how to read (desired, actual) from a sample.
@@ -245,30 +245,11 @@ impl QmsApp {
                 }
             }
         }
-        // Each line without the points that change it by less than a fraction of a pixel, at
-        // the finer of two scales: the last frame's, and the view's size over the data's span
-        // (the plot shows at least the span, in at most the view: never coarser than it is).
-        let span = |axis: usize| {
-            let (lo, hi) = lines
-                .iter()
-                .flat_map(|l| l.points.iter())
-                .map(|p| p[axis])
-                .filter(|v| v.is_finite())
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                    (l.min(v), h.max(v))
-                });
-            hi - lo
-        };
-        let fitted = [f64::from(size.x) / span(0), f64::from(size.y) / span(1)];
-        let scale = [0, 1].map(|a| {
-            let last = self.plots_scale.map_or(0.0, |s| s[a]);
-            if fitted[a].is_finite() {
-                fitted[a].max(last)
-            } else {
-                last
-            }
-        });
-        let tolerance = TOLERANCE_PT / f64::from(ui.pixels_per_point().max(1.0));
+        // Each line without the points that change it by less than a fraction of a pixel.
+        let scale = self
+            .plots_scale
+            .of(lines.iter().map(|l| l.points.as_slice()), size.into());
+        let tolerance = decimate::tolerance(ui.pixels_per_point());
         let response = Plot::new("live plots")
             .legend(Legend::default())
             .x_axis_label("time (s)")
@@ -295,8 +276,7 @@ impl QmsApp {
                     );
                 }
             });
-        let [sx, sy] = response.transform.dpos_dvalue();
-        self.plots_scale = Some([sx.abs(), sy.abs()]);
+        self.plots_scale.remember(&response.transform);
     }
 }
 
