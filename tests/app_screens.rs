@@ -312,9 +312,10 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
             "{name} at {s:?} outside {view:?}"
         );
     }
-    // Close: the body and the payload span a good part of the view's height.
+    // Close: the body and the payload span a good part of the view's height (the framing
+    // also holds where the plan flies, 1.8 m away).
     assert!(
-        (payload.y - body.y).abs() > 0.25 * view.height(),
+        (payload.y - body.y).abs() > 0.15 * view.height(),
         "body {body:?} payload {payload:?} in {view:?}"
     );
     // Follow: the camera looks between the body and the gripper as the vehicle moves.
@@ -331,6 +332,30 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
         (t[2] - 0.5 * (q[2] + ee[2])).abs() < 0.05,
         "{t:?} {q:?} {ee:?}"
     );
+}
+
+#[test]
+fn the_default_camera_keeps_the_vehicle_in_view_through_the_paper_scenario() {
+    let mut h = harness(app());
+    h.run();
+    // The paper scenario picks at 15 s and places 1.8 m away by 60 s; the camera stays put.
+    for t in [15.0, 30.0, 45.0, 60.0] {
+        while h.state().session.time_s() < t {
+            h.state_mut().session.step_once();
+        }
+        h.run();
+        let app = h.state();
+        let view = app.view_rect.unwrap();
+        for (name, s) in [
+            ("body", app.body_screen.unwrap()),
+            ("gripper", app.ee_screen.unwrap()),
+        ] {
+            assert!(
+                view.shrink(10.0).contains(s),
+                "{name} at {s:?} outside {view:?} at {t} s"
+            );
+        }
+    }
 }
 
 #[test]

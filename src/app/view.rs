@@ -17,6 +17,13 @@ impl QmsApp {
             points.push(v.sim.ee_actual(&v.state).position);
             let p = v.payload.position_world_m;
             points.push([p.x, p.y, p.z]);
+            // Where the plan flies the body, and the arm's reach below it there (the paper
+            // scenario places the payload 1.8 m from where it starts).
+            let reach = v.sim.plant.reach_m();
+            for goal in v.sim.plan.segments.iter().map(|s| s.to) {
+                points.push([goal[0], goal[1], goal[2]]);
+                points.push([goal[0], goal[1], goal[2] - reach]);
+            }
         }
         points
     }
