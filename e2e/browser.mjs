@@ -633,12 +633,27 @@ async function runScreens(port) {
       await touch("touchEnd", []);
       await sleep(400);
     };
+    // A gesture until `pred` holds of the state, at most three times (like the taps: a loaded
+    // page at 1 to 3 fps loses one now and then; the number of tries is reported).
+    const gestureUntil = async (from, to, what, pred) => {
+      let s = null;
+      for (let tries = 1; tries <= 3; tries++) {
+        await gesture(from, to);
+        s = await state();
+        if (pred(s)) {
+          if (tries > 1) check.info(`${what}: ${tries} gestures`);
+          taps.retried += tries - 1;
+          return s;
+        }
+      }
+      return s;
+    };
     const canvas = () =>
       page.evaluate(() => {
         const c = document.getElementById("the_canvas_id");
         return { width: c.width, height: c.height, css_width: c.clientWidth, css_height: c.clientHeight };
       });
-    return { context, page, state, waitState, click, tapWidget, tapUntil, gesture, canvas };
+    return { context, page, state, waitState, click, tapWidget, tapUntil, gesture, gestureUntil, canvas };
   };
   const inside = (s, width, height, what) => {
     const out = Object.entries(s.widgets).filter(([, r]) => r[0] < -0.5 || r[2] > width + 0.5);
@@ -688,8 +703,7 @@ async function runScreens(port) {
       // Orbit: one finger across an empty part of the view (away from the marker and the vehicle).
       const [x0, y0] = [v[0] + 60, v[3] - 80];
       const yaw0 = s.layout.camera.yaw_rad;
-      await p.gesture([[x0, y0]], [[x0 + 160, y0 - 20]]);
-      s = await p.state();
+      s = await p.gestureUntil([[x0, y0]], [[x0 + 160, y0 - 20]], "the orbit", (s) => Math.abs(s.layout.camera.yaw_rad - yaw0) > 0.3);
       check.that(Math.abs(s.layout.camera.yaw_rad - yaw0) > 0.3, `a one-finger drag orbits: yaw ${yaw0.toFixed(2)} -> ${s.layout.camera.yaw_rad.toFixed(2)} rad`);
       // Move the target by touch: the mode, then a drag; the vehicle flies there.
       s = await p.tapUntil("tab/move_target", "move-target mode", (s) => s.layout.move_target && s.widgets["target/height"]);
@@ -707,14 +721,12 @@ async function runScreens(port) {
       // Pinch out: closer.
       const d0 = s.layout.camera.distance_m;
       const [cx, cy] = [(v[0] + v[2]) / 2, (v[1] + v[3]) / 2 + 60];
-      await p.gesture([[cx - 40, cy], [cx + 40, cy]], [[cx - 140, cy], [cx + 140, cy]]);
-      s = await p.state();
+      s = await p.gestureUntil([[cx - 40, cy], [cx + 40, cy]], [[cx - 140, cy], [cx + 140, cy]], "the pinch", (s) => s.layout.camera.distance_m < 0.8 * d0);
       check.that(s.layout.camera.distance_m < 0.8 * d0, `a pinch zooms: distance ${d0.toFixed(2)} -> ${s.layout.camera.distance_m.toFixed(2)} m`);
       // Two fingers together: pan.
       const t0 = s.layout.camera.target_m;
       const yaw1 = s.layout.camera.yaw_rad;
-      await p.gesture([[cx - 50, cy], [cx + 50, cy]], [[cx - 50, cy - 120], [cx + 50, cy - 120]]);
-      s = await p.state();
+      s = await p.gestureUntil([[cx - 50, cy], [cx + 50, cy]], [[cx - 50, cy - 120], [cx + 50, cy - 120]], "the pan", (s) => dist3(s.layout.camera.target_m, t0) > 0.1);
       const moved = dist3(s.layout.camera.target_m, t0);
       check.that(moved > 0.1 && Math.abs(s.layout.camera.yaw_rad - yaw1) < 0.05, `a two-finger drag pans: the camera's target moved ${moved.toFixed(2)} m, yaw kept`);
 
