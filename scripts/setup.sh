@@ -81,8 +81,14 @@ web_tools() {
     echo "wasm-bindgen-cli $wb present"
   fi
   if [ "$(trunk --version 2>/dev/null)" != "trunk $TRUNK_VERSION" ]; then
-    echo "installing trunk $TRUNK_VERSION (about 8 minutes on 2 cores)"
-    cargo install --quiet --locked trunk --version "$TRUNK_VERSION" --force
+    echo "installing trunk $TRUNK_VERSION (about 4 minutes on 2 cores)"
+    # Unoptimized: trunk's own release profile (opt-level 3, fat LTO, one codegen unit) took
+    # 8.7 minutes to build here, this 3.5; trunk only runs cargo, wasm-bindgen and wasm-opt and
+    # copies files, and `trunk build --release` took the same time with either (106 and 117 s,
+    # wasm-opt's 50+ s included) and wrote the same bytes.
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=0 CARGO_PROFILE_RELEASE_LTO=false \
+      CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+      cargo install --quiet --locked trunk --version "$TRUNK_VERSION" --force
   else
     echo "trunk $TRUNK_VERSION present"
   fi
