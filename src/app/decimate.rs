@@ -155,54 +155,48 @@ fn simplify_run(run: &[[f64; 2]], scale: [f64; 2], tolerance: f64, out: &mut Vec
     let mut reach2 = 0.0_f64;
     let mut k = 1;
     loop {
-        if k == run.len() {
-            if end > anchor && end + 1 < run.len() {
-                // The points after the last inside start a segment of their own.
-                anchor = end;
-                out.push(run[anchor]);
-                cone = None;
-                reach2 = 0.0;
-                k = anchor + 1;
+        if k < run.len() {
+            let d = [
+                (run[k][0] - run[anchor][0]) * scale[0],
+                (run[k][1] - run[anchor][1]) * scale[1],
+            ];
+            let r2 = d[0] * d[0] + d[1] * d[1];
+            if r2 <= tolerance * tolerance {
+                // Any line from the anchor passes this near it.
+                k += 1;
                 continue;
             }
+            let inside = cone.is_none_or(|(lo, hi)| cross(lo, d) >= 0.0 && cross(d, hi) >= 0.0);
+            if inside && r2 >= reach2 {
+                // The two directions that pass `tolerance` from this point: d turned by the
+                // angle whose sine is tolerance / |d|, either way (both times |d|: only the
+                // direction matters).
+                let (s, c) = (tolerance, (r2 - tolerance * tolerance).sqrt());
+                let lo_k = [c * d[0] + s * d[1], -s * d[0] + c * d[1]];
+                let hi_k = [c * d[0] - s * d[1], s * d[0] + c * d[1]];
+                cone = Some(match cone {
+                    None => (lo_k, hi_k),
+                    Some((lo, hi)) => (
+                        if cross(lo, lo_k) > 0.0 { lo_k } else { lo },
+                        if cross(hi_k, hi) > 0.0 { hi_k } else { hi },
+                    ),
+                });
+                reach2 = reach2.max(r2);
+                end = k;
+                k += 1;
+                continue;
+            }
+        } else if !(end > anchor && end + 1 < run.len()) {
             break;
         }
-        let d = [
-            (run[k][0] - run[anchor][0]) * scale[0],
-            (run[k][1] - run[anchor][1]) * scale[1],
-        ];
-        let r2 = d[0] * d[0] + d[1] * d[1];
-        if r2 <= tolerance * tolerance {
-            // Any line from the anchor passes this near it.
-            k += 1;
-            continue;
-        }
-        let inside = cone.is_none_or(|(lo, hi)| cross(lo, d) >= 0.0 && cross(d, hi) >= 0.0);
-        if !(inside && r2 >= reach2) {
-            // The segment ends at the last point inside; the points after it start again.
-            anchor = end;
-            out.push(run[anchor]);
-            cone = None;
-            reach2 = 0.0;
-            k = anchor + 1;
-            continue;
-        }
-        // The two directions that pass `tolerance` from this point: d turned by the angle
-        // whose sine is tolerance / |d|, either way (both times |d|: only the direction
-        // matters).
-        let (s, c) = (tolerance, (r2 - tolerance * tolerance).sqrt());
-        let lo_k = [c * d[0] + s * d[1], -s * d[0] + c * d[1]];
-        let hi_k = [c * d[0] - s * d[1], s * d[0] + c * d[1]];
-        cone = Some(match cone {
-            None => (lo_k, hi_k),
-            Some((lo, hi)) => (
-                if cross(lo, lo_k) > 0.0 { lo_k } else { lo },
-                if cross(hi_k, hi) > 0.0 { hi_k } else { hi },
-            ),
-        });
-        reach2 = reach2.max(r2);
-        end = k;
-        k += 1;
+        // The segment ends at the last point inside (a point outside the cone or nearer than
+        // one inside it, or the run's end with points after the last inside); the points
+        // after it start a segment of their own.
+        anchor = end;
+        out.push(run[anchor]);
+        cone = None;
+        reach2 = 0.0;
+        k = anchor + 1;
     }
     if anchor + 1 < run.len() {
         out.push(run[run.len() - 1]);
