@@ -599,21 +599,30 @@ async function runScreens(port) {
     // A tap (or `press`) on a widget until `pred` holds of the state, at most six times (a
     // software-rendered page at 1 to 4 fps drops a tap now and then: CI's runs needed up to
     // three; the number of tries is reported).
-    const tapUntil = async (widget, what, pred, press = tap) => {
-      for (let tries = 1; tries <= 6; tries++) {
-        await tapWidget(widget, press);
+    // `act` until `pred` holds of the state (read for `waitMs` after each, at least once), at
+    // most `times` (a loaded page at 1 to 3 fps loses a tap or a gesture now and then); the
+    // tries after the first are reported and counted. The state that held, or null.
+    const actUntil = async (times, act, what, unit, pred, waitMs) => {
+      for (let tries = 1; tries <= times; tries++) {
+        await act();
         const t0 = Date.now();
-        while (Date.now() - t0 < 4000) {
+        for (;;) {
           const s = await state();
           if (s && pred(s)) {
-            if (tries > 1) check.info(`${what}: ${tries} taps`);
+            if (tries > 1) check.info(`${what}: ${tries} ${unit}`);
             taps.retried += tries - 1;
             return s;
           }
+          if (Date.now() - t0 >= waitMs) break;
           await sleep(100);
         }
       }
-      throw new Error(`${name}: six presses on ${widget} and still not ${what}`);
+      return null;
+    };
+    const tapUntil = async (widget, what, pred, press = tap) => {
+      const s = await actUntil(6, () => tapWidget(widget, press), what, "taps", pred, 4000);
+      if (!s) throw new Error(`${name}: six presses on ${widget} and still not ${what}`);
+      return s;
     };
     // A gesture: every finger from its start to its end in `steps` moves.
     // The first move waits until a frame has seen the press: moves that reach egui in the
@@ -633,21 +642,10 @@ async function runScreens(port) {
       await touch("touchEnd", []);
       await sleep(400);
     };
-    // A gesture until `pred` holds of the state, at most three times (like the taps: a loaded
-    // page at 1 to 3 fps loses one now and then; the number of tries is reported).
-    const gestureUntil = async (from, to, what, pred) => {
-      let s = null;
-      for (let tries = 1; tries <= 3; tries++) {
-        await gesture(from, to);
-        s = await state();
-        if (pred(s)) {
-          if (tries > 1) check.info(`${what}: ${tries} gestures`);
-          taps.retried += tries - 1;
-          return s;
-        }
-      }
-      return s;
-    };
+    // A gesture until `pred` holds, at most three times; the last state either way (the
+    // caller's check reports it).
+    const gestureUntil = async (from, to, what, pred) =>
+      (await actUntil(3, () => gesture(from, to), what, "gestures", pred, 0)) ?? (await state());
     const canvas = () =>
       page.evaluate(() => {
         const c = document.getElementById("the_canvas_id");
