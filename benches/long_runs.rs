@@ -28,15 +28,7 @@ fn benches(c: &mut Criterion) {
         group.bench_function(format!("{moves}_moves"), |b| {
             b.iter(|| {
                 let mut acc = MetricsAccumulator::new(&sc);
-                let out = run_from(
-                    &sim,
-                    black_box(start.clone()),
-                    steps,
-                    sc.log_every(),
-                    kind,
-                    false,
-                    &mut acc,
-                );
+                let out = run_from(&sim, black_box(start.clone()), steps, false, &mut acc);
                 assert!(out.status.is_running());
                 acc.samples()
             })

@@ -13,7 +13,7 @@ fn benches(c: &mut Criterion) {
     for kind in ControllerKind::ALL {
         let sim = sc.simulation(kind, None);
         group.bench_function(kind.name(), |b| {
-            b.iter(|| qms::run::run(black_box(&sc), kind, &sim, false))
+            b.iter(|| qms::run::run(black_box(&sim), false))
         });
     }
     group.finish();

@@ -17,7 +17,7 @@ fn benches(c: &mut Criterion) {
     for kind in ControllerKind::ALL {
         let sim = sc.simulation(kind, None);
         group.bench_function(kind.name(), |b| {
-            b.iter(|| run_with_metrics(black_box(&sc), kind, &sim))
+            b.iter(|| run_with_metrics(black_box(&sc), &sim))
         });
     }
     group.finish();

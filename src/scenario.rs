@@ -746,6 +746,9 @@ impl Scenario {
             plant_dt_s: rates.plant_dt_s,
             control_every: (period / rates.plant_dt_s).round() as u64,
             disturbances: self.disturbances.clone(),
+            start: self.start_state(),
+            total_steps: self.total_steps(),
+            log_every: self.log_every(),
         }
     }
 

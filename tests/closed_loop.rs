@@ -18,7 +18,7 @@ fn paper_run(kind: ControllerKind) -> &'static (RunRecord, RunMetrics) {
     cell.get_or_init(|| {
         let sc = Scenario::paper();
         let sim = sc.simulation(kind, None);
-        let rec = run(&sc, kind, &sim, false);
+        let rec = run(&sim, false);
         let m = metrics(&sc, &rec);
         (rec, m)
     })
@@ -110,8 +110,8 @@ fn the_same_scenario_gives_the_same_csv_bytes() {
     short.events.truncate(1);
     let sc = Scenario::check(short).unwrap();
     for kind in [ControllerKind::Ric, ControllerKind::Fmrlc] {
-        let a = to_csv(&run(&sc, kind, &sc.simulation(kind, None), true));
-        let b = to_csv(&run(&sc, kind, &sc.simulation(kind, None), false));
+        let a = to_csv(&run(&sc.simulation(kind, None), true));
+        let b = to_csv(&run(&sc.simulation(kind, None), false));
         assert_eq!(a, b);
         assert!(a.lines().count() > 2000);
     }
@@ -136,12 +136,7 @@ fn joint_saturation_fraction(rec: &RunRecord) -> f64 {
 fn literal_table2_joint_gains_chatter_at_the_servo_limits() {
     // The default joint gains are Table 2 rescaled to the links' inertia (RicConfig::table2).
     let sc = short_scenario("");
-    let rec = run(
-        &sc,
-        ControllerKind::Ric,
-        &sc.simulation(ControllerKind::Ric, None),
-        false,
-    );
+    let rec = run(&sc.simulation(ControllerKind::Ric, None), false);
     assert_eq!(rec.status, SimStatus::Running);
     assert!(joint_saturation_fraction(&rec) < 0.01);
     // Table 2 literally (tau_c = 0.1 kg m^2 on links of 0.0016 and 0.00027 kg m^2): the
@@ -155,12 +150,7 @@ fn literal_table2_joint_gains_chatter_at_the_servo_limits() {
         );
     }
     let sc = short_scenario(&extra);
-    let rec = run(
-        &sc,
-        ControllerKind::Ric,
-        &sc.simulation(ControllerKind::Ric, None),
-        false,
-    );
+    let rec = run(&sc.simulation(ControllerKind::Ric, None), false);
     let f = joint_saturation_fraction(&rec);
     assert!(
         f > 0.5,
@@ -172,12 +162,7 @@ fn literal_table2_joint_gains_chatter_at_the_servo_limits() {
 #[test]
 fn destabilizing_gains_end_in_a_clear_stopped_state() {
     let sc = short_scenario("[ric.phi]\nkp = 3000.0\nkd = 0.0\nkp_i = 3000.0\nkd_i = 0.0\n");
-    let rec = run(
-        &sc,
-        ControllerKind::Ric,
-        &sc.simulation(ControllerKind::Ric, None),
-        false,
-    );
+    let rec = run(&sc.simulation(ControllerKind::Ric, None), false);
     match &rec.status {
         SimStatus::Crashed { reason, .. } | SimStatus::Diverged { reason, .. } => {
             assert!(!reason.is_empty())

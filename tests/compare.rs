@@ -162,18 +162,11 @@ fn the_scoreboard_is_qms_runs_metrics_for_the_same_window() {
         s.step_once();
     }
     for v in &s.vehicles {
-        let sim = sc.simulation(v.kind, None);
+        let mut sim = sc.simulation(v.kind, None);
+        sim.log_every = 20;
         let mut samples: Vec<Sample> = Vec::new();
         let mut keep = |x: &Sample, _: &[EventRecord]| samples.push(*x);
-        let outcome = run_from(
-            &sim,
-            sim.initial_state(sc.start_state()),
-            30_000,
-            20,
-            v.kind,
-            false,
-            &mut keep,
-        );
+        let outcome = run_from(&sim, sim.initial(), 30_000, false, &mut keep);
         let window: Vec<Sample> = v.history.samples.iter().copied().collect();
         // The window holds the last 30 s: the headless run's samples from its first instant.
         let samples: Vec<Sample> = samples

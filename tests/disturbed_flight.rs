@@ -27,7 +27,7 @@ fn windy(extra: &str) -> Scenario {
 fn constant_wind_at_hover_balances_drag_thrust_and_weight() {
     let sc = windy("");
     let sim = sc.simulation(ControllerKind::Ric, None);
-    let rec = run(&sc, ControllerKind::Ric, &sim, false);
+    let rec = run(&sim, false);
     assert!(rec.status.is_running(), "{:?}", rec.status);
     let last = rec.samples.last().unwrap();
     let q = last.q;
@@ -87,7 +87,7 @@ fn constant_wind_at_hover_balances_drag_thrust_and_weight() {
 fn csv_of(sc: &Scenario, kind: ControllerKind) -> String {
     let sim = sc.simulation(kind, None);
     let mut csv = CsvRecorder::with_air_columns(Vec::new(), true);
-    run_with(sc, kind, &sim, false, &mut csv);
+    run_with(&sim, false, &mut csv);
     String::from_utf8(csv.finish().unwrap()).unwrap()
 }
 
@@ -123,7 +123,7 @@ fn a_disturbed_run_streams_the_stored_runs_bytes() {
     );
     for kind in [ControllerKind::Ric, ControllerKind::Fmrlc] {
         let sim = sc.simulation(kind, None);
-        let stored = run(&sc, kind, &sim, false);
+        let stored = run(&sim, false);
         let mut csv = CsvRecorder::with_air_columns(Vec::new(), true);
         for s in &stored.samples {
             csv.record(s, &stored.events);
@@ -188,7 +188,7 @@ fn the_undisturbed_paper_scenario_keeps_its_reference_trajectory() {
     let sc = Scenario::paper();
     let mut rows = reference.lines().skip(1);
     for kind in ControllerKind::ALL {
-        let rec = run(&sc, kind, &sc.simulation(kind, None), false);
+        let rec = run(&sc.simulation(kind, None), false);
         let mut worst = 0.0f64;
         for s in rec.samples.iter().filter(|s| {
             let k = (s.time_s * 100.0).round() as i64;

@@ -14,7 +14,7 @@ use qms::plant::{Air, Plant, PlantInput, PlantState};
 use qms::rotors::RotorModel;
 use qms::run::{metrics, run};
 use qms::scenario::Scenario;
-use qms::simulation::Simulation;
+use qms::simulation::{EventRecord, Sample, Simulation};
 
 fn scenario(extra: &str) -> Scenario {
     Scenario::from_toml_str(&format!("duration_s = 30.0\n{extra}"), None).unwrap()
@@ -51,10 +51,7 @@ fn a_fault_at_a_time_changes_nothing_before_it_and_the_mixer_does_not_know() {
         faulty.simulation(ControllerKind::Ric, None),
     );
     assert_eq!(a.mixer, b.mixer);
-    let (ra, rb) = (
-        run(&clean, ControllerKind::Ric, &a, false),
-        run(&faulty, ControllerKind::Ric, &b, false),
-    );
+    let (ra, rb) = (run(&a, false), run(&b, false));
     let mut after = 0;
     for (sa, sb) in ra.samples.iter().zip(&rb.samples) {
         if sb.time_s < 20.0 {
@@ -80,7 +77,7 @@ fn a_total_rotor_failure_ends_in_a_clear_stopped_state() {
         let sc =
             scenario("[[disturbances.faults]]\nrotor = 3\neffectiveness = 0.0\nstart_s = 5.0\n");
         let sim = sc.simulation(kind, None);
-        let rec = run(&sc, kind, &sim, false);
+        let rec = run(&sim, false);
         let status = &rec.status;
         assert!(!status.is_running(), "{kind:?}: {status:?}");
         let text = format!("{status:?}");
@@ -95,29 +92,31 @@ fn a_total_rotor_failure_ends_in_a_clear_stopped_state() {
     }
 }
 
-/// Step a closed loop by hand and keep the true states: `(time, q, dq)` after every step.
+/// Fly a closed loop step by step and keep the true states, `q` after every step, and what
+/// the controller saw in each step (NaN where it did not run).
 fn fly(sim: &Simulation, s0: PlantState, steps: usize) -> (Vec<[f64; 8]>, Vec<[f64; 8]>) {
     let mut st = sim.initial_state(s0);
     let mut truth = vec![st.plant.q];
     let mut seen = Vec::new();
     for _ in 0..steps {
-        sim.fire_events(&mut st);
-        if sim.control_due(&st) {
-            sim.control(&mut st);
-            seen.push(sim.measured(&st).0);
+        let before = st.clone();
+        let controlled = st.steps.is_multiple_of(sim.control_every);
+        sim.step(&mut st, None, &mut |_: &Sample, _: &[EventRecord]| {});
+        seen.push(if controlled {
+            sim.measured(&st).0
         } else {
-            seen.push([f64::NAN; 8]);
-        }
-        // The plant's own step with the same input and air gives the same true state: the
-        // noise never reaches the plant.
-        let mut check = st.plant.clone();
-        let air = sim.air(&st);
+            [f64::NAN; 8]
+        });
+        // The plant's own step from where this one started (these scenarios have no payload
+        // events), with the commands the step held and its air, gives the same true state:
+        // the noise never reaches the plant.
+        let mut check = before.plant.clone();
+        let air = sim.air(&before);
         let input = PlantInput {
             rotor_speed_commands_rad_s: st.mixer_output.speeds_rad_s,
             joint_torques_nm: st.output.joint_torques_nm,
         };
         sim.plant.step_in(&mut check, &input, &air, sim.plant_dt_s);
-        sim.advance(&mut st);
         assert_eq!(check, st.plant);
         truth.push(st.plant.q);
     }
@@ -301,7 +300,7 @@ fn the_controller_told_the_payload_sags_less_at_the_pick() {
     let sag = |text: &str| {
         let sc = Scenario::from_toml_str(text, None).unwrap();
         let sim = sc.simulation(ControllerKind::Ric, None);
-        let rec = run(&sc, ControllerKind::Ric, &sim, false);
+        let rec = run(&sim, false);
         let m = metrics(&sc, &rec);
         m.channels[2].peak_after_pick.unwrap().abs()
     };
@@ -334,7 +333,7 @@ fn a_heavier_plant_keeps_the_controllers_nominal_mass() {
             < 1e-12
     );
     // It still flies, lower at first (more weight than the feed-forward holds).
-    let rec = run(&sc, ControllerKind::Ric, &sim, false);
+    let rec = run(&sim, false);
     assert!(rec.status.is_running());
 }
 

@@ -242,7 +242,7 @@ proptest! {
             moves.into_iter().map(|(d, (x, y, z), yaw)| (d, [x, y, z], yaw)).collect();
         let sc = random_scenario(&moves, pick_s, pick_s + place_gap);
         let kind = ControllerKind::ALL[controller];
-        let record = run(&sc, kind, &sc.simulation(kind, None), false);
+        let record = run(&sc.simulation(kind, None), false);
         let online = flatten(&metrics(&sc, &record));
         let reference = stored_sample_metrics(&sc, &record);
         prop_assert_eq!(online.len(), reference.len());
@@ -272,9 +272,9 @@ fn streamed_csv_equals_the_stored_runs_csv() {
     ] {
         for kind in kinds {
             let sim = sc.simulation(kind, None);
-            let stored = to_csv(&run(&sc, kind, &sim, false));
+            let stored = to_csv(&run(&sim, false));
             let mut csv = CsvRecorder::new(Vec::new());
-            let outcome = run_with(&sc, kind, &sim, true, &mut csv);
+            let outcome = run_with(&sim, true, &mut csv);
             let rows = csv.rows();
             let streamed = String::from_utf8(csv.finish().unwrap()).unwrap();
             assert_eq!(rows, outcome.samples);
@@ -301,7 +301,7 @@ fn recorders_stay_bounded_over_a_long_run() {
             let mut fan = Fanout {
                 recorders: vec![&mut trace, &mut acc, &mut csv],
             };
-            run_with(&sc, kind, &sim, true, &mut fan)
+            run_with(&sim, true, &mut fan)
         };
         assert!(outcome.status.is_running(), "{:?}", outcome.status);
         assert_eq!(outcome.samples, planned);

@@ -356,7 +356,7 @@ fn the_csv_of_a_recording_without_inputs_is_qms_runs_csv() {
     }
     let csv = Recording::of(&live, live.steps(), None).run_csv().unwrap();
     let sim = sc.simulation(ControllerKind::Ric, None);
-    let record = qms::run::run(&sc, ControllerKind::Ric, &sim, false);
+    let record = qms::run::run(&sim, false);
     let full = qms::run::to_csv(&record);
     let rows: Vec<&str> = csv.lines().collect();
     assert_eq!(rows.len(), 1 + 500, "a row every 20 ms over 10 s");

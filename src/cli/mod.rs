@@ -589,7 +589,7 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
         let sim = scenario.simulation(kind, mixer.as_ref());
         let mut acc = qms::run::MetricsAccumulator::new(&scenario);
         let outcome = if args.no_files {
-            qms::run::run_with(&scenario, kind, &sim, true, &mut acc)
+            qms::run::run_with(&sim, true, &mut acc)
         } else {
             let path = args.out.join(format!("{}.csv", kind.name()));
             let mut csv = StreamedFile::create(&path, &scenario)?;
@@ -598,7 +598,7 @@ fn run_command(args: &RunArgs) -> Result<(), String> {
                 let mut fan = qms::run::Fanout {
                     recorders: vec![&mut acc, &mut trace, &mut csv.recorder],
                 };
-                qms::run::run_with(&scenario, kind, &sim, true, &mut fan)
+                qms::run::run_with(&sim, true, &mut fan)
             };
             csv.commit()?;
             traces.push(trace);

@@ -19,10 +19,11 @@ pub mod limits;
 mod mixer;
 mod snapshot;
 mod vehicle;
+pub use crate::simulation::Clock;
 pub use disturbances::LIVE_GUST;
 pub use journal::{Entry, Input};
 pub use snapshot::{Snapshot, replay};
-pub use vehicle::{Clock, Vehicle};
+pub use vehicle::{LOG_PERIOD_S, Vehicle};
 
 /// Where the user wants the end effector, and what the inverse kinematics says of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,7 +80,6 @@ pub struct Session {
     pub history_window_s: f64,
     /// Real time not yet simulated, s.
     accumulator_s: f64,
-    record_every: u64,
     /// Session steps taken (every vehicle's plant step at once; the vehicles' own counters
     /// stop when they crash): the clock of the journal and the timeline.
     steps: u64,
@@ -120,7 +120,6 @@ impl Session {
         let vehicle = Vehicle::new(&scenario, kind, HISTORY_WINDOW_S);
         let ee = vehicle.sim.ee_actual(&vehicle.state);
         let mut s = Self {
-            record_every: (0.02 / vehicle.sim.plant_dt_s).round().max(1.0) as u64,
             scenario,
             vehicles: vec![vehicle],
             focus: 0,
@@ -314,7 +313,6 @@ impl Session {
         }
         self.steps += 1;
         let hand = self.hand_force();
-        let record_every = self.record_every;
         let focus = self.focus;
         let clock = self.clock;
         for (i, v) in self.vehicles.iter_mut().enumerate() {
@@ -323,7 +321,7 @@ impl Session {
             {
                 ds.hand_force = hand;
             }
-            if let Some(said) = v.step_once(record_every, clock)
+            if let Some(said) = v.step_once(clock)
                 && i == focus
             {
                 self.message = said;

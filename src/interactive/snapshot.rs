@@ -128,7 +128,6 @@ impl Session {
             clock: self.clock,
             history_window_s: self.history_window_s,
             accumulator_s: 0.0,
-            record_every: self.record_every,
             steps: snapshot.step,
             journal: self.journal[..snapshot.journal_len.min(self.journal.len())].to_vec(),
             epoch: self.epoch,

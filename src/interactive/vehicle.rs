@@ -10,8 +10,11 @@ use crate::payload::Payload;
 use crate::plant::SimStatus;
 use crate::run::{ComputeStats, MetricsAccumulator, RunMetrics};
 use crate::scenario::Scenario;
-use crate::simulation::{EventRecord, PayloadAction, SimState, Simulation};
+use crate::simulation::{Clock, EventRecord, PayloadAction, Sample, SimState, Simulation};
 use std::collections::VecDeque;
+
+/// How often a session's vehicles sample their state for the plots and the scoreboard, s.
+pub const LOG_PERIOD_S: f64 = 0.02;
 
 /// How many end-effector positions a trail keeps.
 pub(super) const TRAIL_POINTS: usize = 500;
@@ -36,15 +39,13 @@ pub struct Vehicle {
     pub(super) events_seen: usize,
 }
 
-/// A clock for timing the controller: nanoseconds since any fixed instant (the front end's:
-/// the core has no clock of its own, so it stays deterministic and runs everywhere).
-pub type Clock = fn() -> f64;
-
 impl Vehicle {
-    /// A vehicle at the scenario's start with the controller `kind`.
+    /// A vehicle at the scenario's start with the controller `kind`, sampled every
+    /// [`LOG_PERIOD_S`] for its plots.
     pub fn new(scenario: &Scenario, kind: ControllerKind, window_s: f64) -> Self {
-        let sim = scenario.simulation(kind, None);
-        let state = sim.initial_state(scenario.start_state());
+        let mut sim = scenario.simulation(kind, None);
+        sim.log_every = (LOG_PERIOD_S / sim.plant_dt_s).round().max(1.0) as u64;
+        let state = sim.initial();
         let payload_at = first_pick_position(scenario, &sim);
         let mass = scenario
             .events
@@ -74,33 +75,27 @@ impl Vehicle {
         self.state.plant.status.is_running()
     }
 
-    /// One plant step (the timed events, the controller when due: [`Simulation::step`]), a
-    /// sample every `record_every` steps taken where `qms run` takes its samples (after the
-    /// controller, before the plant step; and the state it stopped in); the controller timed
-    /// with `clock` if given. Returns what a scenario event or a stop has to say, if anything.
-    pub fn step_once(&mut self, record_every: u64, clock: Option<Clock>) -> Option<String> {
-        if !self.running() {
+    /// One closed-loop step ([`Simulation::step`]: a sample at the vehicle's log period into
+    /// the history and the trail, and the state it stopped in), the controller timed with
+    /// `clock` if given. Returns what a scenario event or a stop has to say, if anything.
+    pub fn step_once(&mut self, clock: Option<Clock>) -> Option<String> {
+        let Self {
+            sim,
+            state,
+            history,
+            trail,
+            compute,
+            ..
+        } = self;
+        let mut keep = |sample: &Sample, _: &[EventRecord]| remember(history, trail, sample);
+        let report = sim.step(state, clock, &mut keep);
+        if !report.stepped {
             return None;
         }
-        self.sim.fire_events(&mut self.state);
-        if self.sim.control_due(&self.state) {
-            match clock {
-                Some(now) => {
-                    let t0 = now();
-                    self.sim.control(&mut self.state);
-                    self.compute.add((now() - t0).max(0.0));
-                }
-                None => self.sim.control(&mut self.state),
-            }
+        if let Some(ns) = report.control_ns {
+            compute.add(ns);
         }
-        if self.state.steps.is_multiple_of(record_every) {
-            self.record();
-        }
-        self.sim.advance(&mut self.state);
         let mut said = self.sync_events();
-        if !self.running() {
-            self.record();
-        }
         if let SimStatus::Crashed { reason, .. } | SimStatus::Diverged { reason, .. } =
             &self.state.plant.status
         {
@@ -132,22 +127,8 @@ impl Vehicle {
 
     /// Record a sample of now into the history and the trail.
     pub fn record(&mut self) {
-        let sample = crate::run::sample_of(&self.sim, &self.state);
-        let t = sample.time_s;
-        self.history.samples.push_back(sample);
-        while self
-            .history
-            .samples
-            .front()
-            .is_some_and(|s| s.time_s < t - self.history.window_s)
-        {
-            self.history.samples.pop_front();
-        }
-        self.trail
-            .push_back([sample.ee[0], sample.ee[1], sample.ee[2]]);
-        while self.trail.len() > TRAIL_POINTS {
-            self.trail.pop_front();
-        }
+        let sample = crate::simulation::sample_of(&self.sim, &self.state);
+        remember(&mut self.history, &mut self.trail, &sample);
     }
 
     /// Distance from the gripper to this vehicle's payload, m (0 while carried).
@@ -250,6 +231,23 @@ impl Vehicle {
     /// The desired full q now.
     pub fn q_desired(&self) -> Q {
         self.sim.q_desired(&self.state)
+    }
+}
+
+/// A sample into the plots' history (the window's worth kept) and the trail.
+fn remember(history: &mut History, trail: &mut VecDeque<[f64; 3]>, sample: &Sample) {
+    let t = sample.time_s;
+    history.samples.push_back(*sample);
+    while history
+        .samples
+        .front()
+        .is_some_and(|s| s.time_s < t - history.window_s)
+    {
+        history.samples.pop_front();
+    }
+    trail.push_back([sample.ee[0], sample.ee[1], sample.ee[2]]);
+    while trail.len() > TRAIL_POINTS {
+        trail.pop_front();
     }
 }
 

@@ -35,11 +35,11 @@ pub fn bench(
     mut now_ms: impl FnMut() -> f64,
 ) -> BenchReport {
     let sim = scenario.simulation(kind, None);
-    let hold = run_with_metrics(scenario, kind, &sim).hold_ee_position_error_max_m;
+    let hold = run_with_metrics(scenario, &sim).hold_ee_position_error_max_m;
     let runs_ms: Vec<f64> = (0..runs.max(1))
         .map(|_| {
             let t0 = now_ms();
-            std::hint::black_box(run_with_metrics(std::hint::black_box(scenario), kind, &sim));
+            std::hint::black_box(run_with_metrics(std::hint::black_box(scenario), &sim));
             now_ms() - t0
         })
         .collect();

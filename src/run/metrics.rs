@@ -500,8 +500,8 @@ fn serialize_run_end<S: serde::Serializer>(status: &SimStatus, ser: S) -> Result
 /// robustness-sweep run, and the closed loop that the speed benchmarks time (criterion's
 /// `paper_scenario_100s_with_metrics`, `qms bench`, the wasm core in Node and the page's
 /// `?bench`).
-pub fn run_with_metrics(scenario: &Scenario, kind: ControllerKind, sim: &Simulation) -> RunMetrics {
+pub fn run_with_metrics(scenario: &Scenario, sim: &Simulation) -> RunMetrics {
     let mut acc = MetricsAccumulator::new(scenario);
-    let out = super::run_with(scenario, kind, sim, false, &mut acc);
-    acc.finish(kind, &out.status, &out.mixer_model, &out.compute)
+    let out = super::run_with(sim, false, &mut acc);
+    acc.finish(out.kind, &out.status, &out.mixer_model, &out.compute)
 }

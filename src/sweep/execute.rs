@@ -153,13 +153,7 @@ impl RunInProgress {
             .scenario_of(&spec)
             .map_err(|e| format!("run {index}: field `{}`: {}", e.field, e.message))?;
         let sim = scenario.simulation(spec.controller, None);
-        let state = sim.initial_state(scenario.start_state());
-        let runner = Runner::new(
-            state,
-            scenario.total_steps(),
-            scenario.log_every(),
-            spec.controller,
-        );
+        let runner = Runner::new(sim.initial(), sim.total_steps);
         let metrics = MetricsAccumulator::new(&scenario);
         Ok(Self {
             spec,

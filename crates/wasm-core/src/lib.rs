@@ -38,7 +38,7 @@ mod exports {
         let (sc, kind) = scenario_and_controller(scenario, controller)?;
         let sim = sc.simulation(kind, None);
         let mut csv = CsvRecorder::for_scenario(Vec::new(), &sc);
-        run_with(&sc, kind, &sim, false, &mut csv);
+        run_with(&sim, false, &mut csv);
         let bytes = csv.finish().map_err(|e| e.to_string())?;
         String::from_utf8(bytes).map_err(|e| e.to_string())
     }
@@ -50,7 +50,7 @@ mod exports {
     pub fn bench_run(scenario: &str, controller: &str) -> Result<f64, String> {
         let (sc, kind) = scenario_and_controller(scenario, controller)?;
         let sim = sc.simulation(kind, None);
-        Ok(run_with_metrics(&sc, kind, &sim).hold_ee_position_error_max_m)
+        Ok(run_with_metrics(&sc, &sim).hold_ee_position_error_max_m)
     }
 
     /// Whether the random streams give here the values the native tests pin

@@ -3,172 +3,40 @@
 //! -> mixer (eq. 43) -> plant (RK4 at the plant step), with timed payload events.
 //!
 //! [`Simulation`] holds no state; [`SimState`] holds everything that evolves, so several runs
-//! can go side by side and a run can be replayed from a copied state.
+//! can go side by side and a run can be replayed from a copied state. [`Simulation::step`] is
+//! the one way a closed loop advances and records: headless runs (`run::Runner`), sweeps, the
+//! interactive vehicles and the timeline's replays all take it.
+
+mod events;
+mod plan;
+mod sample;
+
+pub use events::{EventRecord, PayloadAction, PayloadEvent};
+pub use plan::{PlanCursor, ReferencePlan, Segment, advance_cursor};
+pub use sample::{Fanout, Recorder, Sample, sample_of};
 
 use crate::control::{ControlOutput, Controller, ControllerState, SaturationFeedback, Setpoint};
 use crate::disturbance::{DisturbanceState, Disturbances};
-use crate::frames::wrap_angle;
 use crate::kinematics::{EePose, Q};
 use crate::payload;
 use crate::plant::{ActuatorSaturation, Air, Plant, PlantInput, PlantState};
 use crate::rotors::{Mixer, MixerOutput};
-use crate::trajectory::Quintic;
 
-/// One move of the commanded coordinates `(X, Y, Z, psi, theta1, theta2)`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Segment {
-    /// When the move starts, s.
-    pub start_s: f64,
-    /// When it arrives, s.
-    pub end_s: f64,
-    /// From (psi continuous, not wrapped).
-    pub from: [f64; 6],
-    /// To (psi continuous: `from` plus the shorter way round).
-    pub to: [f64; 6],
-    quintics: [Quintic; 6],
-}
+/// A clock for timing the controller: nanoseconds since any fixed instant (the front end's:
+/// the core has no clock of its own, so it stays deterministic and runs everywhere).
+pub type Clock = fn() -> f64;
 
-/// The desired trajectory: a start pose and moves; holds between them.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ReferencePlan {
-    /// Where it starts.
-    pub start: [f64; 6],
-    /// The moves, ordered and not overlapping.
-    pub segments: Vec<Segment>,
-}
-
-impl ReferencePlan {
-    /// A plan that holds `start`.
-    pub fn hold(start: [f64; 6]) -> Self {
-        Self {
-            start,
-            segments: Vec::new(),
-        }
-    }
-
-    /// Where the plan ends up after its last move (psi continuous).
-    pub fn last_target(&self) -> [f64; 6] {
-        self.segments.last().map_or(self.start, |s| s.to)
-    }
-
-    /// Append a rest-to-rest move to `target` (psi wrapped or not: the shorter way is taken)
-    /// over `[start_s, end_s]`. The caller keeps moves ordered.
-    pub fn push_move(&mut self, start_s: f64, end_s: f64, target: [f64; 6]) {
-        let from = self.last_target();
-        let mut to = target;
-        to[3] = from[3] + wrap_angle(target[3] - from[3]);
-        let duration = end_s - start_s;
-        let quintics = std::array::from_fn(|i| Quintic::rest_to_rest(from[i], to[i], duration));
-        self.segments.push(Segment {
-            start_s,
-            end_s,
-            from,
-            to,
-            quintics,
-        });
-    }
-
-    /// Replace the rest of the plan from `t_s` on by one move from the desired position at
-    /// `t_s` to `target` over `duration_s` (used when a user retargets). The plan is valid
-    /// from `t_s` on.
-    pub fn retarget(&mut self, t_s: f64, duration_s: f64, target: [f64; 6]) {
-        self.start = self.sample(t_s).q6.map(|s| s.pos);
-        self.segments.clear();
-        self.push_move(t_s, t_s + duration_s, target);
-    }
-
-    /// The desired sample at `t_s` (a binary search over the moves: O(log n)).
-    pub fn sample(&self, t_s: f64) -> Setpoint {
-        let started = self.segments.partition_point(|g| g.start_s <= t_s);
-        self.sample_after(started, t_s)
-    }
-
-    /// The desired sample at `t_s` through a cursor that follows time: O(1) when time moves
-    /// forward by less than a move or two per call (a run), a binary search when it jumps
-    /// (a rewind, a new plan). Gives exactly [`ReferencePlan::sample`]'s setpoint.
-    pub fn sample_with(&self, t_s: f64, cursor: &mut PlanCursor) -> Setpoint {
-        let mut started = cursor.started.min(self.segments.len());
-        if started > 0 && self.segments[started - 1].start_s > t_s {
-            // Time went back: start over (a binary search).
-            started = 0;
-        }
-        started = advance_cursor(&self.segments, started, |g| g.start_s <= t_s);
-        cursor.started = started;
-        self.sample_after(started, t_s)
-    }
-
-    /// The setpoint at `t_s` when the first `started` moves have started (the moves are
-    /// ordered and do not overlap: the last of them is in progress or done).
-    fn sample_after(&self, started: usize, t_s: f64) -> Setpoint {
-        let Some(seg) = started.checked_sub(1).and_then(|i| self.segments.get(i)) else {
-            return Setpoint::rest(self.start);
-        };
-        if t_s < seg.end_s {
-            let tau = t_s - seg.start_s;
-            Setpoint {
-                q6: std::array::from_fn(|i| seg.quintics[i].sample(tau)),
-            }
-        } else {
-            Setpoint::rest(seg.to)
-        }
-    }
-}
-
-/// The first index at or after `from` whose item is not `done` (`done` holds for a prefix of
-/// `items`, as for items ordered in time): a few steps forward, or a binary search when the
-/// cursor has far to go. The cursors over the plan's moves and over the event log use it.
-pub fn advance_cursor<T>(items: &[T], from: usize, done: impl Fn(&T) -> bool) -> usize {
-    let mut i = from.min(items.len());
-    for _ in 0..4 {
-        match items.get(i) {
-            Some(x) if done(x) => i += 1,
-            _ => return i,
-        }
-    }
-    i + items[i..].partition_point(done)
-}
-
-/// Where a run is in its [`ReferencePlan`]: the number of moves started at the last sample.
-/// Part of the run's state; any value is safe (a wrong one costs a binary search).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PlanCursor {
-    /// Moves whose start time has passed.
-    pub started: usize,
-}
-
-/// A timed payload action.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-#[serde(tag = "action", rename_all = "lowercase")]
-pub enum PayloadAction {
-    /// Attach a payload of this mass at the gripper.
-    Pick {
-        /// kg.
-        mass_kg: f64,
-    },
-    /// Release the payload where the gripper is.
-    Place,
-}
-
-/// A payload action at a time.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PayloadEvent {
-    /// When, s.
-    pub time_s: f64,
-    /// What.
-    pub action: PayloadAction,
-}
-
-/// What happened when an event fired.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct EventRecord {
-    /// Simulation time, s.
-    pub time_s: f64,
-    /// The action.
-    pub action: PayloadAction,
-    /// Where the gripper was, m.
-    pub gripper_position_m: [f64; 3],
-    /// `None` when it worked; why not otherwise.
-    pub error: Option<String>,
+/// What one closed-loop step did ([`Simulation::step`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepReport {
+    /// Whether a plant step was taken (not when the plant had stopped before).
+    pub stepped: bool,
+    /// Samples handed to the recorder (0 to 2: the log period's, the state it stopped in).
+    pub samples: u64,
+    /// The controller's wall-clock time in this step, ns, when it ran and a clock was given.
+    pub control_ns: Option<f64>,
+    /// Whether the plant stopped (crashed or diverged) in this step.
+    pub stopped: bool,
 }
 
 /// Which rotor model the controller's mixer uses.
@@ -207,6 +75,12 @@ pub struct Simulation {
     pub control_every: u64,
     /// Wind, turbulence, gusts and pushes, if the run has any (the plant then has drag).
     pub disturbances: Option<Disturbances>,
+    /// The plant's state at the run's start.
+    pub start: PlantState,
+    /// The run's length in plant steps (a headless run stops there; a live session flies on).
+    pub total_steps: u64,
+    /// A sample every this many plant steps (at least 1).
+    pub log_every: u64,
 }
 
 /// Everything that evolves in a closed-loop run.
@@ -237,6 +111,11 @@ pub struct SimState {
 }
 
 impl Simulation {
+    /// A fresh closed-loop state at the run's start ([`Simulation::start`]).
+    pub fn initial(&self) -> SimState {
+        self.initial_state(self.start.clone())
+    }
+
     /// A fresh closed-loop state around a plant state.
     pub fn initial_state(&self, plant: PlantState) -> SimState {
         SimState {
@@ -258,12 +137,12 @@ impl Simulation {
     }
 
     /// Whether the controller runs before the next plant step.
-    pub fn control_due(&self, s: &SimState) -> bool {
+    fn control_due(&self, s: &SimState) -> bool {
         s.steps.is_multiple_of(self.control_every)
     }
 
     /// Fire the payload events that are due.
-    pub fn fire_events(&self, s: &mut SimState) {
+    fn fire_events(&self, s: &mut SimState) {
         let eps = 0.5 * self.plant_dt_s;
         while let Some(ev) = self.events.get(s.next_event) {
             if ev.time_s > s.plant.time_s + eps {
@@ -285,8 +164,8 @@ impl Simulation {
         }
     }
 
-    /// The controller step (call when [`Simulation::control_due`]).
-    pub fn control(&self, s: &mut SimState) {
+    /// The controller step (when [`Simulation::control_due`]).
+    fn control(&self, s: &mut SimState) {
         s.setpoint = self.plan.sample_with(s.plant.time_s, &mut s.plan_cursor);
         let feedback = SaturationFeedback {
             rotors: s.mixer_output.any_saturated() || s.saturation.rotors.iter().any(|&x| x),
@@ -313,7 +192,7 @@ impl Simulation {
     }
 
     /// One plant step with the held commands.
-    pub fn advance(&self, s: &mut SimState) {
+    fn advance(&self, s: &mut SimState) {
         let input = PlantInput {
             rotor_speed_commands_rad_s: s.mixer_output.speeds_rad_s,
             joint_torques_nm: s.output.joint_torques_nm,
@@ -332,16 +211,51 @@ impl Simulation {
         s.steps += 1;
     }
 
-    /// Events, the controller when due, one plant step. Does nothing once the plant stopped.
-    pub fn step(&self, s: &mut SimState) {
+    /// The closed loop's one step, the only way a run advances and records:
+    ///
+    /// 1. the payload events that are due fire;
+    /// 2. the controller runs when due (every [`Simulation::control_every`] plant steps; its
+    ///    output is held in between), timed with `clock` if given;
+    /// 3. a sample of the state goes to `recorder` when the steps taken are a multiple of
+    ///    [`Simulation::log_every`] (after the controller, before the plant step: where
+    ///    `qms run` samples);
+    /// 4. one plant step with the held commands;
+    /// 5. if the plant stopped in it (crashed, diverged), a sample of the state it stopped in.
+    ///
+    /// Does nothing once the plant has stopped.
+    pub fn step(
+        &self,
+        s: &mut SimState,
+        clock: Option<Clock>,
+        recorder: &mut dyn Recorder,
+    ) -> StepReport {
+        let mut report = StepReport::default();
         if !s.plant.status.is_running() {
-            return;
+            return report;
         }
         self.fire_events(s);
         if self.control_due(s) {
-            self.control(s);
+            match clock {
+                Some(now) => {
+                    let t0 = now();
+                    self.control(s);
+                    report.control_ns = Some((now() - t0).max(0.0));
+                }
+                None => self.control(s),
+            }
+        }
+        if s.steps.is_multiple_of(self.log_every.max(1)) {
+            recorder.record(&sample_of(self, s), &s.event_log);
+            report.samples += 1;
         }
         self.advance(s);
+        report.stepped = true;
+        if !s.plant.status.is_running() {
+            recorder.record(&sample_of(self, s), &s.event_log);
+            report.samples += 1;
+            report.stopped = true;
+        }
+        report
     }
 
     /// What the air and the pushes do now (calm without disturbances).
@@ -376,25 +290,5 @@ impl Simulation {
     pub fn q_desired(&self, s: &SimState) -> Q {
         let [phi_d, theta_d] = s.output.attitude_desired_rad;
         s.setpoint.full_q(phi_d, theta_d)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::advance_cursor;
-
-    #[test]
-    fn the_cursor_finds_the_first_item_not_done() {
-        let items: Vec<u32> = (0..100).collect();
-        for from in [0, 3, 50, 99, 100, 1000] {
-            for limit in [0, 1, 4, 5, 6, 60, 100] {
-                let want = limit.max(from.min(100) as u32) as usize;
-                assert_eq!(
-                    advance_cursor(&items, from, |&x| x < limit),
-                    want,
-                    "{from} {limit}"
-                );
-            }
-        }
     }
 }
