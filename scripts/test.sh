@@ -50,6 +50,9 @@ step "clippy, wasm32 (the web app and the wasm core check, -D warnings)"
 cargo clippy --locked --target wasm32-unknown-unknown -- -D warnings
 cargo clippy --locked -p wasm-core --target wasm32-unknown-unknown -- -D warnings
 
+step "no import circles between modules (scripts/module_arrows.py)"
+python3 scripts/module_arrows.py
+
 step "the core depends on no GUI crate"
 gui=$(cargo tree --locked --no-default-features -e normal --prefix none | grep -E '^(egui|eframe|wgpu|winit)[ -]' || true)
 if [ -n "$gui" ]; then

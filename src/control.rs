@@ -4,7 +4,7 @@
 //! (FMRLC, Layne and Passino) as the channel law. Gains are parameters (`RicGains`,
 //! `FmrlcGains`); the evolving quantities live in `ControllerState`.
 //!
-//! The shared cascade (`CONTROL.md`):
+//! The shared cascade (`docs/control.md`):
 //! - X and Y laws give world-frame commands `u_X`, `u_Y` (rad of tilt); the rotation of eqs.
 //!   (49)-(50) turns them into `theta_d = u_X cos(psi) + u_Y sin(psi)`,
 //!   `phi_d = u_X sin(psi) - u_Y cos(psi)`. For the PD terms this equals rotating the errors,
@@ -389,7 +389,7 @@ pub struct FmrlcConfig {
 
 impl FmrlcConfig {
     /// Our tuned gains for the paper scenario (the earlier paper's are not available). See
-    /// `CONTROL.md`'s FMRLC section and the README for how they were chosen.
+    /// `docs/control.md`'s FMRLC section and the README for how they were chosen.
     pub fn tuned() -> Self {
         let g = |g_e, g_c, g_u, g_ye, g_yc, g_p, omega_m_rad_s| FmrlcGains {
             g_e,

@@ -9,7 +9,8 @@
 //!   `u = S(q) dq`, `S = blockdiag(R^T, Jv, I_2)`.
 //! - `M_u(q) du/dt + C_u(q, u) = tau_u` with `M_u` from the composite-rigid-body algorithm and
 //!   `C_u` (Coriolis, centrifugal and gravity) from the recursive Newton-Euler algorithm with
-//!   gravity entered as a fictitious base acceleration; solved by Cholesky.
+//!   gravity entered as a fictitious base acceleration; solved for `du/dt` through the Schur
+//!   complement of the 2 x 2 joint block (`M_u` is positive definite).
 //! - Back to `q`: `ddX = R (dv_B + omega_B x v_B)` and
 //!   `d2(eta2) = Jv^-1 (domega_B - dJv d(eta2))`.
 //!

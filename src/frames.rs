@@ -1,6 +1,6 @@
 //! Frames and rotations: Z-Y-X Euler angles, the body-rate Jacobian `Jv` and rigid poses.
 //!
-//! Conventions (`MODEL.md`): the world frame {E} has Z up; the body attitude is
+//! Conventions (`docs/model.md`): the world frame {E} has Z up; the body attitude is
 //! `world_from_body = Rz(psi) * Ry(theta) * Rx(phi)` (the paper's eq. 8 is the transpose of
 //! this with misprints in entries (2,1) and (2,2)); the body angular velocity is
 //! `omega_body = Jv(phi, theta) * d(eta2)/dt` (the paper's eq. 7 with entry (3,2) corrected to
@@ -308,77 +308,6 @@ pub fn wrap_angle(angle_rad: f64) -> f64 {
     a
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn world_from_body_is_the_product_rz_ry_rx() {
-        let (phi, theta, psi) = (0.3, -0.7, 2.1);
-        let expected = rot_z(psi) * rot_y(theta) * rot_x(phi);
-        let got = world_from_body_rotation(phi, theta, psi);
-        assert!((expected - got).abs().max() < 1e-15);
-    }
-
-    #[test]
-    fn euler_round_trip() {
-        for &(phi, theta, psi) in &[(0.3, -0.7, 2.1), (-2.9, 1.2, -0.4), (0.0, 0.0, 3.0)] {
-            let r = world_from_body_rotation(phi, theta, psi);
-            let e = euler_zyx_from_rotation(&r);
-            assert!(
-                (e - Vec3::new(phi, theta, psi)).abs().max() < 1e-12,
-                "{e:?}"
-            );
-        }
-    }
-
-    #[test]
-    fn jv_maps_euler_rates_to_body_rates() {
-        // omega_body = R^T * omega_world, omega_world = dpsi z + dtheta Rz y' + dphi RzRy x''.
-        let (phi, theta, psi) = (0.4, -0.3, 1.1);
-        let rates = Vec3::new(0.7, -1.3, 0.2);
-        let omega_world = Vec3::z() * rates.z
-            + rot_z(psi) * Vec3::y() * rates.y
-            + rot_z(psi) * rot_y(theta) * Vec3::x() * rates.x;
-        let r = world_from_body_rotation(phi, theta, psi);
-        let omega_body = r.transpose() * omega_world;
-        assert!((jv(phi, theta) * rates - omega_body).abs().max() < 1e-14);
-        assert!(
-            (jv_inverse(phi, theta) * jv(phi, theta) - Mat3::identity())
-                .abs()
-                .max()
-                < 1e-14
-        );
-    }
-
-    #[test]
-    fn scalar_forms_match_the_matrices() {
-        let t = EulerTrig::new(0.4, -0.3, 1.1);
-        let deta = Vec3::new(0.7, -1.3, 0.2);
-        let domega = Vec3::new(-0.5, 2.0, 0.9);
-        assert!((t.body_rate(&deta) - t.jv() * deta).abs().max() < 1e-15);
-        let want = t.jv_inverse() * (domega - t.jv_dot(deta.x, deta.y) * deta);
-        assert!((t.euler_acceleration(&deta, &domega) - want).abs().max() < 1e-14);
-    }
-
-    #[test]
-    fn jv_dot_is_the_time_derivative() {
-        let (phi, theta, dphi, dtheta) = (0.4, -0.3, 0.9, -0.5);
-        let h = 1e-6;
-        let numeric = (jv(phi + dphi * h, theta + dtheta * h)
-            - jv(phi - dphi * h, theta - dtheta * h))
-            / (2.0 * h);
-        assert!((numeric - jv_dot(phi, theta, dphi, dtheta)).abs().max() < 1e-8);
-    }
-
-    #[test]
-    fn wrap_angle_range() {
-        assert!((wrap_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
-        assert!((wrap_angle(-0.5) + 0.5).abs() < 1e-15);
-        assert!((wrap_angle(7.0) - (7.0 - 2.0 * std::f64::consts::PI)).abs() < 1e-12);
-    }
-}
-
 /// A unit quaternion `[w, x, y, z]` of a rotation (Shepperd's method: the largest of the four
 /// square roots, so it is accurate for every rotation).
 pub fn quat_from_rotation(r: &Mat3) -> [f64; 4] {
@@ -456,8 +385,74 @@ pub fn quat_rate(q: &[f64; 4], omega_body: &Vec3) -> [f64; 4] {
 }
 
 #[cfg(test)]
-mod quat_tests {
+mod tests {
     use super::*;
+
+    #[test]
+    fn world_from_body_is_the_product_rz_ry_rx() {
+        let (phi, theta, psi) = (0.3, -0.7, 2.1);
+        let expected = rot_z(psi) * rot_y(theta) * rot_x(phi);
+        let got = world_from_body_rotation(phi, theta, psi);
+        assert!((expected - got).abs().max() < 1e-15);
+    }
+
+    #[test]
+    fn euler_round_trip() {
+        for &(phi, theta, psi) in &[(0.3, -0.7, 2.1), (-2.9, 1.2, -0.4), (0.0, 0.0, 3.0)] {
+            let r = world_from_body_rotation(phi, theta, psi);
+            let e = euler_zyx_from_rotation(&r);
+            assert!(
+                (e - Vec3::new(phi, theta, psi)).abs().max() < 1e-12,
+                "{e:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn jv_maps_euler_rates_to_body_rates() {
+        // omega_body = R^T * omega_world, omega_world = dpsi z + dtheta Rz y' + dphi RzRy x''.
+        let (phi, theta, psi) = (0.4, -0.3, 1.1);
+        let rates = Vec3::new(0.7, -1.3, 0.2);
+        let omega_world = Vec3::z() * rates.z
+            + rot_z(psi) * Vec3::y() * rates.y
+            + rot_z(psi) * rot_y(theta) * Vec3::x() * rates.x;
+        let r = world_from_body_rotation(phi, theta, psi);
+        let omega_body = r.transpose() * omega_world;
+        assert!((jv(phi, theta) * rates - omega_body).abs().max() < 1e-14);
+        assert!(
+            (jv_inverse(phi, theta) * jv(phi, theta) - Mat3::identity())
+                .abs()
+                .max()
+                < 1e-14
+        );
+    }
+
+    #[test]
+    fn scalar_forms_match_the_matrices() {
+        let t = EulerTrig::new(0.4, -0.3, 1.1);
+        let deta = Vec3::new(0.7, -1.3, 0.2);
+        let domega = Vec3::new(-0.5, 2.0, 0.9);
+        assert!((t.body_rate(&deta) - t.jv() * deta).abs().max() < 1e-15);
+        let want = t.jv_inverse() * (domega - t.jv_dot(deta.x, deta.y) * deta);
+        assert!((t.euler_acceleration(&deta, &domega) - want).abs().max() < 1e-14);
+    }
+
+    #[test]
+    fn jv_dot_is_the_time_derivative() {
+        let (phi, theta, dphi, dtheta) = (0.4, -0.3, 0.9, -0.5);
+        let h = 1e-6;
+        let numeric = (jv(phi + dphi * h, theta + dtheta * h)
+            - jv(phi - dphi * h, theta - dtheta * h))
+            / (2.0 * h);
+        assert!((numeric - jv_dot(phi, theta, dphi, dtheta)).abs().max() < 1e-8);
+    }
+
+    #[test]
+    fn wrap_angle_range() {
+        assert!((wrap_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+        assert!((wrap_angle(-0.5) + 0.5).abs() < 1e-15);
+        assert!((wrap_angle(7.0) - (7.0 - 2.0 * std::f64::consts::PI)).abs() < 1e-12);
+    }
 
     #[test]
     fn quaternions_round_trip_every_rotation() {

@@ -1,8 +1,8 @@
 //! What each controller gain is, for a front end's tooltips: its role, the paper's symbol and
-//! equation (RIC: eqs. 44-48; FMRLC: Layne and Passino's algorithm as CONTROL.md gives it),
+//! equation (RIC: eqs. 44-48; FMRLC: Layne and Passino's algorithm as docs/control.md gives it),
 //! its unit on the channel at hand, and the range the session accepts.
 //!
-//! Units follow what each channel's controller outputs (CONTROL.md): Z a force (N), the
+//! Units follow what each channel's controller outputs (docs/control.md): Z a force (N), the
 //! attitude angles a moment and the joints a torque (N m), X and Y a desired pitch and roll
 //! (rad, eqs. 49-50).
 

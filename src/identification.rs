@@ -574,30 +574,6 @@ pub fn load_csv(path: &Path) -> Result<Vec<DataPoint>, String> {
     parse_csv(&bytes, &path.display().to_string())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn t_quantiles_match_tables() {
-        for (dof, want) in [
-            (1, 12.706),
-            (2, 4.303),
-            (5, 2.571),
-            (10, 2.228),
-            (14, 2.145),
-            (30, 2.042),
-            (1000, 1.962),
-        ] {
-            assert!(
-                (t_quantile_975(dof) - want).abs() < 1e-3,
-                "dof {dof}: {}",
-                t_quantile_975(dof)
-            );
-        }
-    }
-}
-
 /// One rotor's identified coefficients, as `qms identify --json` prints them.
 #[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize)]
 pub struct RotorReport {
@@ -733,5 +709,29 @@ impl IdentifyReport {
             );
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn t_quantiles_match_tables() {
+        for (dof, want) in [
+            (1, 12.706),
+            (2, 4.303),
+            (5, 2.571),
+            (10, 2.228),
+            (14, 2.145),
+            (30, 2.042),
+            (1000, 1.962),
+        ] {
+            assert!(
+                (t_quantile_975(dof) - want).abs() < 1e-3,
+                "dof {dof}: {}",
+                t_quantile_975(dof)
+            );
+        }
     }
 }

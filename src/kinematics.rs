@@ -1,6 +1,6 @@
 //! Forward (eqs. 11-14) and closed-form inverse (eqs. 15-27) kinematics of the quadrotor arm.
 //!
-//! DH frames (`MODEL.md`): frame 0 sits `L0` below the body origin with
+//! DH frames (`docs/model.md`): frame 0 sits `L0` below the body origin with
 //! `R_body_from_0 = [[0,0,1],[-1,0,0],[0,-1,0]]` (z0 = x_B, x0 = -y_B, y0 = -z_B); link 1 is
 //! `(theta1, d=0, a=L1, alpha=+pi/2)`, link 2 is `(theta2, 0, L2, 0)`; the end-effector frame is
 //! frame 2. Home is `theta1 = pi/2, theta2 = 0`: the arm hangs straight down.
@@ -184,7 +184,7 @@ pub struct EePose {
     pub position: [f64; 3],
     /// `R_world_from_ee`, rows.
     pub rotation: [[f64; 3]; 3],
-    /// Gripper roll, pitch, yaw relative to the hanging home pose (`CONTROL.md`), rad.
+    /// Gripper roll, pitch, yaw relative to the hanging home pose (`docs/control.md`), rad.
     pub gripper_rpy: [f64; 3],
     /// Z-Y-X Euler angles (phi_ee, theta_ee, psi_ee) of the rotation (eq. 10), rad.
     pub euler_zyx: [f64; 3],
@@ -221,7 +221,7 @@ impl EePose {
     }
 }
 
-/// `R_ee = Rz(yaw) Rx(roll) Ry(pitch) R_home` (`CONTROL.md`).
+/// `R_ee = Rz(yaw) Rx(roll) Ry(pitch) R_home` (`docs/control.md`).
 pub fn rotation_from_gripper_rpy(roll_rad: f64, pitch_rad: f64, yaw_rad: f64) -> Mat3 {
     rot_z(yaw_rad) * rot_x(roll_rad) * rot_y(pitch_rad) * ArmGeometry::home_rotation()
 }
@@ -246,7 +246,7 @@ pub fn gripper_rpy_from_rotation(r_ee: &Mat3) -> [f64; 3] {
     [roll, pitch, yaw]
 }
 
-/// The reset-configuration shortcut of `CONTROL.md`: `psi = yaw, theta1 = pi/2 + roll,
+/// The reset-configuration shortcut of `docs/control.md`: `psi = yaw, theta1 = pi/2 + roll,
 /// theta2 = -pitch`. Returns `(psi, theta1, theta2)`.
 pub fn reset_joints_from_gripper_rpy(roll_rad: f64, pitch_rad: f64, yaw_rad: f64) -> [f64; 3] {
     [wrap_angle(yaw_rad), FRAC_PI_2 + roll_rad, -pitch_rad]
@@ -410,7 +410,7 @@ impl ArmGeometry {
         })
     }
 
-    /// Inverse kinematics of a position and gripper roll/pitch/yaw (`CONTROL.md`).
+    /// Inverse kinematics of a position and gripper roll/pitch/yaw (`docs/control.md`).
     pub fn inverse_gripper(
         &self,
         position: &Vec3,

@@ -2,8 +2,11 @@
 //! arm underneath), after "Inverse Kinematics, Identification, RIC-based Control, and
 //! implementation of an Aerial Manipulator".
 //!
-//! This crate's core (every module here) has no GUI dependency. Conventions are those of
-//! `MODEL.md`: SI units, radians, Z up, `q = [X, Y, Z, phi, theta, psi, theta1, theta2]`.
+//! The simulation core (every module but `app` and `web`) has no GUI dependency and builds
+//! without the default feature `app` (`cargo test --no-default-features`); `app` (the eframe
+//! app) and `web` (its browser entry, wasm32) sit on top of it and the core never names them.
+//! Conventions are those of `docs/model.md`: SI units, radians, Z up,
+//! `q = [X, Y, Z, phi, theta, psi, theta1, theta2]`; `ARCHITECTURE.md` maps the modules.
 //!
 //! ```
 //! use qms::{Params, Plant, PlantInput, PlantState};
@@ -40,11 +43,13 @@ pub mod figures;
 pub mod frames;
 pub mod help;
 pub mod identification;
+pub mod input;
 pub mod integrator;
 pub mod interactive;
 pub mod jsonl;
 pub mod kinematics;
 pub mod math;
+pub mod output;
 pub mod params;
 pub mod payload;
 pub mod plant;

@@ -1,13 +1,14 @@
-//! Plant parameters: the paper's Table 1 and the assumptions of `MODEL.md`, read from and
+//! Plant parameters: the paper's Table 1 and the assumptions of `docs/model.md`, read from and
 //! written to TOML files whose field names carry their units.
 //!
 //! Every field is validated (finite; positive where it must be; joint ranges ordered); an
 //! error names the file, the line and the field. Fields missing from a file keep their
 //! Table 1 defaults, so a file may override only what it changes; unknown fields are errors.
 
+use crate::input::{FieldError, InputError, locate_field_error, parse_toml, read_text};
+use crate::output::write_atomically;
 use serde::{Deserialize, Serialize};
-use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The quadrotor body (Table 1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -37,7 +38,7 @@ impl Default for QuadrotorParams {
     }
 }
 
-/// The four rotors (Table 1, eqs. 36-43) and their limits (`MODEL.md`).
+/// The four rotors (Table 1, eqs. 36-43) and their limits (`docs/model.md`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RotorParams {
@@ -135,7 +136,7 @@ impl Default for EnvironmentParams {
     }
 }
 
-/// Aerodynamic drag (QMS's addition to the paper's model; MODEL.md, "Air and external
+/// Aerodynamic drag (QMS's addition to the paper's model; docs/model.md, "Air and external
 /// forces"). Used only when a run has air effects configured: the paper's scenario flies
 /// without drag.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -158,7 +159,7 @@ impl Default for AerodynamicsParams {
     }
 }
 
-/// All plant parameters. `Params::default()` is Table 1 plus `MODEL.md`'s assumptions.
+/// All plant parameters. `Params::default()` is Table 1 plus `docs/model.md`'s assumptions.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {
@@ -172,45 +173,6 @@ pub struct Params {
     pub environment: EnvironmentParams,
     /// Drag (only with air effects).
     pub aerodynamics: AerodynamicsParams,
-}
-
-/// A parameter (or other input file) error: where and what.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamsError {
-    /// The file, when the parameters came from one.
-    pub file: Option<PathBuf>,
-    /// 1-based line, when known.
-    pub line: Option<usize>,
-    /// The field's dotted path, e.g. `quadrotor.mass_kg`, when known.
-    pub field: Option<String>,
-    /// What is wrong and what is allowed.
-    pub message: String,
-}
-
-impl fmt::Display for ParamsError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (&self.file, self.line) {
-            (Some(file), Some(line)) => write!(f, "{}:{}: ", file.display(), line)?,
-            (Some(file), None) => write!(f, "{}: ", file.display())?,
-            (None, Some(line)) => write!(f, "line {line}: ")?,
-            (None, None) => {}
-        }
-        if let Some(field) = &self.field {
-            write!(f, "field `{field}`: ")?;
-        }
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for ParamsError {}
-
-/// A validation failure before its location in a file is known.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FieldError {
-    /// Dotted path, e.g. `arm.link1_length_m` or `rotors.thrust_coefficients_n_s2[2]`.
-    pub field: String,
-    /// What is wrong and what is allowed.
-    pub message: String,
 }
 
 fn require_positive(errors: &mut Vec<FieldError>, field: &str, v: f64) {
@@ -337,7 +299,7 @@ impl Params {
     }
 
     /// Parse and validate TOML text. `file` only labels errors.
-    pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Params, ParamsError> {
+    pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Params, InputError> {
         let params: Params = parse_toml(text, file)?;
         if let Some(first) = params.validate().into_iter().next() {
             return Err(locate_field_error(text, file, first));
@@ -346,7 +308,7 @@ impl Params {
     }
 
     /// Read and validate a parameter file.
-    pub fn load(path: &Path) -> Result<Params, ParamsError> {
+    pub fn load(path: &Path) -> Result<Params, InputError> {
         Self::from_toml_str(&read_text(path)?, Some(path))
     }
 
@@ -354,7 +316,7 @@ impl Params {
     pub fn to_toml_string(&self) -> String {
         let body = toml::to_string(self).expect("plain structs of numbers always serialize");
         format!(
-            "# QMS plant parameters: Table 1 of Khalifa and Fanni plus the assumptions of MODEL.md.\n\
+            "# QMS plant parameters: Table 1 of Khalifa and Fanni plus the assumptions of docs/model.md.\n\
              # SI units and radians; each field's unit is in its name.\n\n{body}"
         )
     }
@@ -366,168 +328,6 @@ impl Params {
     }
 }
 
-/// Read a text file, with an error that names it.
-pub fn read_text(path: &Path) -> Result<String, ParamsError> {
-    std::fs::read_to_string(path).map_err(|err| ParamsError {
-        file: Some(path.to_owned()),
-        line: None,
-        field: None,
-        message: format!("cannot read the file: {err}"),
-    })
-}
-
-/// Write `bytes` to `path` through a temporary file in the same folder and a rename.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    std::fs::write(&tmp, bytes)?;
-    std::fs::rename(&tmp, path)
-}
-
-/// Deserialize TOML into `T`, turning a syntax or type error into a [`ParamsError`] with the
-/// line and the field it happened at.
-pub fn parse_toml<T: serde::de::DeserializeOwned>(
-    text: &str,
-    file: Option<&Path>,
-) -> Result<T, ParamsError> {
-    toml::from_str::<T>(text).map_err(|err| {
-        let line = err.span().map(|s| line_of_offset(text, s.start));
-        let field = line.and_then(|l| key_path_at_line(text, l));
-        ParamsError {
-            file: file.map(Path::to_owned),
-            line,
-            field,
-            message: err.message().trim().to_owned(),
-        }
-    })
-}
-
-/// Give a validation error its file and line (found by scanning for the key).
-pub fn locate_field_error(text: &str, file: Option<&Path>, e: FieldError) -> ParamsError {
-    ParamsError {
-        file: file.map(Path::to_owned),
-        line: line_of_key_path(text, &e.field),
-        field: Some(e.field),
-        message: e.message,
-    }
-}
-
-/// 1-based line of a byte offset.
-pub fn line_of_offset(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
-}
-
-/// Split a TOML line into its table header (`[a.b]` -> `a.b`, `[[a]]` -> `a`) or its key.
-enum LineKind {
-    Header(String),
-    Key(String),
-    Other,
-}
-
-fn classify_line(line: &str) -> LineKind {
-    let t = line.trim();
-    if let Some(rest) = t.strip_prefix("[[") {
-        if let Some(end) = rest.find("]]") {
-            return LineKind::Header(rest[..end].trim().to_owned());
-        }
-    } else if let Some(rest) = t.strip_prefix('[') {
-        if let Some(end) = rest.find(']') {
-            return LineKind::Header(rest[..end].trim().to_owned());
-        }
-    } else if !t.starts_with('#')
-        && let Some(eq) = t.find('=')
-    {
-        let key = t[..eq].trim().trim_matches('"').to_owned();
-        if !key.is_empty() {
-            return LineKind::Key(key);
-        }
-    }
-    LineKind::Other
-}
-
-/// The dotted key path written at a 1-based line (header plus key), if the line holds a key
-/// or a header.
-pub fn key_path_at_line(text: &str, line: usize) -> Option<String> {
-    let mut table = String::new();
-    for (i, l) in text.lines().enumerate() {
-        let kind = classify_line(l);
-        if i + 1 == line {
-            return match kind {
-                LineKind::Header(h) => Some(h),
-                LineKind::Key(k) if table.is_empty() => Some(k),
-                LineKind::Key(k) => Some(format!("{table}.{k}")),
-                LineKind::Other => {
-                    // Inside a multi-line value: report the table.
-                    (!table.is_empty()).then_some(table)
-                }
-            };
-        }
-        if let LineKind::Header(h) = kind {
-            table = h;
-        }
-    }
-    None
-}
-
-/// The 1-based line where a dotted field path (`a.b.c`, indices like `[2]` ignored) is written,
-/// for files laid out as `[table]` headers and `key = value` lines. For array-of-table paths
-/// (`waypoints[3].time_s`) the n-th `[[waypoints]]` table is searched.
-pub fn line_of_key_path(text: &str, path: &str) -> Option<usize> {
-    // Split into (table path, key), remembering an array-of-tables index if any.
-    let mut parts: Vec<(String, Option<usize>)> = Vec::new();
-    for seg in path.split('.') {
-        let (name, idx) = match seg.find('[') {
-            Some(b) => (
-                seg[..b].to_owned(),
-                seg[b + 1..].trim_end_matches(']').parse::<usize>().ok(),
-            ),
-            None => (seg.to_owned(), None),
-        };
-        parts.push((name, idx));
-    }
-    let (key, _) = parts.pop()?;
-    let want_table: String = parts
-        .iter()
-        .map(|(n, _)| n.as_str())
-        .collect::<Vec<_>>()
-        .join(".");
-    let want_index = parts.last().and_then(|(_, i)| *i);
-    let full_path = if want_table.is_empty() {
-        key.clone()
-    } else {
-        format!("{want_table}.{key}")
-    };
-    let mut table = String::new();
-    let mut seen_of_table = 0usize;
-    let mut header_line = None;
-    let mut full_header_line = None;
-    for (i, l) in text.lines().enumerate() {
-        match classify_line(l) {
-            LineKind::Header(h) => {
-                if h == full_path && full_header_line.is_none() {
-                    full_header_line = Some(i + 1);
-                }
-                if h == want_table {
-                    seen_of_table += 1;
-                }
-                table = h;
-                if table == want_table && want_index.is_none_or(|n| n + 1 == seen_of_table) {
-                    header_line = Some(i + 1);
-                }
-            }
-            LineKind::Key(k) => {
-                let matches_index = want_index.is_none_or(|n| n + 1 == seen_of_table);
-                if table == want_table && k == key && matches_index {
-                    return Some(i + 1);
-                }
-            }
-            LineKind::Other => {}
-        }
-    }
-    full_header_line.or(header_line)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -535,22 +335,5 @@ mod tests {
     #[test]
     fn table1_defaults_are_valid() {
         assert!(Params::default().validate().is_empty());
-    }
-
-    #[test]
-    fn key_paths_and_lines() {
-        let text = "a = 1\n[quadrotor]\nmass_kg = 2\n\n[[w]]\nt = 1\n[[w]]\nt = 2\n";
-        assert_eq!(
-            key_path_at_line(text, 3).as_deref(),
-            Some("quadrotor.mass_kg")
-        );
-        assert_eq!(key_path_at_line(text, 1).as_deref(), Some("a"));
-        assert_eq!(line_of_key_path(text, "quadrotor.mass_kg"), Some(3));
-        assert_eq!(line_of_key_path(text, "w[1].t"), Some(8));
-        assert_eq!(line_of_key_path(text, "w[0].t"), Some(6));
-        assert_eq!(
-            line_of_key_path(text, "quadrotor.inertia_xx_kg_m2"),
-            Some(2)
-        );
     }
 }

@@ -1,6 +1,6 @@
 //! Payload pick (attach) and place (detach) on the plant state.
 //!
-//! The payload is a point mass at the tip of link 2 while carried (`MODEL.md`, the paper's
+//! The payload is a point mass at the tip of link 2 while carried (`docs/model.md`, the paper's
 //! section 3.2). Picking a payload at rest in the world conserves the generalized momentum,
 //! `M_after(q) dq_after = M_before(q) dq_before` (a perfectly inelastic grasp); placing it
 //! keeps `dq` continuous.

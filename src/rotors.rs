@@ -1,6 +1,6 @@
 //! Rotors (eqs. 36-42), the mixer (eq. 43) and the optional first-order motor lag.
 //!
-//! Plus configuration (`MODEL.md`): rotor 1 at (+d, 0, 0), 2 at (0, -d, 0), 3 at (-d, 0, 0),
+//! Plus configuration (`docs/model.md`): rotor 1 at (+d, 0, 0), 2 at (0, -d, 0), 3 at (-d, 0, 0),
 //! 4 at (0, +d, 0) in {B}; rotors 1 and 3 turn so that their drag moment is -KM W^2 about z_B,
 //! rotors 2 and 4 +KM W^2.
 

@@ -12,8 +12,9 @@ use crate::control::{
 };
 use crate::disturbance::{Disturbances, DisturbancesFile};
 use crate::frames::Vec3;
+use crate::input::{FieldError, InputError, locate_field_error, parse_toml};
 use crate::kinematics::idx;
-use crate::params::{FieldError, Params, ParamsError, locate_field_error, parse_toml};
+use crate::params::Params;
 use crate::plant::{Plant, PlantState};
 use crate::rotors::{Mixer, RotorModel};
 use crate::simulation::{MixerModel, PayloadAction, PayloadEvent, ReferencePlan, Simulation};
@@ -222,6 +223,35 @@ pub struct ScenarioFile {
     pub disturbances: Option<DisturbancesFile>,
 }
 
+/// The edits a front end makes to a scenario file before it is checked (the command line's
+/// flags, a sweep's axes); [`Scenario::check`] checks the result once.
+impl ScenarioFile {
+    /// Parse scenario text (syntax and types only; [`Scenario::check`] checks the values).
+    /// `file` labels errors.
+    pub fn parse(text: &str, file: Option<&Path>) -> Result<ScenarioFile, InputError> {
+        parse_toml(text, file)
+    }
+
+    /// The `[disturbances]` section, created empty when the file has none.
+    pub fn disturbances_mut(&mut self) -> &mut DisturbancesFile {
+        self.disturbances
+            .get_or_insert_with(DisturbancesFile::default)
+    }
+
+    /// The mass of every pick, kg; 0 removes the payload events (nothing to pick).
+    pub fn set_payload_kg(&mut self, mass_kg: f64) {
+        if mass_kg == 0.0 {
+            self.events.clear();
+        } else {
+            for e in &mut self.events {
+                if e.action == "pick" {
+                    e.mass_kg = Some(mass_kg);
+                }
+            }
+        }
+    }
+}
+
 fn default_controller() -> String {
     "ric".to_owned()
 }
@@ -290,14 +320,14 @@ pub fn joint_inertias_at_home(params: &Params) -> [f64; 2] {
 
 impl Scenario {
     /// Parse and check scenario text. `file` labels errors.
-    pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Scenario, ParamsError> {
-        let parsed: ScenarioFile = parse_toml(text, file)?;
+    pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Scenario, InputError> {
+        let parsed = ScenarioFile::parse(text, file)?;
         Self::check(parsed).map_err(|e| locate_field_error(text, file, e))
     }
 
     /// Read and check a scenario file.
-    pub fn load(path: &Path) -> Result<Scenario, ParamsError> {
-        Self::from_toml_str(&crate::params::read_text(path)?, Some(path))
+    pub fn load(path: &Path) -> Result<Scenario, InputError> {
+        Self::from_toml_str(&crate::input::read_text(path)?, Some(path))
     }
 
     /// The built-in paper scenario (the text of `assets/scenarios/paper.toml`).

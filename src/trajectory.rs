@@ -1,4 +1,4 @@
-//! Quintic polynomial trajectories (the paper's section 6; `CONTROL.md`): per coordinate,
+//! Quintic polynomial trajectories (the paper's section 6; `docs/control.md`): per coordinate,
 //! between waypoints, with general boundary positions, rates and accelerations, and the
 //! rest-to-rest special case `x(t) = x_s + (x_e - x_s)(10 s^3 - 15 s^4 + 6 s^5)`, `s = t/T`.
 

@@ -1,4 +1,4 @@
-//! The plant in moving air and under a push (MODEL.md, "Air and external forces"): calm air
+//! The plant in moving air and under a push (docs/model.md, "Air and external forces"): calm air
 //! without drag is exactly the paper's model; a push changes the linear momentum by its
 //! impulse; wind pushes the vehicle downwind with the drag law's force; drag only dissipates.
 

@@ -21,7 +21,7 @@ fn windy(extra: &str) -> Scenario {
 }
 
 /// Hovering in a steady 3 m/s wind towards +X: the vehicle pitches into the wind (theta < 0,
-/// MODEL.md) by the angle at which thrust, drag and weight balance; it is blown downwind, and
+/// docs/model.md) by the angle at which thrust, drag and weight balance; it is blown downwind, and
 /// RIC brings it back, slowly.
 #[test]
 fn constant_wind_at_hover_balances_drag_thrust_and_weight() {

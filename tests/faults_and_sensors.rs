@@ -1,5 +1,5 @@
-//! Rotor faults, sensor noise and delay, model uncertainty (MODEL.md, "Rotor faults", "Sensor
-//! noise and delay"; CONTROL.md's nominal mass): a faulty rotor loses thrust on that rotor
+//! Rotor faults, sensor noise and delay, model uncertainty (docs/model.md, "Rotor faults", "Sensor
+//! noise and delay"; docs/control.md's nominal mass): a faulty rotor loses thrust on that rotor
 //! only and the mixer does not know; a total failure ends in a clear stopped state; the
 //! controller sees the noisy delayed signal while the plant's state stays true; the delay
 //! shifts the measurement by exactly its steps; a push at the end effector changes the

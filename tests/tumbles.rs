@@ -1,4 +1,4 @@
-//! Tumbles are physics (MODEL.md, "Tumbles"): past a pitch of 60 degrees the floating base's
+//! Tumbles are physics (docs/model.md, "Tumbles"): past a pitch of 60 degrees the floating base's
 //! attitude is integrated on SO(3) (a unit quaternion and body rates), so a vehicle flying
 //! through pitch +-90 degrees keeps its energy and angular momentum, and a tumble ends when
 //! the vehicle hits the ground, not at the Euler angles' singularity.

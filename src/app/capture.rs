@@ -43,7 +43,7 @@ impl Capture {
         buf.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
             .map_err(|e| format!("encoding the screenshot as PNG: {e}"))?;
         let write = |path: &std::path::Path, bytes: &[u8]| {
-            crate::params::write_atomically(path, bytes)
+            crate::output::write_atomically(path, bytes)
                 .map_err(|e| format!("{}: {e}", path.display()))
         };
         write(&self.path, &png)?;

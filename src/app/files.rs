@@ -35,14 +35,14 @@ pub(super) fn dialog_save_path(current: &str, kind: &str, ext: &str) -> Option<S
 pub(super) fn save_text(path: &str, text: &str) -> String {
     #[cfg(not(target_arch = "wasm32"))]
     {
-        match crate::params::write_atomically(std::path::Path::new(path.trim()), text.as_bytes()) {
+        match crate::output::write_atomically(std::path::Path::new(path.trim()), text.as_bytes()) {
             Ok(()) => format!("wrote {}", path.trim()),
             Err(e) => format!("{}: {e}", path.trim()),
         }
     }
     #[cfg(target_arch = "wasm32")]
     {
-        match crate::web::download(path.trim(), text) {
+        match super::browser::download(path.trim(), text) {
             Ok(()) => format!("downloaded {}", path.trim()),
             Err(e) => format!("download failed: {e}"),
         }
@@ -72,7 +72,7 @@ impl QmsApp {
 
     pub(super) fn load_scenario(&mut self) {
         let path = std::path::PathBuf::from(self.scenario_path.trim());
-        let loaded = crate::params::read_text(&path).map(|text| (path.display().to_string(), text));
+        let loaded = crate::input::read_text(&path).map(|text| (path.display().to_string(), text));
         match loaded {
             Ok((name, text)) => self.load_scenario_text(&name, &text),
             Err(e) => self.session.message = e.to_string(),

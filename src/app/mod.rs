@@ -5,6 +5,8 @@
 // simulation core computes through `crate::math` (clippy.toml).
 #![allow(clippy::disallowed_methods)]
 
+#[cfg(target_arch = "wasm32")]
+mod browser;
 pub mod camera;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod capture;
@@ -143,6 +145,10 @@ pub struct QmsApp {
     /// A scenario file picked in the browser, waiting for the next frame.
     #[cfg(target_arch = "wasm32")]
     upload: Inbox,
+    /// A share link pasted into the open page's address (the web entry's `hashchange`),
+    /// waiting for the next frame.
+    #[cfg(target_arch = "wasm32")]
+    pub pasted_links: LinkInbox,
     /// A rotor data file picked in the browser for the Identification window.
     #[cfg(target_arch = "wasm32")]
     identification_upload: Inbox,
@@ -151,6 +157,10 @@ pub struct QmsApp {
 /// A file picked in the browser (its name and text), waiting for the next frame.
 #[cfg(target_arch = "wasm32")]
 type Inbox = std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>;
+
+/// Where the web entry leaves a share link pasted into the page's address for the app.
+#[cfg(target_arch = "wasm32")]
+pub type LinkInbox = std::rc::Rc<std::cell::RefCell<Option<String>>>;
 
 /// The controllers' clock: nanoseconds since the first call (the page's `performance.now()`
 /// in the browser: its coarse ticks still give an unbiased mean over many steps).
@@ -259,6 +269,8 @@ impl QmsApp {
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
             #[cfg(target_arch = "wasm32")]
+            pasted_links: Default::default(),
+            #[cfg(target_arch = "wasm32")]
             identification_upload: Default::default(),
         }
     }
@@ -267,7 +279,8 @@ impl QmsApp {
     pub fn frame(&mut self, ui: &mut egui::Ui) {
         #[cfg(target_arch = "wasm32")]
         {
-            if let Some(link) = crate::web::take_pending_link()
+            let pasted = self.pasted_links.borrow_mut().take();
+            if let Some(link) = pasted
                 && self.last_link.as_deref().and_then(|l| l.split('#').nth(1))
                     != Some(link.trim_start_matches('#'))
             {

@@ -43,7 +43,7 @@ pub struct Pictures {
     /// Frames per simulated second of a native PNG sequence.
     pub fps: f64,
     #[cfg(target_arch = "wasm32")]
-    video: Option<crate::web::VideoRecorder>,
+    video: Option<super::browser::VideoRecorder>,
     /// What the last picture, frame or video did (for the state hook).
     pub last: Option<String>,
 }
@@ -76,7 +76,7 @@ fn save_png(path: &str, image: &egui::ColorImage) -> String {
             Ok(b) => b,
             Err(e) => return e,
         };
-        match crate::params::write_atomically(std::path::Path::new(path), &bytes) {
+        match crate::output::write_atomically(std::path::Path::new(path), &bytes) {
             Ok(()) => format!("wrote {path} ({} bytes)", bytes.len()),
             Err(e) => format!("{path}: {e}"),
         }
@@ -85,7 +85,7 @@ fn save_png(path: &str, image: &egui::ColorImage) -> String {
     {
         let [w, h] = image.size;
         let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
-        match crate::web::download_png(path, &rgba, w as u32, h as u32) {
+        match super::browser::download_png(path, &rgba, w as u32, h as u32) {
             Ok(()) => format!("downloaded {path} ({w} x {h} pixels)"),
             Err(e) => format!("download failed: {e}"),
         }
@@ -184,7 +184,7 @@ impl QmsApp {
                     }
                     self.session.message = "video stopped: downloading qms-video.webm".into();
                 } else {
-                    match crate::web::VideoRecorder::start(30.0) {
+                    match super::browser::VideoRecorder::start(30.0) {
                         Ok(v) => {
                             self.pictures.video = Some(v);
                             self.session.message = "recording video".into();

@@ -55,7 +55,7 @@ impl Store {
                 if let Some(dir) = path.parent() {
                     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
                 }
-                crate::params::write_atomically(path, text.as_bytes())
+                crate::output::write_atomically(path, text.as_bytes())
                     .map_err(|e| format!("{}: {e}", path.display()))
             }
             Store::LocalStorage(key) => local_storage()

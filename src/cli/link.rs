@@ -45,7 +45,7 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
     }
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("link.csv");
-    qms::params::write_atomically(&path, csv.as_bytes())
+    qms::output::write_atomically(&path, csv.as_bytes())
         .map_err(|e| format!("{}: {e}", path.display()))?;
     println!(
         "wrote {} ({rows} rows, t = 0 to the shown instant)",

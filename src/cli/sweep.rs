@@ -57,6 +57,19 @@ pub struct MergeArgs {
     pub no_files: bool,
 }
 
+/// A sweep's output folder: its data (`write_outputs`) and its figures from the summary.
+fn write_folder(
+    dir: &std::path::Path,
+    manifest: &Manifest,
+    sweep: &qms::sweep::Sweep,
+    rows: &[qms::sweep::execute::RunRow],
+    timings: &[qms::sweep::execute::RunTiming],
+) -> Result<(Summary, Vec<std::path::PathBuf>), String> {
+    let (summary, mut files) = write_outputs(dir, manifest, sweep, rows, timings)?;
+    files.extend(qms::figures::sweep::write_sweep_figures(dir, &summary)?);
+    Ok((summary, files))
+}
+
 fn print_summary(summary: &Summary, json: bool) {
     if json {
         print!("{}", summary.to_json());
@@ -71,7 +84,7 @@ fn merge_command(args: &MergeArgs) -> Result<(), String> {
     let summary = if args.no_files {
         Summary::of(&sweep, &rows)
     } else {
-        let (summary, files) = write_outputs(&args.out, &manifest, &sweep, &rows, &timings)?;
+        let (summary, files) = write_folder(&args.out, &manifest, &sweep, &rows, &timings)?;
         eprintln!(
             "qms: merged {} folders, {} runs, into {} ({} files)",
             args.dirs.len(),
@@ -149,7 +162,7 @@ pub fn sweep_command(args: &SweepArgs) -> Result<bool, String> {
             result.stopped,
         );
         let (summary, files) =
-            write_outputs(&args.out, &manifest, sweep, &result.rows, &result.timings)?;
+            write_folder(&args.out, &manifest, sweep, &result.rows, &result.timings)?;
         eprintln!(
             "qms: wrote {} (runs.csv, timing.csv, summary.json, summary.md, sweep.json, {} figure files)",
             args.out.display(),

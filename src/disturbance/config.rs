@@ -45,6 +45,7 @@
 //! ```
 
 use super::faults::{RotorFault, effectiveness_at};
+use super::push::{Push, PushPoint};
 use super::sensors::{Biases, NoiseLevels, SensorState, Sensors};
 use super::spring::SpringPush;
 use super::{Gust, Turbulence, TurbulenceLevel, WindConfig, WindField, WindState};
@@ -77,43 +78,6 @@ pub struct WindFile {
     pub seed: u64,
 }
 
-/// Where a push acts.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PushPoint {
-    /// At the body origin (force and moment).
-    #[default]
-    Body,
-    /// At the gripper's point (a force).
-    EndEffector,
-}
-
-/// `[[disturbances.pushes]]`: a force and moment in {E}, over a window.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Push {
-    /// When it starts, s.
-    pub start_s: f64,
-    /// How long it lasts, s.
-    pub duration_s: f64,
-    /// Force in {E}, N.
-    #[serde(default)]
-    pub force_n: [f64; 3],
-    /// Moment in {E}, N m (on the body).
-    #[serde(default)]
-    pub moment_nm: [f64; 3],
-    /// Where the force acts.
-    #[serde(default)]
-    pub at: PushPoint,
-}
-
-impl Push {
-    /// Whether the push acts at `t_s` (start inclusive, end exclusive).
-    pub fn active(&self, t_s: f64) -> bool {
-        t_s >= self.start_s && t_s < self.start_s + self.duration_s
-    }
-}
-
 /// `[disturbances]`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -139,6 +103,101 @@ pub struct DisturbancesFile {
     /// Model uncertainty.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub uncertainty: Option<Uncertainty>,
+}
+
+/// The edits a front end makes to a `[disturbances]` section before it is checked (the
+/// command line's flags, a sweep's axes): each creates the subsection it writes when it is
+/// missing. The section is checked as a whole afterwards ([`DisturbancesFile::check`]).
+impl DisturbancesFile {
+    fn wind_mut(&mut self) -> &mut WindFile {
+        self.wind.get_or_insert_with(WindFile::default)
+    }
+
+    fn uncertainty_mut(&mut self) -> &mut Uncertainty {
+        self.uncertainty.get_or_insert_with(Uncertainty::default)
+    }
+
+    /// The mean wind in {E}, m/s.
+    pub fn set_mean_wind(&mut self, mean_m_s: [f64; 3]) {
+        self.wind_mut().mean_m_s = mean_m_s;
+    }
+
+    /// The turbulence by its level's name (`none`, `light`, `moderate`, `severe`), in place of
+    /// an intensity.
+    pub fn set_turbulence_level(&mut self, level: &str) {
+        let w = self.wind_mut();
+        w.turbulence = Some(level.to_owned());
+        w.wind20_m_s = None;
+    }
+
+    /// The turbulence by its intensity, the wind speed 20 ft above ground (m/s), in place of
+    /// a level.
+    pub fn set_turbulence_wind20(&mut self, wind20_m_s: f64) {
+        let w = self.wind_mut();
+        w.turbulence = None;
+        w.wind20_m_s = Some(wind20_m_s);
+    }
+
+    /// The turbulence's seed.
+    pub fn set_wind_seed(&mut self, seed: u64) {
+        self.wind_mut().seed = seed;
+    }
+
+    /// One more gust.
+    pub fn add_gust(&mut self, gust: Gust) {
+        self.gusts.push(gust);
+    }
+
+    /// One more push.
+    pub fn add_push(&mut self, push: Push) {
+        self.pushes.push(push);
+    }
+
+    /// One more rotor fault.
+    pub fn add_fault(&mut self, fault: RotorFault) {
+        self.faults.push(fault);
+    }
+
+    /// The noise preset (`none`, `mocap`) and its scale (none: 1).
+    pub fn set_noise(&mut self, preset: &str, scale: Option<f64>) {
+        let n = self.noise.get_or_insert_with(NoiseFile::default);
+        n.preset = Some(preset.to_owned());
+        n.scale = scale;
+    }
+
+    /// The noise's scale; a new noise section is the `mocap` preset's.
+    pub fn set_noise_scale(&mut self, scale: f64) {
+        let n = self.noise.get_or_insert_with(|| NoiseFile {
+            preset: Some("mocap".into()),
+            ..NoiseFile::default()
+        });
+        n.scale = Some(scale);
+    }
+
+    /// The noise's seed.
+    pub fn set_noise_seed(&mut self, seed: u64) {
+        self.noise.get_or_insert_with(NoiseFile::default).seed = seed;
+    }
+
+    /// The measurement delay, ms.
+    pub fn set_delay_ms(&mut self, delay_ms: f64) {
+        self.delay_ms = Some(delay_ms);
+    }
+
+    /// The payload mass the controller assumes while carrying, kg.
+    pub fn set_controller_payload_kg(&mut self, kg: f64) {
+        self.uncertainty_mut().controller_payload_kg = kg;
+    }
+
+    /// The plant's true masses over the nominal ones.
+    pub fn set_mass_scale(&mut self, scale: f64) {
+        self.uncertainty_mut().mass_scale = scale;
+    }
+
+    /// The plant's true body inertia over the nominal one.
+    pub fn set_inertia_scale(&mut self, scale: f64) {
+        self.uncertainty_mut().inertia_scale = scale;
+    }
 }
 
 /// `[disturbances.noise]`.

@@ -1,4 +1,4 @@
-//! Rotor faults (MODEL.md, "Rotor faults"): from a given time a rotor keeps only a fraction of
+//! Rotor faults (docs/model.md, "Rotor faults"): from a given time a rotor keeps only a fraction of
 //! its effectiveness, ArduPilot's `SIM_ENGINE_MUL` semantics: the rotor's thrust `KF W^2` and
 //! drag moment `KM W^2` are both scaled by the factor, its speed (and so its gyroscopic term and
 //! its linear rotor drag) is not; 0 is a total failure (a broken propeller). The mixer does not
@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RotorFault {
-    /// Which rotor, 1 to 4 (MODEL.md's numbering: 1 at +x_B, 2 at -y_B, 3 at -x_B, 4 at +y_B).
+    /// Which rotor, 1 to 4 (docs/model.md's numbering: 1 at +x_B, 2 at -y_B, 3 at -x_B, 4 at +y_B).
     pub rotor: u8,
     /// The fraction of thrust and drag moment left, in [0, 1].
     pub effectiveness: f64,

@@ -1,4 +1,4 @@
-//! Disturbances and uncertainties (MODEL.md, "Air and external forces", "Rotor faults",
+//! Disturbances and uncertainties (docs/model.md, "Air and external forces", "Rotor faults",
 //! "Sensor noise and delay"): the wind field and the drag, pushes, rotor faults ([`faults`]),
 //! what the controller sees ([`sensors`]) and the model uncertainty ([`config::Uncertainty`]).
 //! The air's
@@ -9,24 +9,24 @@
 //! same seed is bit-identical and a copied state continues exactly.
 //!
 //! The plant takes the wind at the vehicle and a push through [`crate::plant::Air`] and turns
-//! the airspeed into force with [`DragModel`] ([`crate::plant::Plant::with_drag`]).
+//! the airspeed into force with its own drag model ([`crate::plant::DragModel`],
+//! [`crate::plant::Plant::with_drag`]).
 
 pub mod config;
-pub mod drag;
 pub mod dryden;
 pub mod faults;
 pub mod gust;
+pub mod push;
 pub mod sensors;
 pub mod spring;
 
 pub use config::{
-    DisturbanceState, Disturbances, DisturbancesFile, NoiseFile, Push, PushPoint, Uncertainty,
-    WindFile,
+    DisturbanceState, Disturbances, DisturbancesFile, NoiseFile, Uncertainty, WindFile,
 };
-pub use drag::DragModel;
 pub use dryden::{DrydenFilter, DrydenScales, DrydenState, Shape};
 pub use faults::RotorFault;
 pub use gust::Gust;
+pub use push::{Push, PushPoint};
 pub use sensors::{Biases, NoiseLevels, SensorState, Sensors};
 pub use spring::SpringPush;
 

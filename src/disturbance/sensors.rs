@@ -1,4 +1,4 @@
-//! What the controller sees (MODEL.md, "Sensor noise and delay"): the true state, delayed by a
+//! What the controller sees (docs/model.md, "Sensor noise and delay"): the true state, delayed by a
 //! whole number of plant steps, plus a constant bias and white Gaussian noise per measured
 //! quantity, drawn once per controller step (the sensor's sample). The plant's state stays
 //! true; only the controller's input changes.

@@ -4,7 +4,7 @@
 //! same pull with the same acceleration), its magnitude capped. It is computed from the state
 //! at every plant step (held over the step), so the pull is smooth however the frames fall.
 
-use super::config::PushPoint;
+use super::push::PushPoint;
 use crate::frames::{EulerTrig, Vec3};
 use crate::kinematics::idx;
 use crate::plant::{Plant, PlantState};

@@ -9,6 +9,7 @@ use super::execute::{RunRow, RunTiming, execute};
 use super::rows::{parse_runs_csv, parse_timing_csv, runs_csv, timing_csv};
 use super::spec::SweepFile;
 use super::{Shard, Summary, Sweep};
+use crate::output::{create_folder, write_into};
 use crate::scenario::ScenarioFile;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -133,16 +134,9 @@ impl Manifest {
     }
 }
 
-/// Write a file whole (through a temporary), with an error naming it.
-fn write(dir: &Path, name: &str, bytes: &[u8]) -> Result<PathBuf, String> {
-    let path = dir.join(name);
-    crate::params::write_atomically(&path, bytes)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(path)
-}
-
-/// Write an output folder: `runs.csv`, `timing.csv`, `summary.json`, `summary.md`,
-/// `sweep.json` and the figures (PNG and SVG). Returns the summary and the files written.
+/// Write an output folder's data: `runs.csv`, `timing.csv`, `summary.json`, `summary.md` and
+/// `sweep.json` (the front end draws the figures from the summary: `figures::sweep`).
+/// Returns the summary and the files written.
 pub fn write_outputs(
     dir: &Path,
     manifest: &Manifest,
@@ -150,18 +144,16 @@ pub fn write_outputs(
     rows: &[RunRow],
     timings: &[RunTiming],
 ) -> Result<(Summary, Vec<PathBuf>), String> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| format!("{}: cannot create the output folder: {e}", dir.display()))?;
+    create_folder(dir)?;
     let summary = Summary::of(sweep, rows);
     let mut files = vec![
-        write(dir, "runs.csv", runs_csv(sweep, rows).as_bytes())?,
-        write(dir, "timing.csv", timing_csv(timings).as_bytes())?,
-        write(dir, "summary.json", summary.to_json().as_bytes())?,
-        write(dir, "summary.md", summary.to_markdown().as_bytes())?,
+        write_into(dir, "runs.csv", runs_csv(sweep, rows).as_bytes())?,
+        write_into(dir, "timing.csv", timing_csv(timings).as_bytes())?,
+        write_into(dir, "summary.json", summary.to_json().as_bytes())?,
+        write_into(dir, "summary.md", summary.to_markdown().as_bytes())?,
     ];
     let json = serde_json::to_string_pretty(manifest).map_err(|e| e.to_string())? + "\n";
-    files.push(write(dir, "sweep.json", json.as_bytes())?);
-    files.extend(crate::figures::sweep::write_sweep_figures(dir, &summary)?);
+    files.push(write_into(dir, "sweep.json", json.as_bytes())?);
     Ok((summary, files))
 }
 

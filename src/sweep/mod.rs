@@ -34,7 +34,7 @@ pub use summary::Summary;
 pub use variable::Variable;
 
 use crate::control::ControllerKind;
-use crate::params::FieldError;
+use crate::input::FieldError;
 use crate::scenario::{Scenario, ScenarioFile};
 
 /// How an axis's values are given.

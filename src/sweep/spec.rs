@@ -37,7 +37,7 @@
 use super::variable::VARIABLE_NAMES;
 use super::{Axis, AxisValues, Distribution, SuccessRule, Sweep, Variable};
 use crate::control::ControllerKind;
-use crate::params::{FieldError, ParamsError, locate_field_error, parse_toml};
+use crate::input::{FieldError, InputError, locate_field_error, parse_toml};
 use crate::random::{Rng, Stream};
 use crate::scenario::{PAPER_SCENARIO, Scenario, ScenarioFile};
 use serde::{Deserialize, Serialize};
@@ -183,7 +183,7 @@ pub enum ScenarioSource {
 
 impl SweepFile {
     /// Parse a spec's text (`file` labels errors).
-    pub fn parse(text: &str, file: Option<&Path>) -> Result<SweepFile, ParamsError> {
+    pub fn parse(text: &str, file: Option<&Path>) -> Result<SweepFile, InputError> {
         parse_toml(text, file)
     }
 
@@ -705,8 +705,8 @@ pub struct LoadedSpec {
 }
 
 /// A checked sweep from a spec file, with its scenario.
-pub fn load(path: &Path) -> Result<LoadedSpec, ParamsError> {
-    let text = crate::params::read_text(path)?;
+pub fn load(path: &Path) -> Result<LoadedSpec, InputError> {
+    let text = crate::input::read_text(path)?;
     let spec = SweepFile::parse(&text, Some(path))?;
     let base = match spec.scenario_source(Some(path)) {
         ScenarioSource::Paper => Scenario::from_toml_str(PAPER_SCENARIO, None)?,

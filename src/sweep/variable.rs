@@ -3,7 +3,7 @@
 //! scale into the checked scenario's gains).
 
 use crate::control::ControllerKind;
-use crate::disturbance::{DisturbancesFile, NoiseFile, RotorFault, Uncertainty, WindFile};
+use crate::disturbance::RotorFault;
 use crate::scenario::{Scenario, ScenarioFile};
 
 /// A swept variable.
@@ -123,71 +123,33 @@ impl Variable {
     /// Write `value` into a scenario file (the gain scale is not a file field: see
     /// [`Variable::apply_to_scenario`]).
     pub fn apply_to_file(&self, file: &mut ScenarioFile, value: f64) {
-        let disturbances = || DisturbancesFile::default();
+        if let Variable::PayloadKg = *self {
+            file.set_payload_kg(value);
+            return;
+        }
+        let d = file.disturbances_mut();
         match *self {
-            Variable::PayloadKg => {
-                if value == 0.0 {
-                    file.events.clear();
-                } else {
-                    for e in &mut file.events {
-                        if e.action == "pick" {
-                            e.mass_kg = Some(value);
-                        }
-                    }
-                }
-            }
+            Variable::PayloadKg | Variable::GainScale => {}
             Variable::WindSpeedMS {
                 heading_rad,
                 turbulence,
             } => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                let w = d.wind.get_or_insert_with(WindFile::default);
                 let (s, c) = crate::math::sin_cos(heading_rad);
-                w.mean_m_s = [value * c, value * s, 0.0];
+                d.set_mean_wind([value * c, value * s, 0.0]);
                 if turbulence {
-                    w.turbulence = None;
-                    w.wind20_m_s = Some(value);
+                    d.set_turbulence_wind20(value);
                 }
             }
-            Variable::TurbulenceWind20MS => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                let w = d.wind.get_or_insert_with(WindFile::default);
-                w.turbulence = None;
-                w.wind20_m_s = Some(value);
-            }
-            Variable::NoiseScale => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                let n = d.noise.get_or_insert_with(|| NoiseFile {
-                    preset: Some("mocap".into()),
-                    ..NoiseFile::default()
-                });
-                n.scale = Some(value);
-            }
-            Variable::DelayMs => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                d.delay_ms = Some(value);
-            }
-            Variable::RotorEffectiveness { rotor, start_s } => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                d.faults.push(RotorFault {
-                    rotor,
-                    effectiveness: value,
-                    start_s,
-                });
-            }
-            Variable::GainScale => {}
-            Variable::MassScale => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                d.uncertainty
-                    .get_or_insert_with(Uncertainty::default)
-                    .mass_scale = value;
-            }
-            Variable::InertiaScale => {
-                let d = file.disturbances.get_or_insert_with(disturbances);
-                d.uncertainty
-                    .get_or_insert_with(Uncertainty::default)
-                    .inertia_scale = value;
-            }
+            Variable::TurbulenceWind20MS => d.set_turbulence_wind20(value),
+            Variable::NoiseScale => d.set_noise_scale(value),
+            Variable::DelayMs => d.set_delay_ms(value),
+            Variable::RotorEffectiveness { rotor, start_s } => d.add_fault(RotorFault {
+                rotor,
+                effectiveness: value,
+                start_s,
+            }),
+            Variable::MassScale => d.set_mass_scale(value),
+            Variable::InertiaScale => d.set_inertia_scale(value),
         }
     }
 

@@ -6,13 +6,17 @@
 //! [`SimStatus::Diverged`]; the vehicle or the arm touching the ground plane Z = 0 stops it in
 //! [`SimStatus::Crashed`]. A stopped state is never advanced again until it is reset.
 
-use crate::disturbance::DragModel;
+pub mod drag;
+
+pub use drag::DragModel;
+
 use crate::dynamics::{DynamicsError, Multibody};
 use crate::frames::{Mat3, Pose, Vec3};
+use crate::input::FieldError;
 use crate::integrator::rk4_step;
 use crate::kinematics::{Q, idx};
 use crate::math;
-use crate::params::{FieldError, Params};
+use crate::params::Params;
 use crate::rotors::{MotorLag, RotorModel};
 use std::f64::consts::FRAC_PI_2;
 
@@ -54,7 +58,7 @@ impl SimStatus {
     }
 }
 
-/// What the world does to the vehicle over a step besides gravity (MODEL.md, "Air and
+/// What the world does to the vehicle over a step besides gravity (docs/model.md, "Air and
 /// external forces", "Rotor faults"): the wind at the vehicle, external pushes at the body
 /// origin and at the end effector, and each rotor's effectiveness.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,7 +123,7 @@ pub struct PlantState {
 }
 
 /// The base's attitude as a unit quaternion and its body angular velocity: the state of the
-/// attitude while the pitch is beyond the Euler chart's good region (MODEL.md, "Tumbles").
+/// attitude while the pitch is beyond the Euler chart's good region (docs/model.md, "Tumbles").
 /// `q` and `dq` then carry the Euler angles and rates read from it (the output, the
 /// controller's view, the files); near pitch +-90 degrees the Euler rates grow without bound
 /// while this stays regular.

@@ -1,4 +1,4 @@
-//! Aerodynamic drag on the airspeed (MODEL.md, "Air and external forces"): with the airspeed
+//! Aerodynamic drag on the airspeed (docs/model.md, "Air and external forces"): with the airspeed
 //! `v_rel = dp_B/dt - w` expressed in {B},
 //! - body drag, quadratic per body axis: `F_body = -|v_rel| C_D (.) v_rel` (RotorPy's
 //!   `multirotor.py` form),
