@@ -83,8 +83,12 @@ node e2e/wasm-core.mjs target/wasm-core "$qms_bin" target/e2e assets/scenarios/p
 step "wasm benchmark: the paper scenario with RIC in Node next to native (reports, never fails on speed)"
 node e2e/wasm-bench.mjs target/wasm-core "$qms_bin" target/e2e assets/scenarios/paper.toml 5
 
-step "tests, core only (--no-default-features)"
-cargo test --locked --no-default-features
+step "tests, core only (--no-default-features): the unit tests and the binary without the app"
+# The integration tests run the same core code with or without the app feature (only the
+# app, its tests and the binary's app stub are behind it): they ran above with the default
+# features, and clippy's core-only pass compiled every target without the app. Here the
+# library's unit tests and the binary (whose `qms` without a subcommand differs) run without it.
+cargo test --locked --no-default-features --lib --bins
 
 step "web build (trunk build --release -> dist/: the web profile, wasm-opt -O2)"
 trunk build --release
