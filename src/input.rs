@@ -1,7 +1,9 @@
-//! Reading input files: the one error type that names the file, the line, the field and what
-//! is wrong ([`InputError`]), a validation failure before its line is known ([`FieldError`]),
-//! text read with an error naming its file, and TOML parsed into a type with the line and
-//! the dotted field path of the problem (found by scanning the text for the key).
+//! Reading input files: the one error type of every input (parameters, scenarios and their
+//! disturbances, sweep specs, recordings), [`InputError`], naming the file, the line, the field
+//! and what is wrong and what is allowed; text read with an error naming its file; TOML parsed
+//! into a type with the line and the dotted field path of the problem. A check builds its
+//! error from the field ([`InputError::field`]); the loader locates it in the file's text
+//! ([`InputError::located`]).
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -36,13 +38,47 @@ impl fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
-/// A validation failure before its location in a file is known.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FieldError {
-    /// Dotted path, e.g. `arm.link1_length_m` or `rotors.thrust_coefficients_n_s2[2]`.
-    pub field: String,
-    /// What is wrong and what is allowed.
-    pub message: String,
+impl InputError {
+    /// A problem with a field (its dotted path, e.g. `arm.link1_length_m` or
+    /// `waypoints[2].end_s`), before the file and the line are known.
+    pub fn field(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            file: None,
+            line: None,
+            field: Some(field.into()),
+            message: message.into(),
+        }
+    }
+
+    /// The field's dotted path ("" when the problem is not a field's).
+    pub fn field_path(&self) -> &str {
+        self.field.as_deref().unwrap_or("")
+    }
+
+    /// The same problem of a section's field seen from the whole file: `prefix.field`.
+    pub fn within(mut self, prefix: &str) -> Self {
+        self.field = Some(match self.field.take() {
+            Some(f) if f.starts_with('[') => format!("{prefix}{f}"),
+            Some(f) => format!("{prefix}.{f}"),
+            None => prefix.to_owned(),
+        });
+        self
+    }
+
+    /// Located in the file's `text` (the line of its field, found by scanning for the key) and
+    /// labelled with `file`.
+    pub fn located(mut self, text: &str, file: Option<&Path>) -> Self {
+        if self.line.is_none() {
+            self.line = self
+                .field
+                .as_deref()
+                .and_then(|f| line_of_key_path(text, f));
+        }
+        if self.file.is_none() {
+            self.file = file.map(Path::to_owned);
+        }
+        self
+    }
 }
 
 /// Read a text file, with an error that names it.
@@ -71,16 +107,6 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
             message: err.message().trim().to_owned(),
         }
     })
-}
-
-/// Give a validation error its file and line (found by scanning for the key).
-pub fn locate_field_error(text: &str, file: Option<&Path>, e: FieldError) -> InputError {
-    InputError {
-        file: file.map(Path::to_owned),
-        line: line_of_key_path(text, &e.field),
-        field: Some(e.field),
-        message: e.message,
-    }
 }
 
 /// 1-based line of a byte offset.

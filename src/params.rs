@@ -5,7 +5,7 @@
 //! error names the file, the line and the field. Fields missing from a file keep their
 //! Table 1 defaults, so a file may override only what it changes; unknown fields are errors.
 
-use crate::input::{FieldError, InputError, locate_field_error, parse_toml, read_text};
+use crate::input::{InputError, parse_toml, read_text};
 use crate::output::write_atomically;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -175,36 +175,36 @@ pub struct Params {
     pub aerodynamics: AerodynamicsParams,
 }
 
-fn require_positive(errors: &mut Vec<FieldError>, field: &str, v: f64) {
+fn require_positive(errors: &mut Vec<InputError>, field: &str, v: f64) {
     if !(v.is_finite() && v > 0.0) {
-        errors.push(FieldError {
-            field: field.to_owned(),
-            message: format!("must be a finite number > 0, got {v}"),
-        });
+        errors.push(InputError::field(
+            field.to_owned(),
+            format!("must be a finite number > 0, got {v}"),
+        ));
     }
 }
 
-fn require_non_negative(errors: &mut Vec<FieldError>, field: &str, v: f64) {
+fn require_non_negative(errors: &mut Vec<InputError>, field: &str, v: f64) {
     if !(v.is_finite() && v >= 0.0) {
-        errors.push(FieldError {
-            field: field.to_owned(),
-            message: format!("must be a finite number >= 0, got {v}"),
-        });
+        errors.push(InputError::field(
+            field.to_owned(),
+            format!("must be a finite number >= 0, got {v}"),
+        ));
     }
 }
 
-fn require_finite(errors: &mut Vec<FieldError>, field: &str, v: f64) {
+fn require_finite(errors: &mut Vec<InputError>, field: &str, v: f64) {
     if !v.is_finite() {
-        errors.push(FieldError {
-            field: field.to_owned(),
-            message: format!("must be a finite number, got {v}"),
-        });
+        errors.push(InputError::field(
+            field.to_owned(),
+            format!("must be a finite number, got {v}"),
+        ));
     }
 }
 
 impl Params {
     /// Every violated constraint, in file order. Empty when the parameters are valid.
-    pub fn validate(&self) -> Vec<FieldError> {
+    pub fn validate(&self) -> Vec<InputError> {
         let mut e = Vec::new();
         let q = &self.quadrotor;
         require_positive(&mut e, "quadrotor.mass_kg", q.mass_kg);
@@ -220,13 +220,13 @@ impl Params {
                 ("quadrotor.inertia_zz_kg_m2", a + b, c),
             ] {
                 if rhs > lhs {
-                    e.push(FieldError {
-                        field: name.to_owned(),
-                        message: format!(
+                    e.push(InputError::field(
+                        name.to_owned(),
+                        format!(
                             "{rhs} exceeds the sum of the other two principal moments ({lhs}): \
                              no rigid body has such an inertia (triangle inequality)"
                         ),
-                    });
+                    ));
                 }
             }
         }
@@ -269,10 +269,10 @@ impl Params {
             require_finite(&mut e, lo_name, lo);
             require_finite(&mut e, hi_name, hi);
             if lo.is_finite() && hi.is_finite() && lo >= hi {
-                e.push(FieldError {
-                    field: hi_name.to_owned(),
-                    message: format!("must be greater than {lo_name} ({lo}), got {hi}"),
-                });
+                e.push(InputError::field(
+                    hi_name.to_owned(),
+                    format!("must be greater than {lo_name} ({lo}), got {hi}"),
+                ));
             }
         }
         require_positive(&mut e, "arm.joint1_max_torque_n_m", a.joint1_max_torque_n_m);
@@ -302,7 +302,7 @@ impl Params {
     pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Params, InputError> {
         let params: Params = parse_toml(text, file)?;
         if let Some(first) = params.validate().into_iter().next() {
-            return Err(locate_field_error(text, file, first));
+            return Err(first.located(text, file));
         }
         Ok(params)
     }

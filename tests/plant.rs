@@ -148,7 +148,7 @@ fn invalid_parameters_are_refused_by_the_plant() {
     let mut p = Params::default();
     p.arm.link1_mass_kg = -1.0;
     let errs = Plant::new(p).unwrap_err();
-    assert_eq!(errs[0].field, "arm.link1_mass_kg");
+    assert_eq!(errs[0].field_path(), "arm.link1_mass_kg");
 }
 
 #[test]

@@ -130,7 +130,7 @@ impl RobustnessPanel {
                 self.started_ms = now_ms();
                 self.took_ms = None;
             }
-            Err(e) => self.message = format!("`{}`: {}", e.field, e.message),
+            Err(e) => self.message = format!("`{}`: {}", e.field_path(), e.message),
         }
     }
 
@@ -402,7 +402,7 @@ impl QmsApp {
                 self.session.switch_controller(kind);
                 self.session.message = what;
             }
-            Err(e) => self.session.message = format!("`{}`: {}", e.field, e.message),
+            Err(e) => self.session.message = format!("`{}`: {}", e.field_path(), e.message),
         }
     }
 }

@@ -105,7 +105,7 @@ pub(crate) fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
     };
     Plant::new(params).map_err(|errs| {
         errs.iter()
-            .map(|e| format!("field `{}`: {}", e.field, e.message))
+            .map(|e| e.to_string())
             .collect::<Vec<_>>()
             .join("\n")
     })

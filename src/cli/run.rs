@@ -54,10 +54,7 @@ fn load_scenario(path: &Path, flags: &DisturbanceFlags) -> Result<Scenario, Stri
     flags.apply(file.disturbances_mut())?;
     Scenario::check(file).map_err(|e| match Scenario::from_toml_str(&text, Some(path)) {
         Err(own) => own.to_string(),
-        Ok(_) => format!(
-            "with the command line's disturbances: field `{}`: {}",
-            e.field, e.message
-        ),
+        Ok(_) => format!("with the command line's disturbances: {e}"),
     })
 }
 

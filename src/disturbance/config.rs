@@ -49,6 +49,7 @@ use super::push::{Push, PushPoint};
 use super::sensors::{Biases, NoiseLevels, SensorState, Sensors};
 use super::spring::SpringPush;
 use super::{Gust, Turbulence, TurbulenceLevel, WindConfig, WindField, WindState};
+use crate::input::InputError;
 use crate::kinematics::Q;
 use crate::plant::Air;
 use serde::{Deserialize, Serialize};
@@ -388,9 +389,6 @@ impl Disturbances {
     }
 }
 
-/// A problem in the section: the field's dotted path (below `disturbances.`) and what is wrong.
-pub type ConfigError = (String, String);
-
 fn finite_in(v: f64, lo: f64, hi: f64) -> bool {
     v.is_finite() && v >= lo && v <= hi
 }
@@ -398,8 +396,8 @@ fn finite_in(v: f64, lo: f64, hi: f64) -> bool {
 impl DisturbancesFile {
     /// Check everything against a run of `duration_s` and build the system stepping at
     /// `dt_s`; the first problem otherwise.
-    pub fn check(&self, duration_s: f64, dt_s: f64) -> Result<Disturbances, ConfigError> {
-        let err = |f: String, m: String| Err((f, m));
+    pub fn check(&self, duration_s: f64, dt_s: f64) -> Result<Disturbances, InputError> {
+        let err = |f: String, m: String| Err(InputError::field(f, m));
         let mut config = WindConfig::default();
         if let Some(w) = &self.wind {
             if let Some(v) = w.mean_m_s.iter().find(|v| !finite_in(**v, -60.0, 60.0)) {
@@ -464,7 +462,7 @@ impl DisturbancesFile {
             });
         }
         for (i, g) in self.gusts.iter().enumerate() {
-            g.check().map_err(|(f, m)| (format!("gusts[{i}].{f}"), m))?;
+            g.check().map_err(|e| e.within(&format!("gusts[{i}]")))?;
             if g.start_s > duration_s {
                 return err(
                     format!("gusts[{i}].start_s"),
@@ -512,7 +510,7 @@ impl DisturbancesFile {
         }
         for (i, f) in self.faults.iter().enumerate() {
             f.check(duration_s)
-                .map_err(|(field, m)| (format!("faults[{i}].{field}"), m))?;
+                .map_err(|e| e.within(&format!("faults[{i}]")))?;
         }
         let delay_steps = match self.delay_ms {
             None => 0,
@@ -588,12 +586,12 @@ impl DisturbancesFile {
 impl NoiseFile {
     /// The levels: the preset (`mocap` unless given or unless every level is given), each
     /// given level instead of the preset's, times the scale; or the problem.
-    pub fn levels(&self) -> Result<NoiseLevels, ConfigError> {
+    pub fn levels(&self) -> Result<NoiseLevels, InputError> {
         let mut l = match self.preset.as_deref() {
             None => NoiseLevels::MOCAP,
             Some(name) => NoiseLevels::preset(name).ok_or_else(|| {
-                (
-                    "noise.preset".to_owned(),
+                InputError::field(
+                    "noise.preset",
                     format!("unknown preset `{name}` (allowed: none, mocap)"),
                 )
             })?,
@@ -612,15 +610,15 @@ impl NoiseFile {
         }
         let scale = self.scale.unwrap_or(1.0);
         if !finite_in(scale, 0.0, 100.0) {
-            return Err((
-                "noise.scale".into(),
+            return Err(InputError::field(
+                "noise.scale",
                 format!("must be in [0, 100], got {scale}"),
             ));
         }
         let l = l.scaled(scale);
         for (name, v, hi) in l.fields() {
             if !finite_in(v, 0.0, hi) {
-                return Err((
+                return Err(InputError::field(
                     format!("noise.{name}"),
                     format!("must be a standard deviation in [0, {hi}] (after the scale), got {v}"),
                 ));

@@ -4,6 +4,7 @@
 //! its linear rotor drag) is not; 0 is a total failure (a broken propeller). The mixer does not
 //! know: it keeps commanding the healthy rotor model.
 
+use crate::input::InputError;
 use serde::{Deserialize, Serialize};
 
 /// `[[disturbances.faults]]`: rotor `rotor` (1 to 4) at `effectiveness` from `start_s` on.
@@ -19,23 +20,23 @@ pub struct RotorFault {
 }
 
 impl RotorFault {
-    /// The fault's problem, if any: the field and what is wrong.
-    pub fn check(&self, duration_s: f64) -> Result<(), (String, String)> {
+    /// The fault's problem, if any.
+    pub fn check(&self, duration_s: f64) -> Result<(), InputError> {
         if !(1..=4).contains(&self.rotor) {
-            return Err((
-                "rotor".into(),
+            return Err(InputError::field(
+                "rotor",
                 format!("must be 1, 2, 3 or 4, got {}", self.rotor),
             ));
         }
         if !(self.effectiveness.is_finite() && (0.0..=1.0).contains(&self.effectiveness)) {
-            return Err((
-                "effectiveness".into(),
+            return Err(InputError::field(
+                "effectiveness",
                 format!("must be in [0, 1], got {}", self.effectiveness),
             ));
         }
         if !(self.start_s.is_finite() && self.start_s >= 0.0 && self.start_s <= duration_s) {
-            return Err((
-                "start_s".into(),
+            return Err(InputError::field(
+                "start_s",
                 format!(
                     "must be a time in [0, {duration_s}] s, got {}",
                     self.start_s

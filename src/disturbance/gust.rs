@@ -2,6 +2,7 @@
 //! at `start_s`, rises smoothly to its peak velocity at half its duration and falls back to
 //! zero at the end, `v(t) = v_peak / 2 (1 - cos(2 pi (t - start) / duration))`.
 
+use crate::input::InputError;
 use crate::math;
 
 /// One gust: when, how long, how strong.
@@ -27,16 +28,16 @@ impl Gust {
         self.peak_m_s.map(|v| v * shape)
     }
 
-    /// What is wrong with the gust, if anything (field name, message).
-    pub fn check(&self) -> Result<(), (&'static str, String)> {
+    /// What is wrong with the gust, if anything.
+    pub fn check(&self) -> Result<(), InputError> {
         if !(self.start_s.is_finite() && self.start_s >= 0.0) {
-            return Err((
+            return Err(InputError::field(
                 "start_s",
                 format!("must be a time >= 0 s, got {}", self.start_s),
             ));
         }
         if !(self.duration_s.is_finite() && self.duration_s > 0.0 && self.duration_s <= 600.0) {
-            return Err((
+            return Err(InputError::field(
                 "duration_s",
                 format!("must be in (0, 600] s, got {}", self.duration_s),
             ));
@@ -46,7 +47,7 @@ impl Gust {
             .iter()
             .find(|v| !(v.is_finite() && v.abs() <= 60.0))
         {
-            return Err((
+            return Err(InputError::field(
                 "peak_m_s",
                 format!("each component must be in [-60, 60] m/s, got {v}"),
             ));
@@ -104,7 +105,7 @@ mod tests {
             }
             .check()
             .unwrap_err()
-            .0,
+            .field_path(),
             "duration_s"
         );
         assert_eq!(
@@ -114,7 +115,7 @@ mod tests {
             }
             .check()
             .unwrap_err()
-            .0,
+            .field_path(),
             "start_s"
         );
         assert_eq!(
@@ -124,7 +125,7 @@ mod tests {
             }
             .check()
             .unwrap_err()
-            .0,
+            .field_path(),
             "peak_m_s"
         );
     }

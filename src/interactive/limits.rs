@@ -66,7 +66,7 @@ pub fn rotor_fault(
     };
     fault
         .check(f64::INFINITY)
-        .map_err(|(field, m)| format!("rotor fault: {field} {m}"))?;
+        .map_err(|e| format!("rotor fault: {} {}", e.field_path(), e.message))?;
     Ok(fault)
 }
 

@@ -12,7 +12,7 @@ pub use drag::DragModel;
 
 use crate::dynamics::{DynamicsError, Multibody};
 use crate::frames::{Mat3, Pose, Vec3};
-use crate::input::FieldError;
+use crate::input::InputError;
 use crate::integrator::rk4_step;
 use crate::kinematics::{Q, idx};
 use crate::math;
@@ -239,7 +239,7 @@ pub struct Plant {
 
 impl Plant {
     /// A plant from validated parameters; the validation errors otherwise.
-    pub fn new(params: Params) -> Result<Self, Vec<FieldError>> {
+    pub fn new(params: Params) -> Result<Self, Vec<InputError>> {
         let errors = params.validate();
         if !errors.is_empty() {
             return Err(errors);

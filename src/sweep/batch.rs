@@ -120,9 +120,7 @@ impl Manifest {
             .map_err(|e| format!("{file}: the spec it holds: {e}"))?;
         let base: ScenarioFile = toml::from_str(&self.scenario_toml)
             .map_err(|e| format!("{file}: the scenario it holds: {}", e.message()))?;
-        let sweep = spec
-            .check(&base)
-            .map_err(|e| format!("{file}: field `{}`: {}", e.field, e.message))?;
+        let sweep = spec.check(&base).map_err(|e| format!("{file}: {e}"))?;
         if sweep.total_runs() != self.total_runs {
             return Err(format!(
                 "{file}: says {} runs, its spec gives {}",

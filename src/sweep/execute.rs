@@ -151,7 +151,7 @@ impl RunInProgress {
         let spec = sweep.run_spec(index);
         let scenario = sweep
             .scenario_of(&spec)
-            .map_err(|e| format!("run {index}: field `{}`: {}", e.field, e.message))?;
+            .map_err(|e| format!("run {index}: {e}"))?;
         let sim = scenario.simulation(spec.controller, None);
         let runner = Runner::new(sim.initial(), sim.total_steps);
         let metrics = MetricsAccumulator::new(&scenario);

@@ -34,7 +34,7 @@ pub use summary::Summary;
 pub use variable::Variable;
 
 use crate::control::ControllerKind;
-use crate::input::FieldError;
+use crate::input::InputError;
 use crate::scenario::{Scenario, ScenarioFile};
 
 /// How an axis's values are given.
@@ -302,7 +302,7 @@ impl Sweep {
     }
 
     /// The checked scenario of a run (gain scales applied).
-    pub fn scenario_of(&self, run: &RunSpec) -> Result<Scenario, FieldError> {
+    pub fn scenario_of(&self, run: &RunSpec) -> Result<Scenario, InputError> {
         let mut scenario = Scenario::check(self.file_of(run))?;
         for (axis, &v) in self.axes.iter().zip(&run.values) {
             axis.variable

@@ -37,7 +37,7 @@
 use super::variable::VARIABLE_NAMES;
 use super::{Axis, AxisValues, Distribution, SuccessRule, Sweep, Variable};
 use crate::control::ControllerKind;
-use crate::input::{FieldError, InputError, locate_field_error, parse_toml};
+use crate::input::{InputError, parse_toml};
 use crate::random::{Rng, Stream};
 use crate::scenario::{PAPER_SCENARIO, Scenario, ScenarioFile};
 use serde::{Deserialize, Serialize};
@@ -150,14 +150,11 @@ pub struct SweepFile {
     pub axes: Vec<AxisFile>,
 }
 
-fn err(field: impl Into<String>, message: impl Into<String>) -> FieldError {
-    FieldError {
-        field: field.into(),
-        message: message.into(),
-    }
+fn err(field: impl Into<String>, message: impl Into<String>) -> InputError {
+    InputError::field(field.into(), message.into())
 }
 
-fn finite(field: &str, v: f64) -> Result<f64, FieldError> {
+fn finite(field: &str, v: f64) -> Result<f64, InputError> {
     if v.is_finite() {
         Ok(v)
     } else {
@@ -205,7 +202,7 @@ impl SweepFile {
     }
 
     /// Check the spec against its base scenario's file; the first problem.
-    pub fn check(&self, base: &ScenarioFile) -> Result<Sweep, FieldError> {
+    pub fn check(&self, base: &ScenarioFile) -> Result<Sweep, InputError> {
         let mut base = base.clone();
         if let Some(d) = self.duration_s {
             if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
@@ -363,14 +360,12 @@ impl SweepFile {
                 return Err(err(
                     "axes",
                     format!(
-                        "the runs with {} make the scenario invalid: field `{}`: {}",
+                        "the runs with {} make the scenario invalid: {e}",
                         if values.is_empty() {
                             "no axis".to_owned()
                         } else {
                             values.join(", ")
-                        },
-                        e.field,
-                        e.message
+                        }
                     ),
                 ));
             }
@@ -380,7 +375,7 @@ impl SweepFile {
 }
 
 /// Refuse an option that belongs to another variable or kind of axis.
-fn refuse(i: usize, name: &str, given: bool, why: &str) -> Result<(), FieldError> {
+fn refuse(i: usize, name: &str, given: bool, why: &str) -> Result<(), InputError> {
     if given {
         Err(err(format!("axes[{i}].{name}"), why.to_owned()))
     } else {
@@ -388,9 +383,51 @@ fn refuse(i: usize, name: &str, given: bool, why: &str) -> Result<(), FieldError
     }
 }
 
-fn check_axis(i: usize, a: &AxisFile, samples: u32, seed: u64) -> Result<Axis, FieldError> {
+fn check_axis(i: usize, a: &AxisFile, samples: u32, seed: u64) -> Result<Axis, InputError> {
+    let axis = AxisCheck {
+        i,
+        a,
+        variable: axis_variable(i, a)?,
+    };
+    axis.options_belong()?;
+    let grid_given = a.values.is_some() || a.from.is_some() || a.to.is_some() || a.step.is_some();
+    let values = match (&a.distribution, grid_given) {
+        (Some(_), true) => {
+            return Err(axis.err(
+                "distribution",
+                "give either grid values (values, or from/to/step) or a distribution, not both",
+            ));
+        }
+        (None, false) => {
+            return Err(axis.err(
+                "values",
+                "give the axis's values: values = [...], from/to/step, or a distribution",
+            ));
+        }
+        (None, true) => AxisValues::Grid(axis.grid()?),
+        (Some(kind), false) => {
+            let bins = a.bins.unwrap_or(10);
+            if !(1..=1000).contains(&bins) {
+                return Err(axis.err("bins", format!("must be in [1, 1000], got {bins}")));
+            }
+            let distribution = axis.distribution(kind)?;
+            AxisValues::Random {
+                distribution,
+                draws: draw(distribution, samples, seed, i as u16),
+                bins: bins as usize,
+            }
+        }
+    };
+    Ok(Axis {
+        variable: axis.variable,
+        values,
+    })
+}
+
+/// `axes[i].variable` and its own options (a wind's heading, a rotor and its start).
+fn axis_variable(i: usize, a: &AxisFile) -> Result<Variable, InputError> {
     let f = |name: &str| format!("axes[{i}].{name}");
-    let variable = match a.variable.as_str() {
+    Ok(match a.variable.as_str() {
         "payload_kg" => Variable::PayloadKg,
         "wind_speed_m_s" => {
             let heading = a.heading_deg.unwrap_or(0.0);
@@ -439,235 +476,218 @@ fn check_axis(i: usize, a: &AxisFile, samples: u32, seed: u64) -> Result<Axis, F
                 ),
             ));
         }
-    };
-    let is_wind = matches!(variable, Variable::WindSpeedMS { .. });
-    let is_rotor = matches!(variable, Variable::RotorEffectiveness { .. });
-    refuse(
-        i,
-        "heading_deg",
-        a.heading_deg.is_some() && !is_wind,
-        "heading_deg belongs to wind_speed_m_s",
-    )?;
-    refuse(
-        i,
-        "turbulence",
-        a.turbulence.is_some() && !is_wind,
-        "turbulence belongs to wind_speed_m_s",
-    )?;
-    refuse(
-        i,
-        "rotor",
-        a.rotor.is_some() && !is_rotor,
-        "rotor belongs to rotor_effectiveness",
-    )?;
-    refuse(
-        i,
-        "start_s",
-        a.start_s.is_some() && !is_rotor,
-        "start_s belongs to rotor_effectiveness",
-    )?;
-    let (lo, hi) = variable.range();
-    let in_range = |name: &str, v: f64| -> Result<f64, FieldError> {
+    })
+}
+
+/// One axis being checked: its index, its section and its variable.
+struct AxisCheck<'a> {
+    i: usize,
+    a: &'a AxisFile,
+    variable: Variable,
+}
+
+impl AxisCheck<'_> {
+    fn err(&self, name: &str, message: impl Into<String>) -> InputError {
+        err(format!("axes[{}].{name}", self.i), message)
+    }
+
+    /// A value of the variable within its range.
+    fn in_range(&self, name: &str, v: f64) -> Result<f64, InputError> {
+        let (lo, hi) = self.variable.range();
         if v.is_finite() && v >= lo && v <= hi {
             Ok(v)
         } else {
-            Err(err(
-                f(name),
-                format!("{} must be in [{lo}, {hi}], got {v}", variable.name()),
+            Err(self.err(
+                name,
+                format!("{} must be in [{lo}, {hi}], got {v}", self.variable.name()),
             ))
         }
-    };
-    let grid_given = a.values.is_some() || a.from.is_some() || a.to.is_some() || a.step.is_some();
-    let values = match (&a.distribution, grid_given) {
-        (Some(_), true) => {
-            return Err(err(
-                f("distribution"),
-                "give either grid values (values, or from/to/step) or a distribution, not both",
+    }
+
+    /// The options of one variable are refused on another.
+    fn options_belong(&self) -> Result<(), InputError> {
+        let (i, a) = (self.i, self.a);
+        let is_wind = matches!(self.variable, Variable::WindSpeedMS { .. });
+        let is_rotor = matches!(self.variable, Variable::RotorEffectiveness { .. });
+        refuse(
+            i,
+            "heading_deg",
+            a.heading_deg.is_some() && !is_wind,
+            "heading_deg belongs to wind_speed_m_s",
+        )?;
+        refuse(
+            i,
+            "turbulence",
+            a.turbulence.is_some() && !is_wind,
+            "turbulence belongs to wind_speed_m_s",
+        )?;
+        refuse(
+            i,
+            "rotor",
+            a.rotor.is_some() && !is_rotor,
+            "rotor belongs to rotor_effectiveness",
+        )?;
+        refuse(
+            i,
+            "start_s",
+            a.start_s.is_some() && !is_rotor,
+            "start_s belongs to rotor_effectiveness",
+        )
+    }
+
+    /// A grid axis: `values = [...]` or `from`/`to`/`step`, each in range, no value twice.
+    fn grid(&self) -> Result<Vec<f64>, InputError> {
+        let a = self.a;
+        for (name, given) in [
+            ("low", a.low.is_some()),
+            ("high", a.high.is_some()),
+            ("mean", a.mean.is_some()),
+            ("std_dev", a.std_dev.is_some()),
+            ("bins", a.bins.is_some()),
+        ] {
+            refuse(
+                self.i,
+                name,
+                given,
+                &format!("{name} belongs to a distribution axis; this is a grid axis"),
+            )?;
+        }
+        let values = match (&a.values, a.from, a.to, a.step) {
+            (Some(v), None, None, None) => self.listed(v)?,
+            (None, Some(from), Some(to), Some(step)) => self.range(from, to, step)?,
+            (Some(_), ..) => {
+                return Err(self.err("values", "give either values or from/to/step, not both"));
+            }
+            _ => {
+                let missing = [("from", a.from), ("to", a.to), ("step", a.step)]
+                    .into_iter()
+                    .find(|(_, v)| v.is_none())
+                    .map_or("from", |(n, _)| n);
+                return Err(self.err(missing, "a range needs all of from, to and step"));
+            }
+        };
+        if values.len() > MAX_AXIS_VALUES {
+            return Err(self.err("values", format!("at most {MAX_AXIS_VALUES} values")));
+        }
+        Ok(values)
+    }
+
+    /// `values = [...]`.
+    fn listed(&self, v: &[f64]) -> Result<Vec<f64>, InputError> {
+        if v.is_empty() {
+            return Err(self.err("values", "give at least one value"));
+        }
+        for (j, &x) in v.iter().enumerate() {
+            self.in_range(&format!("values[{j}]"), x)
+                .map_err(|e| self.err("values", e.message))?;
+        }
+        for (j, x) in v.iter().enumerate() {
+            if v[..j].contains(x) {
+                return Err(self.err("values", format!("{x} is listed twice")));
+            }
+        }
+        Ok(v.to_vec())
+    }
+
+    /// `from`, `to`, `step`: the step divides the range, at most `MAX_AXIS_VALUES` values.
+    fn range(&self, from: f64, to: f64, step: f64) -> Result<Vec<f64>, InputError> {
+        let from = self.in_range("from", from)?;
+        let to = self.in_range("to", to)?;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(self.err("step", format!("must be a number > 0, got {step}")));
+        }
+        if to < from {
+            return Err(self.err("to", format!("must be >= from ({from}), got {to}")));
+        }
+        let n = ((to - from) / step).round();
+        if (from + n * step - to).abs() > 1e-9 * step.max(1.0) {
+            return Err(self.err(
+                "step",
+                format!(
+                    "{step} does not divide to - from = {}: the last value would miss `to`",
+                    to - from
+                ),
             ));
         }
-        (None, false) => {
-            return Err(err(
-                f("values"),
-                "give the axis's values: values = [...], from/to/step, or a distribution",
-            ));
+        if n as usize >= MAX_AXIS_VALUES {
+            return Err(self.err("step", format!("gives more than {MAX_AXIS_VALUES} values")));
         }
-        (None, true) => {
-            for (name, given) in [
-                ("low", a.low.is_some()),
-                ("high", a.high.is_some()),
-                ("mean", a.mean.is_some()),
-                ("std_dev", a.std_dev.is_some()),
-                ("bins", a.bins.is_some()),
-            ] {
+        Ok((0..=n as usize)
+            .map(|k| tidy(from + k as f64 * step).clamp(from, to))
+            .collect())
+    }
+
+    /// A Monte Carlo axis: `uniform` (low, high) or `normal` (mean, std_dev, truncated to
+    /// [low, high], by default the variable's range).
+    fn distribution(&self, kind: &str) -> Result<Distribution, InputError> {
+        let (i, a) = (self.i, self.a);
+        let (lo, hi) = self.variable.range();
+        match kind {
+            "uniform" => {
                 refuse(
                     i,
-                    name,
-                    given,
-                    &format!("{name} belongs to a distribution axis; this is a grid axis"),
+                    "mean",
+                    a.mean.is_some(),
+                    "a uniform axis takes low and high",
                 )?;
+                refuse(
+                    i,
+                    "std_dev",
+                    a.std_dev.is_some(),
+                    "a uniform axis takes low and high",
+                )?;
+                let needs = |name| self.err(name, "a uniform axis needs low and high");
+                let low = self.in_range("low", a.low.ok_or_else(|| needs("low"))?)?;
+                let high = self.in_range("high", a.high.ok_or_else(|| needs("high"))?)?;
+                if !(high > low) {
+                    return Err(self.err("high", format!("must be > low ({low}), got {high}")));
+                }
+                Ok(Distribution::Uniform { low, high })
             }
-            let values = match (&a.values, a.from, a.to, a.step) {
-                (Some(v), None, None, None) => {
-                    if v.is_empty() {
-                        return Err(err(f("values"), "give at least one value"));
-                    }
-                    for (j, &x) in v.iter().enumerate() {
-                        in_range(&format!("values[{j}]"), x)
-                            .map_err(|e| err(f("values"), e.message))?;
-                    }
-                    for (j, x) in v.iter().enumerate() {
-                        if v[..j].contains(x) {
-                            return Err(err(f("values"), format!("{x} is listed twice")));
-                        }
-                    }
-                    v.clone()
-                }
-                (None, Some(from), Some(to), Some(step)) => {
-                    let from = in_range("from", from)?;
-                    let to = in_range("to", to)?;
-                    if !(step.is_finite() && step > 0.0) {
-                        return Err(err(f("step"), format!("must be a number > 0, got {step}")));
-                    }
-                    if to < from {
-                        return Err(err(f("to"), format!("must be >= from ({from}), got {to}")));
-                    }
-                    let n = ((to - from) / step).round();
-                    if (from + n * step - to).abs() > 1e-9 * step.max(1.0) {
-                        return Err(err(
-                            f("step"),
-                            format!(
-                                "{step} does not divide to - from = {}: the last value would \
-                                 miss `to`",
-                                to - from
-                            ),
-                        ));
-                    }
-                    if n as usize >= MAX_AXIS_VALUES {
-                        return Err(err(
-                            f("step"),
-                            format!("gives more than {MAX_AXIS_VALUES} values"),
-                        ));
-                    }
-                    (0..=n as usize)
-                        .map(|k| tidy(from + k as f64 * step).clamp(from, to))
-                        .collect()
-                }
-                (Some(_), ..) => {
-                    return Err(err(
-                        f("values"),
-                        "give either values or from/to/step, not both",
-                    ));
-                }
-                _ => {
-                    let missing = [("from", a.from), ("to", a.to), ("step", a.step)]
-                        .into_iter()
-                        .find(|(_, v)| v.is_none())
-                        .map_or("from", |(n, _)| n);
-                    return Err(err(f(missing), "a range needs all of from, to and step"));
-                }
-            };
-            if values.len() > MAX_AXIS_VALUES {
-                return Err(err(
-                    f("values"),
-                    format!("at most {MAX_AXIS_VALUES} values"),
-                ));
-            }
-            AxisValues::Grid(values)
-        }
-        (Some(kind), false) => {
-            let bins = a.bins.unwrap_or(10);
-            if !(1..=1000).contains(&bins) {
-                return Err(err(f("bins"), format!("must be in [1, 1000], got {bins}")));
-            }
-            let distribution = match kind.as_str() {
-                "uniform" => {
-                    refuse(
-                        i,
-                        "mean",
-                        a.mean.is_some(),
-                        "a uniform axis takes low and high",
-                    )?;
-                    refuse(
-                        i,
+            "normal" => {
+                let needs = |name| self.err(name, "a normal axis needs mean and std_dev");
+                let mean = self.in_range("mean", a.mean.ok_or_else(|| needs("mean"))?)?;
+                let std_dev = a.std_dev.ok_or_else(|| needs("std_dev"))?;
+                if !(std_dev.is_finite() && std_dev > 0.0) {
+                    return Err(self.err(
                         "std_dev",
-                        a.std_dev.is_some(),
-                        "a uniform axis takes low and high",
-                    )?;
-                    let low = in_range(
-                        "low",
-                        a.low
-                            .ok_or_else(|| err(f("low"), "a uniform axis needs low and high"))?,
-                    )?;
-                    let high = in_range(
-                        "high",
-                        a.high
-                            .ok_or_else(|| err(f("high"), "a uniform axis needs low and high"))?,
-                    )?;
-                    if !(high > low) {
-                        return Err(err(f("high"), format!("must be > low ({low}), got {high}")));
-                    }
-                    Distribution::Uniform { low, high }
-                }
-                "normal" => {
-                    let mean = in_range(
-                        "mean",
-                        a.mean.ok_or_else(|| {
-                            err(f("mean"), "a normal axis needs mean and std_dev")
-                        })?,
-                    )?;
-                    let std_dev = a
-                        .std_dev
-                        .ok_or_else(|| err(f("std_dev"), "a normal axis needs mean and std_dev"))?;
-                    if !(std_dev.is_finite() && std_dev > 0.0) {
-                        return Err(err(
-                            f("std_dev"),
-                            format!("must be a finite number > 0, got {std_dev}"),
-                        ));
-                    }
-                    let low = in_range("low", a.low.unwrap_or(lo))?;
-                    let high = in_range("high", a.high.unwrap_or(hi))?;
-                    if !(high > low) || mean < low || mean > high {
-                        return Err(err(
-                            f(if a.high.is_some() { "high" } else { "low" }),
-                            format!(
-                                "the truncation [low, high] = [{low}, {high}] must hold the \
-                                 mean {mean}"
-                            ),
-                        ));
-                    }
-                    // Redrawing outside [low, high] must end soon: the window holds the mean,
-                    // so a width of 0.01 standard deviations keeps at least 0.4% of the draws.
-                    if (high - low) / std_dev < 0.01 {
-                        return Err(err(
-                            f("std_dev"),
-                            format!(
-                                "the truncation [{low}, {high}] is under 0.01 standard \
-                                 deviations wide: almost every draw would fall outside"
-                            ),
-                        ));
-                    }
-                    Distribution::Normal {
-                        mean,
-                        std_dev,
-                        low,
-                        high,
-                    }
-                }
-                other => {
-                    return Err(err(
-                        f("distribution"),
-                        format!("unknown distribution `{other}` (allowed: uniform, normal)"),
+                        format!("must be a finite number > 0, got {std_dev}"),
                     ));
                 }
-            };
-            AxisValues::Random {
-                distribution,
-                draws: draw(distribution, samples, seed, i as u16),
-                bins: bins as usize,
+                let low = self.in_range("low", a.low.unwrap_or(lo))?;
+                let high = self.in_range("high", a.high.unwrap_or(hi))?;
+                if !(high > low) || mean < low || mean > high {
+                    return Err(self.err(
+                        if a.high.is_some() { "high" } else { "low" },
+                        format!(
+                            "the truncation [low, high] = [{low}, {high}] must hold the mean {mean}"
+                        ),
+                    ));
+                }
+                // Redrawing outside [low, high] must end soon: the window holds the mean, so a
+                // width of 0.01 standard deviations keeps at least 0.4% of the draws.
+                if (high - low) / std_dev < 0.01 {
+                    return Err(self.err(
+                        "std_dev",
+                        format!(
+                            "the truncation [{low}, {high}] is under 0.01 standard deviations \
+                             wide: almost every draw would fall outside"
+                        ),
+                    ));
+                }
+                Ok(Distribution::Normal {
+                    mean,
+                    std_dev,
+                    low,
+                    high,
+                })
             }
+            other => Err(self.err(
+                "distribution",
+                format!("unknown distribution `{other}` (allowed: uniform, normal)"),
+            )),
         }
-    };
-    Ok(Axis { variable, values })
+    }
 }
 
 /// The Monte Carlo draws of axis `axis`: `samples` values from the spec's seed and the axis's
@@ -720,7 +740,7 @@ pub fn load(path: &Path) -> Result<LoadedSpec, InputError> {
     };
     let sweep = spec
         .check(&base.file)
-        .map_err(|e| locate_field_error(&text, Some(path), e))?;
+        .map_err(|e| e.located(&text, Some(path)))?;
     Ok(LoadedSpec {
         sweep,
         spec,
