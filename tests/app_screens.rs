@@ -55,7 +55,7 @@ fn the_identification_window_runs_the_stand_fits_and_applies_to_the_mixer() {
     );
     // The fit's numbers are the ones `qms identify` computes from the same stand.
     let stand = qms::identification::TestStand::new(
-        h.state().session.sim.plant.params(),
+        h.state().session.focused().sim.plant.params(),
         2,
         h.state().identification.schedule,
         h.state().identification.sensor,
@@ -67,7 +67,7 @@ fn the_identification_window_runs_the_stand_fits_and_applies_to_the_mixer() {
     assert!(h.query_by_label_contains("95% interval").is_some());
     assert!(h.state().widgets.contains_key("ident/plot/fit"));
     // Apply: the mixer's rotor 2 assumes the fitted numbers; the plant keeps its own.
-    let plant = h.state().session.sim.plant.rotors.clone();
+    let plant = h.state().session.focused().sim.plant.rotors.clone();
     h.get_by_label("apply to rotor 2 of the mixer").click();
     h.run();
     let (mkf, mkm) = h.state().session.mixer_coefficients();
@@ -77,7 +77,7 @@ fn the_identification_window_runs_the_stand_fits_and_applies_to_the_mixer() {
         [mkf[0], mkf[2], mkf[3]],
         [plant.kf[0], plant.kf[2], plant.kf[3]]
     );
-    assert_eq!(h.state().session.sim.plant.rotors, plant);
+    assert_eq!(h.state().session.focused().sim.plant.rotors, plant);
     let state = h.state().state_json();
     assert_eq!(state["identification"]["mixer"]["identified"], true);
     assert!(matches!(
@@ -265,7 +265,10 @@ fn the_first_run_guide_is_remembered_once_closed_and_comes_back_with_help() {
     // Its buttons do what they say.
     h.get_by_label("try FMRLC").click();
     h.run();
-    assert_eq!(h.state().session.kind, qms::control::ControllerKind::Fmrlc);
+    assert_eq!(
+        h.state().session.focused().kind,
+        qms::control::ControllerKind::Fmrlc
+    );
     h.get_by_label("got it").click();
     h.run();
     assert!(!h.state().guide_open);
@@ -302,7 +305,7 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
     let view = app.view_rect.unwrap();
     let body = app.body_screen.unwrap();
     let ee = app.ee_screen.unwrap();
-    let p = app.session.payload.position_world_m;
+    let p = app.session.focused().payload.position_world_m;
     let size = [f64::from(view.width()), f64::from(view.height())];
     let payload = app.camera.project([p.x, p.y, p.z], size).unwrap();
     let payload = view.min + eframe::egui::vec2(payload[0] as f32, payload[1] as f32);
@@ -325,8 +328,13 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
         h.step();
     }
     let app = h.state();
-    let q = app.session.state.plant.q;
-    let ee = app.session.sim.ee_actual(&app.session.state).position;
+    let q = app.session.focused().state.plant.q;
+    let ee = app
+        .session
+        .focused()
+        .sim
+        .ee_actual(&app.session.focused().state)
+        .position;
     let t = app.camera.target;
     assert!(
         (t[2] - 0.5 * (q[2] + ee[2])).abs() < 0.05,

@@ -97,7 +97,7 @@ fn scrubbing_shows_an_earlier_instant_and_resume_continues_from_it() {
     assert!(a.session.journal().iter().all(|e| e.step <= at));
     assert!(a.session.playing);
     assert!(
-        a.session.history.samples.len() > 100,
+        a.session.focused().history.samples.len() > 100,
         "the plots' history was rebuilt"
     );
 }
@@ -143,7 +143,7 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     );
     // And it is the run the app flew: the shown instant's plot window is the CSV's end.
     let mut rec = qms::run::CsvRecorder::with_air_columns(Vec::new(), true);
-    for s in &a.session.history.samples {
+    for s in &a.session.focused().history.samples {
         qms::run::Recorder::record(&mut rec, s, &[]);
     }
     let window = String::from_utf8(rec.finish().unwrap()).unwrap();

@@ -18,19 +18,24 @@ use qms::scenario::Scenario;
 #[test]
 fn pick_near_the_payload_attaches_it() {
     let mut a = app();
-    let ee = a.session.sim.ee_actual(&a.session.state).position;
-    a.session.payload.position_world_m = Vec3::from(ee) + Vec3::new(0.01, 0.0, 0.0);
+    let ee = a
+        .session
+        .focused()
+        .sim
+        .ee_actual(&a.session.focused().state)
+        .position;
+    a.session.focused_mut().payload.position_world_m = Vec3::from(ee) + Vec3::new(0.01, 0.0, 0.0);
     let mut h = harness(a);
     h.run();
     h.get_by_label("pick (P)").click();
     h.run();
     let s = &h.state().session;
-    assert!(s.payload.carried, "{}", s.message);
-    assert_eq!(s.state.plant.payload_kg, 0.15);
+    assert!(s.focused().payload.carried, "{}", s.message);
+    assert_eq!(s.focused().state.plant.payload_kg, 0.15);
     // The place key releases it.
     h.key_press(eframe::egui::Key::L);
     h.run();
-    assert!(!h.state().session.payload.carried);
+    assert!(!h.state().session.focused().payload.carried);
 }
 
 #[test]
@@ -41,8 +46,8 @@ fn pick_far_away_does_not_attach_and_says_why() {
     h.get_by_label("pick (P)").click();
     h.run();
     let s = &h.state().session;
-    assert!(!s.payload.carried);
-    assert_eq!(s.state.plant.payload_kg, 0.0);
+    assert!(!s.focused().payload.carried);
+    assert_eq!(s.focused().state.plant.payload_kg, 0.0);
     assert!(s.message.contains("m from the payload"), "{}", s.message);
     assert!(
         h.query_by_label_contains("m from the payload").is_some(),
@@ -58,14 +63,23 @@ fn a_gain_edit_reaches_the_controller() {
     h.get_by_role_and_label(Role::SpinButton, "kp")
         .set_value_accesskit(7.5);
     h.run();
-    assert_eq!(h.state().session.sim.controller.ric.gains[2].kp, 7.5);
+    assert_eq!(
+        h.state().session.focused().sim.controller.ric.gains[2].kp,
+        7.5
+    );
     h.get_by_role_and_label(Role::SpinButton, "g_u")
         .set_value_accesskit(5.0);
     h.run();
-    assert_eq!(h.state().session.sim.controller.fmrlc.gains[2].g_u, 5.0);
+    assert_eq!(
+        h.state().session.focused().sim.controller.fmrlc.gains[2].g_u,
+        5.0
+    );
     h.get_by_label("reset gains to defaults").click();
     h.run();
-    assert_eq!(h.state().session.sim.controller.ric.gains[2].kp, 5.0);
+    assert_eq!(
+        h.state().session.focused().sim.controller.ric.gains[2].kp,
+        5.0
+    );
 }
 
 #[test]
@@ -75,14 +89,14 @@ fn switching_controllers_keeps_the_vehicle_flying_without_a_jump() {
     for _ in 0..300 {
         a.session.step_once();
     }
-    let thrust_before = a.session.state.output.thrust_n;
+    let thrust_before = a.session.focused().state.output.thrust_n;
     let mut h = harness(a);
     h.run();
     h.get_by_label("FMRLC").click();
     h.run();
-    assert_eq!(h.state().session.kind, ControllerKind::Fmrlc);
+    assert_eq!(h.state().session.focused().kind, ControllerKind::Fmrlc);
     h.state_mut().session.step_once();
-    let thrust_after = h.state().session.state.output.thrust_n;
+    let thrust_after = h.state().session.focused().state.output.thrust_n;
     assert!(
         (thrust_after - thrust_before).abs() < 0.05 * thrust_before,
         "{thrust_before} -> {thrust_after}"
@@ -92,22 +106,22 @@ fn switching_controllers_keeps_the_vehicle_flying_without_a_jump() {
         h.state_mut().session.step_once();
     }
     let s = &h.state().session;
-    assert!(s.state.plant.status.is_running());
-    let qd = s.q_desired();
+    assert!(s.focused().state.plant.status.is_running());
+    let qd = s.focused().q_desired();
     assert!(
-        (s.state.plant.q[2] - qd[2]).abs() < 0.05,
+        (s.focused().state.plant.q[2] - qd[2]).abs() < 0.05,
         "Z error {}",
-        s.state.plant.q[2] - qd[2]
+        s.focused().state.plant.q[2] - qd[2]
     );
     h.get_by_label("direct fuzzy").click();
     h.run();
-    assert_eq!(h.state().session.kind, ControllerKind::Dflc);
+    assert_eq!(h.state().session.focused().kind, ControllerKind::Dflc);
     h.get_by_label("RIC").click();
     h.run();
     for _ in 0..1000 {
         h.state_mut().session.step_once();
     }
-    assert!(h.state().session.state.plant.status.is_running());
+    assert!(h.state().session.focused().state.plant.status.is_running());
 }
 
 #[test]
@@ -116,7 +130,7 @@ fn reset_restores_the_start_state() {
     for _ in 0..500 {
         a.session.step_once();
     }
-    assert!(a.session.state.plant.time_s > 0.4);
+    assert!(a.session.focused().state.plant.time_s > 0.4);
     let start = Scenario::paper().start_state();
     let mut h = harness(a);
     h.run();
@@ -124,13 +138,17 @@ fn reset_restores_the_start_state() {
     // After a reset the simulation plays again (and keeps repainting): take single frames.
     h.step();
     let s = &h.state().session;
-    assert!(s.state.plant.time_s < 0.05, "t = {}", s.state.plant.time_s);
+    assert!(
+        s.focused().state.plant.time_s < 0.05,
+        "t = {}",
+        s.focused().state.plant.time_s
+    );
     h.state_mut().session.playing = false;
     h.state_mut().session.reset();
     let s = &h.state().session;
-    assert_eq!(s.state.plant.time_s, 0.0);
-    assert_eq!(s.state.plant.q, start.q);
-    assert_eq!(s.state.plant.dq, [0.0; 8]);
+    assert_eq!(s.focused().state.plant.time_s, 0.0);
+    assert_eq!(s.focused().state.plant.q, start.q);
+    assert_eq!(s.focused().state.plant.dq, [0.0; 8]);
 }
 
 #[test]
@@ -150,11 +168,14 @@ fn an_unreachable_target_is_flagged() {
     );
     assert!(h.query_by_label_contains("unreachable").is_some());
     // Flying there is refused and says why; the plan is unchanged.
-    let segments = h.state().session.sim.plan.segments.len();
+    let segments = h.state().session.focused().sim.plan.segments.len();
     h.get_by_label("fly there").click();
     h.run();
     assert!(h.state().session.message.starts_with("target refused"));
-    assert_eq!(h.state().session.sim.plan.segments.len(), segments);
+    assert_eq!(
+        h.state().session.focused().sim.plan.segments.len(),
+        segments
+    );
     // A reachable one is accepted and becomes a move.
     h.get_by_role_and_label(Role::SpinButton, "z")
         .set_value_accesskit(0.9);
@@ -162,7 +183,7 @@ fn an_unreachable_target_is_flagged() {
     assert!(h.state().session.target.solution.is_some());
     h.get_by_label("fly there").click();
     h.run();
-    assert_eq!(h.state().session.sim.plan.segments.len(), 1);
+    assert_eq!(h.state().session.focused().sim.plan.segments.len(), 1);
 }
 
 #[test]
@@ -217,7 +238,7 @@ fn scenario_files_load_save_and_bad_ones_change_nothing() {
     // A bad file: an error naming it, the session unchanged.
     let bad = dir.join("bad.toml");
     std::fs::write(&bad, "duration_s = -1\n").unwrap();
-    let t = h.state().session.state.plant.time_s;
+    let t = h.state().session.focused().state.plant.time_s;
     h.state_mut()
         .load_scenario_text(bad.to_str().unwrap(), "duration_s = -1\n");
     h.run();
@@ -229,7 +250,7 @@ fn scenario_files_load_save_and_bad_ones_change_nothing() {
         "{}",
         h.state().session.message
     );
-    assert_eq!(h.state().session.state.plant.time_s, t);
+    assert_eq!(h.state().session.focused().state.plant.time_s, t);
     // Export the recorded window as CSV.
     let csv = dir.join("run.csv");
     h.get_by_role_and_label(Role::TextInput, "CSV file")
@@ -282,7 +303,7 @@ fn the_state_hook_publishes_what_the_screen_shows() {
         modifiers: Default::default(),
     });
     h.run();
-    assert_eq!(h.state().session.kind, ControllerKind::Fmrlc);
+    assert_eq!(h.state().session.focused().kind, ControllerKind::Fmrlc);
     assert_eq!(h.state().state_json()["controller"], "fmrlc");
     assert_eq!(h.state().state_json()["controller_state"], "fuzzy");
     for w in ["gain/ric/kp", "gain/fmrlc/g_u", "button/pick", "target/x"] {
@@ -300,9 +321,9 @@ fn destabilizing_gains_crash_and_reset_with_defaults_recovers() {
         a.session.advance(0.02);
     }
     assert!(
-        !a.session.state.plant.status.is_running(),
+        !a.session.focused().state.plant.status.is_running(),
         "{:?}",
-        a.session.state.plant.status
+        a.session.focused().state.plant.status
     );
     let mut h = harness(a);
     h.run();
@@ -315,9 +336,9 @@ fn destabilizing_gains_crash_and_reset_with_defaults_recovers() {
     // It plays on after the reset, so the UI keeps repainting: two frames, not "run to rest".
     h.run_steps(2);
     let s = &h.state().session;
-    assert!(s.state.plant.status.is_running());
-    assert_eq!(s.sim.controller.ric.gains[2].kd, 3.0);
-    assert!(s.state.plant.time_s < 0.1);
+    assert!(s.focused().state.plant.status.is_running());
+    assert_eq!(s.focused().sim.controller.ric.gains[2].kd, 3.0);
+    assert!(s.focused().state.plant.time_s < 0.1);
     // And it flies again: 5 s on the default gains without a crash.
     let mut s = h.state().session.clone();
     s.playing = true;
@@ -325,9 +346,9 @@ fn destabilizing_gains_crash_and_reset_with_defaults_recovers() {
         s.advance(0.02);
     }
     assert!(
-        s.state.plant.status.is_running(),
+        s.focused().state.plant.status.is_running(),
         "{:?}",
-        s.state.plant.status
+        s.focused().state.plant.status
     );
 }
 
@@ -369,10 +390,10 @@ fn wind_and_a_fault_from_the_panel_move_the_vehicle() {
         h.step();
     }
     let (x_calm, x_windy) = (
-        calm.state().session.state.plant.q[0],
-        h.state().session.state.plant.q[0],
+        calm.state().session.focused().state.plant.q[0],
+        h.state().session.focused().state.plant.q[0],
     );
-    assert!(h.state().session.state.plant.status.is_running());
+    assert!(h.state().session.focused().state.plant.status.is_running());
     assert!(
         x_windy > x_calm + 0.01,
         "downwind: {x_windy} vs calm {x_calm}"
@@ -382,7 +403,7 @@ fn wind_and_a_fault_from_the_panel_move_the_vehicle() {
     assert_eq!(hook["disturbances"]["rotor_effectiveness"][1], 0.7);
     h.state_mut().session.reset();
     h.run_steps(2);
-    assert!(h.state().session.sim.disturbances.is_none());
+    assert!(h.state().session.focused().sim.disturbances.is_none());
 }
 
 /// Ctrl + drag on the vehicle pulls it with the spring towards the cursor, the status line
@@ -420,11 +441,11 @@ fn ctrl_drag_on_the_vehicle_pushes_it() {
     let n = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
     assert!(n > 0.5, "force {f:?}");
     assert!(h.query_by_label_contains("pushing the body").is_some());
-    let y0 = h.state().session.state.plant.q;
+    let y0 = h.state().session.focused().state.plant.q;
     for _ in 0..20 {
         h.step();
     }
-    let moved = h.state().session.state.plant.q;
+    let moved = h.state().session.focused().state.plant.q;
     let dmoved = Vec3::new(moved[0] - y0[0], moved[1] - y0[1], moved[2] - y0[2]);
     assert!(
         dmoved.dot(&Vec3::new(f[0], f[1], f[2])) > 0.0,
@@ -506,7 +527,7 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
     h.get_by_label("compare").click();
     h.run_steps(2);
     assert!(!h.state().session.comparing());
-    assert_eq!(h.state().session.kind, ControllerKind::Ric);
+    assert_eq!(h.state().session.focused().kind, ControllerKind::Ric);
 }
 
 /// In compare mode a vehicle that crashes is shown with why while the others fly on, and one
@@ -618,7 +639,7 @@ fn the_robustness_window_runs_a_sweep_plots_it_and_loads_a_run() {
         s.scenario.events[0].action,
         qms::simulation::PayloadAction::Pick { mass_kg: 0.4 }
     );
-    assert_eq!(s.kind, ControllerKind::Ric);
+    assert_eq!(s.focused().kind, ControllerKind::Ric);
 }
 
 #[test]

@@ -40,8 +40,12 @@ fn compared_vehicles_fly_bit_for_bit_as_alone() {
         script(&mut one);
         let v = both.vehicles.iter().find(|v| v.kind == kind).unwrap();
         assert!(v.running(), "{kind:?}");
-        assert_eq!(v.state.plant, one.state.plant, "{kind:?}");
-        assert_eq!(v.state.controller, one.state.controller, "{kind:?}");
+        assert_eq!(v.state.plant, one.focused().state.plant, "{kind:?}");
+        assert_eq!(
+            v.state.controller,
+            one.focused().state.controller,
+            "{kind:?}"
+        );
     }
     // They did fly differently.
     assert_ne!(
@@ -70,7 +74,7 @@ fn compared_vehicles_meet_the_same_wind_and_the_same_push() {
         "the turbulence is on: {winds:?}"
     );
     // A push by hand on the focused vehicle: every vehicle feels its force.
-    let q = s.state.plant.q;
+    let q = s.focused().state.plant.q;
     s.hold_push(PushPoint::EndEffector, [q[0] + 0.3, q[1], q[2] - 0.3]);
     s.step_once();
     let forces: Vec<[f64; 3]> = s
@@ -135,7 +139,7 @@ fn compare_later_splits_the_vehicles_off_the_same_instant() {
     for _ in 0..6000 {
         s.step_once();
     }
-    let at = s.state.plant.clone();
+    let at = s.focused().state.plant.clone();
     s.set_compare(&[ControllerKind::Ric, ControllerKind::Dflc])
         .unwrap();
     assert_eq!(s.vehicles.len(), 2);
@@ -145,7 +149,7 @@ fn compare_later_splits_the_vehicles_off_the_same_instant() {
     assert!(s.message.contains("comparing RIC, DFLC"), "{}", s.message);
     assert!(s.set_compare(&[]).is_err());
     s.set_compare(&[ControllerKind::Dflc]).unwrap();
-    assert!(!s.comparing() && s.kind == ControllerKind::Dflc);
+    assert!(!s.comparing() && s.focused().kind == ControllerKind::Dflc);
 }
 
 /// The scoreboard's numbers are `qms run`'s metrics: the session's window metrics after 30 s

@@ -13,7 +13,7 @@ fn advance_follows_real_time_and_the_time_scale() {
     assert_eq!(steps, 50);
     s.time_scale = 2.0;
     assert_eq!(s.advance(0.05), 100);
-    assert!((s.state.plant.time_s - 0.15).abs() < 1e-9);
+    assert!((s.focused().state.plant.time_s - 0.15).abs() < 1e-9);
     // A long stall is bounded (no spiral of death), and paused means no time passes.
     s.time_scale = 10.0;
     assert_eq!(s.advance(10.0), MAX_STEPS_PER_ADVANCE);
@@ -31,12 +31,12 @@ fn a_new_target_is_flown_to_along_a_quintic() {
     for _ in 0..2000 {
         s.step_once();
     }
-    let mid = Vec3::from(s.sim.ee_actual(&s.state).position);
+    let mid = Vec3::from(s.focused().sim.ee_actual(&s.focused().state).position);
     assert!((mid - Vec3::new(0.4, -0.3, 1.1)).norm() > 0.1);
     for _ in 0..5000 {
         s.step_once();
     }
-    let ee = s.sim.ee_actual(&s.state);
+    let ee = s.focused().sim.ee_actual(&s.focused().state);
     assert!(
         (Vec3::from(ee.position) - Vec3::new(0.4, -0.3, 1.1)).norm() < 0.02,
         "{:?}",
@@ -56,16 +56,16 @@ fn switching_controllers_does_not_jump_the_commands() {
         ControllerKind::Dflc,
         ControllerKind::Ric,
     ] {
-        let before = s.state.output;
+        let before = s.focused().state.output;
         s.switch_controller(kind);
         // The new controller's first output (at most one FMRLC period away).
         for _ in 0..10 {
             s.step_once();
-            if s.state.output != before {
+            if s.focused().state.output != before {
                 break;
             }
         }
-        let after = s.state.output;
+        let after = s.focused().state.output;
         assert!(
             (after.thrust_n - before.thrust_n).abs() < 0.3,
             "{kind:?}: thrust {} -> {}",
@@ -84,9 +84,9 @@ fn switching_controllers_does_not_jump_the_commands() {
             s.step_once();
         }
         assert!(
-            s.state.plant.status.is_running(),
+            s.focused().state.plant.status.is_running(),
             "{kind:?}: {:?}",
-            s.state.plant.status
+            s.focused().state.plant.status
         );
     }
 }
@@ -94,29 +94,31 @@ fn switching_controllers_does_not_jump_the_commands() {
 #[test]
 fn the_scenario_pick_and_place_move_the_payload_object() {
     let mut s = Session::new(Scenario::paper());
-    let rest = s.payload.position_world_m;
+    let rest = s.focused().payload.position_world_m;
     assert!(
         (rest - Vec3::new(1.0, 0.5, 0.5)).norm() < 1e-9,
         "the payload waits at the pick pose"
     );
-    while s.state.plant.time_s < 15.5 {
+    while s.focused().state.plant.time_s < 15.5 {
         s.step_once();
     }
-    assert!(s.payload.carried);
+    assert!(s.focused().payload.carried);
     assert!(s.message.contains("scenario pick"));
-    while s.state.plant.time_s < 65.5 {
+    while s.focused().state.plant.time_s < 65.5 {
         s.step_once();
     }
-    assert!(!s.payload.carried);
+    assert!(!s.focused().payload.carried);
     assert!(
-        (s.payload.position_world_m - Vec3::new(-1.5, 1.0, 0.6)).norm() < 0.03,
+        (s.focused().payload.position_world_m - Vec3::new(-1.5, 1.0, 0.6)).norm() < 0.03,
         "{}",
-        s.payload.position_world_m
+        s.focused().payload.position_world_m
     );
     // History keeps its window; the trail is bounded.
-    let h = &s.history.samples;
-    assert!(h.back().unwrap().time_s - h.front().unwrap().time_s <= s.history.window_s + 0.05);
-    assert!(s.trail.len() <= 500);
+    let h = &s.focused().history.samples;
+    assert!(
+        h.back().unwrap().time_s - h.front().unwrap().time_s <= s.focused().history.window_s + 0.05
+    );
+    assert!(s.focused().trail.len() <= 500);
 }
 
 #[test]
@@ -134,17 +136,17 @@ fn gains_are_validated_and_a_crash_is_a_clear_stopped_state() {
             .contains("unknown FMRLC gain")
     );
     // Cut the thrust: Z gains zero and the weight feed-forward cannot hold it alone.
-    s.sim.controller.cascade.nominal_mass_kg = 0.0;
+    s.focused_mut().sim.controller.cascade.nominal_mass_kg = 0.0;
     for g in ["kp", "kd", "kp_i", "kd_i", "ki_i"] {
         s.set_ric_gain(2, g, 0.0).unwrap();
     }
     for _ in 0..20_000 {
         s.step_once();
     }
-    assert!(!s.state.plant.status.is_running());
+    assert!(!s.focused().state.plant.status.is_running());
     assert!(s.message.starts_with("stopped:"), "{}", s.message);
     s.reset();
-    assert!(s.state.plant.status.is_running());
+    assert!(s.focused().state.plant.status.is_running());
 }
 
 /// The live disturbances of the app's panel: wind blows the vehicle downwind, a weak rotor is
@@ -157,16 +159,16 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
     for _ in 0..1000 {
         s.step_once();
     }
-    let x0 = s.state.plant.q[0];
+    let x0 = s.focused().state.plant.q[0];
     s.set_wind([4.0, 0.0, 0.0]).unwrap();
-    assert!(s.sim.plant.drag.is_some());
+    assert!(s.focused().sim.plant.drag.is_some());
     for _ in 0..2000 {
         s.step_once();
     }
     assert!(
-        s.state.plant.q[0] > x0 + 0.01,
+        s.focused().state.plant.q[0] > x0 + 0.01,
         "blown downwind: {}",
-        s.state.plant.q[0] - x0
+        s.focused().state.plant.q[0] - x0
     );
     assert!(s.set_wind([f64::NAN, 0.0, 0.0]).is_err());
     s.set_turbulence(Some(7.7)).unwrap();
@@ -178,7 +180,10 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
     }
     s.set_rotor_effectiveness(2, 0.7).unwrap();
     assert_eq!(s.rotor_effectiveness(), [1.0, 0.7, 1.0, 1.0]);
-    assert_eq!(s.sim.disturbances.as_ref().unwrap().faults.len(), 1);
+    assert_eq!(
+        s.focused().sim.disturbances.as_ref().unwrap().faults.len(),
+        1
+    );
     s.gust_now();
     for _ in 0..2500 {
         s.step_once();
@@ -186,7 +191,15 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
     s.gust_now();
     // The first gust (2 s) is over and dropped; the new one stays.
     assert_eq!(
-        s.sim.disturbances.as_ref().unwrap().wind.config.gusts.len(),
+        s.focused()
+            .sim
+            .disturbances
+            .as_ref()
+            .unwrap()
+            .wind
+            .config
+            .gusts
+            .len(),
         1
     );
     assert!(s.set_rotor_effectiveness(5, 0.7).is_err());
@@ -197,24 +210,27 @@ fn live_disturbances_act_and_reset_with_the_scenario() {
         s.step_once();
     }
     assert!(
-        s.state.plant.status.is_running(),
+        s.focused().state.plant.status.is_running(),
         "{:?}",
-        s.state.plant.status
+        s.focused().state.plant.status
     );
     // A push by hand: the body pulled 0.3 m towards -Y.
-    let q = s.state.plant.q;
+    let q = s.focused().state.plant.q;
     s.hold_push(PushPoint::Body, [q[0], q[1] - 0.3, q[2]]);
     let f = s.applied_force_n();
     assert!(f[1] < -2.0, "pulled towards -Y: {f:?}");
     for _ in 0..500 {
         s.step_once();
     }
-    assert!(s.state.plant.q[1] < q[1] - 0.02, "moved towards the cursor");
+    assert!(
+        s.focused().state.plant.q[1] < q[1] - 0.02,
+        "moved towards the cursor"
+    );
     s.release_push();
     assert!(s.held_push().is_none() && s.applied_force_n() == [0.0; 3]);
     // Back to the scenario: no disturbances at all (the paper's model).
     s.reset();
-    assert!(s.sim.disturbances.is_none() && s.sim.plant.drag.is_none());
+    assert!(s.focused().sim.disturbances.is_none() && s.focused().sim.plant.drag.is_none());
     assert_eq!(s.wind_mean_m_s(), [0.0; 3]);
 }
 
@@ -251,7 +267,7 @@ fn identified_coefficients_reach_the_mixer_not_the_plant_and_replay() {
     let mut s = Session::new(Scenario::paper());
     s.set_compare(&[ControllerKind::Ric, ControllerKind::Fmrlc])
         .unwrap();
-    let plant = s.sim.plant.rotors.clone();
+    let plant = s.focused().sim.plant.rotors.clone();
     assert_eq!(s.mixer_coefficients(), (plant.kf, plant.km));
     // The mixer assumes rotor 1 makes 20% more thrust than it does.
     let mut kf = plant.kf;
@@ -261,7 +277,7 @@ fn identified_coefficients_reach_the_mixer_not_the_plant_and_replay() {
         drag_coefficients_n_m_s2: plant.km,
     };
     let demand = (9.0, [0.0, 0.0, 0.0]);
-    let before = s.sim.mixer.mix(demand.0, demand.1).speeds_rad_s;
+    let before = s.focused().sim.mixer.mix(demand.0, demand.1).speeds_rad_s;
     s.set_mixer(Some(model.clone())).unwrap();
     for v in &s.vehicles {
         assert_eq!(v.sim.plant.rotors, plant, "the plant keeps its own");
@@ -297,7 +313,7 @@ fn identified_coefficients_reach_the_mixer_not_the_plant_and_replay() {
     for _ in 0..2000 {
         plain.step_once();
     }
-    assert_ne!(s.state.plant.q, plain.state.plant.q);
+    assert_ne!(s.focused().state.plant.q, plain.focused().state.plant.q);
     let mut again = Session::new(Scenario::paper());
     let journal = s.journal().to_vec();
     let mut next = 0;
@@ -310,7 +326,7 @@ fn identified_coefficients_reach_the_mixer_not_the_plant_and_replay() {
             again.step_once();
         }
     }
-    assert_eq!(again.state.plant.q, s.state.plant.q);
+    assert_eq!(again.focused().state.plant.q, s.focused().state.plant.q);
     // A reset keeps the identified mixer; back to the scenario's.
     s.reset();
     assert_eq!(s.mixer_coefficients(), (kf, plant.km));

@@ -40,7 +40,7 @@ fn the_vehicle_is_drawn_where_it_should_be() {
     let session = Session::new(Scenario::paper());
     let (w, h) = (480u32, 360u32);
     // Look at the vehicle from the side and above.
-    let q = session.state.plant.q;
+    let q = session.focused().state.plant.q;
     let camera = OrbitCamera {
         target: [q[0], q[1], q[2]],
         distance_m: 1.6,

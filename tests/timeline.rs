@@ -62,7 +62,7 @@ fn drive(s: &mut Session, timeline: &mut Timeline, to: u64) {
             s.any_running(),
             "the scripted run stopped at {} s: {:?}",
             s.time_s(),
-            s.state.plant.status
+            s.focused().state.plant.status
         );
         s.step_once();
         if s.steps().is_multiple_of(16) {
@@ -87,7 +87,7 @@ fn a_rewind_to_20_s_and_resume_gives_the_uninterrupted_run_bit_for_bit() {
     assert!(resumed.journal().iter().all(|e| e.step <= 20_000));
     assert_eq!(resumed.vehicles.len(), 1);
     // The plots' history was rebuilt over its window.
-    let h = &resumed.history.samples;
+    let h = &resumed.focused().history.samples;
     assert_eq!(
         h.front().unwrap().time_s,
         0.0,
@@ -114,7 +114,7 @@ fn an_instant_shown_is_the_live_run_at_that_instant_and_scrubbing_changes_nothin
     let then = world(&live);
     drive(&mut live, &mut timeline, 41_000);
     let before = world(&live);
-    let history_before = live.history.samples.clone();
+    let history_before = live.focused().history.samples.clone();
     for step in [17_321, 0, 999, 1_000, 12_250, 41_000, 30_000] {
         let shown = timeline.session_at(&live, step);
         assert_eq!(shown.steps(), step);
@@ -123,7 +123,7 @@ fn an_instant_shown_is_the_live_run_at_that_instant_and_scrubbing_changes_nothin
     // The shown session's journal is the live one's up to that instant.
     assert_eq!(world(&shown), then);
     assert_eq!(world(&live), before, "scrubbing changed the live run");
-    assert_eq!(live.history.samples, history_before);
+    assert_eq!(live.focused().history.samples, history_before);
     // Playing the shown instant forwards reaches the live run's later states.
     let mut shown = timeline.session_at(&live, 30_000);
     assert_eq!(
@@ -151,7 +151,11 @@ fn memory_stays_within_the_stated_bound_over_a_long_run() {
     let mut most = 0;
     let mut most_bytes = 0;
     while live.steps() < 40_000 {
-        assert!(live.any_running(), "{:?}", live.state.plant.status);
+        assert!(
+            live.any_running(),
+            "{:?}",
+            live.focused().state.plant.status
+        );
         live.step_once();
         timeline.observe(&live);
         most = most.max(timeline.snapshots());

@@ -33,14 +33,14 @@ impl QmsApp {
             let kinds: Vec<ControllerKind> = if comparing {
                 ControllerKind::ALL.to_vec()
             } else {
-                vec![self.session.kind]
+                vec![self.session.focused().kind]
             };
             if let Err(e) = self.session.set_compare(&kinds) {
                 self.session.message = e;
             }
         }
         if !self.session.comparing() {
-            let mut kind = self.session.kind;
+            let mut kind = self.session.focused().kind;
             ui.horizontal(|ui| {
                 for k in ControllerKind::ALL {
                     let r = ui.radio_value(&mut kind, k, label(k));
@@ -48,7 +48,7 @@ impl QmsApp {
                         .insert(format!("controller/{}", k.name()), r.rect);
                 }
             });
-            if kind != self.session.kind {
+            if kind != self.session.focused().kind {
                 self.session.switch_controller(kind);
             }
             return;
@@ -153,7 +153,7 @@ impl QmsApp {
             .min_by(|a, b| a.1.total_cmp(&b.1));
         if let Some((i, _)) = hit {
             self.session.focus_on(i);
-            self.session.message = format!("editing {}", label(self.session.kind));
+            self.session.message = format!("editing {}", label(self.session.focused().kind));
         }
     }
 }

@@ -86,7 +86,7 @@ impl QmsApp {
         });
         let c = self.gain_channel;
         ui.label(RichText::new("RIC gains (Table 2)").strong());
-        let ric = self.session.sim.controller.ric.gains[c];
+        let ric = self.session.focused().sim.controller.ric.gains[c];
         let edit = gain_grid(
             ui,
             "ric",
@@ -101,7 +101,7 @@ impl QmsApp {
             self.session.message = e;
         }
         ui.label(RichText::new("FMRLC gains").strong());
-        let fm = self.session.sim.controller.fmrlc.gains[c];
+        let fm = self.session.focused().sim.controller.fmrlc.gains[c];
         let edit = gain_grid(
             ui,
             "fmrlc",
@@ -128,12 +128,12 @@ impl QmsApp {
                     }
                 });
         });
-        match &self.session.state.controller {
+        match &self.session.focused().state.controller {
             ControllerState::Ric(_) => {
                 ui.label("RIC internal-loop compensation u_k");
                 let c = self.view_channel;
                 // Thinned as the live plots are (`decimate`).
-                let samples = self.session.history.samples.make_contiguous();
+                let samples = self.session.focused_mut().history.samples.make_contiguous();
                 let width = ui.available_width();
                 let bucket = decimate::envelope_bucket(samples.len(), width);
                 let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
@@ -155,7 +155,7 @@ impl QmsApp {
                 heat_map(
                     ui,
                     &ch[self.view_channel].rules,
-                    self.session.sim.controller.fmrlc.gains[self.view_channel].g_u,
+                    self.session.focused().sim.controller.fmrlc.gains[self.view_channel].g_u,
                 );
             }
         }

@@ -9,7 +9,7 @@ impl QmsApp {
     /// The paper's scenario from its start, playing, on the focused vehicle's controller.
     pub fn run_paper_scenario(&mut self) {
         let s = &mut self.session;
-        let (kind, clock) = (s.kind, s.clock);
+        let (kind, clock) = (s.focused().kind, s.clock);
         *s = Session::new(Scenario::paper());
         s.clock = clock;
         s.switch_controller(kind);
@@ -109,16 +109,16 @@ impl QmsApp {
         ui.heading("Payload");
         ui.label(format!(
             "{} ({:.3} kg), gripper {:.3} m away",
-            if s.payload.carried {
+            if s.focused().payload.carried {
                 "carried"
             } else {
                 "resting"
             },
-            s.payload.mass_kg,
-            s.gripper_to_payload_m()
+            s.focused().payload.mass_kg,
+            s.focused().gripper_to_payload_m()
         ));
-        if !s.payload.carried {
-            let mut mass = s.payload.mass_kg;
+        if !s.focused().payload.carried {
+            let mut mass = s.focused().payload.mass_kg;
             let r = ui
                 .add(egui::Slider::new(&mut mass, 0.01..=0.5).text("mass (kg)"))
                 .on_hover_text("the resting payload's mass, kg, in [0.01, 0.5] (every vehicle's in compare mode); the controller does not know it");

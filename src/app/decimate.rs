@@ -216,6 +216,7 @@ mod tests {
             session.step_once();
         }
         let one = *session
+            .focused()
             .history
             .samples
             .back()

@@ -122,7 +122,11 @@ impl QmsApp {
             }
         }
         let f = self.session.applied_force_n();
-        let air = self.session.sim.air(&self.session.state);
+        let air = self
+            .session
+            .focused()
+            .sim
+            .air(&self.session.focused().state);
         let w = air.wind_m_s;
         ui.label(format!(
             "air at the vehicle {:.1}, {:.1}, {:.1} m/s; push {:.1} N",

@@ -84,7 +84,7 @@ impl QmsApp {
     pub fn load_scenario_text(&mut self, name: &str, text: &str) {
         match Scenario::from_toml_str(text, Some(std::path::Path::new(name))) {
             Ok(sc) => {
-                let kind = self.session.kind;
+                let kind = self.session.focused().kind;
                 self.session = Session::new(sc);
                 self.session.switch_controller(kind);
                 self.session.message = format!("loaded {name}");
@@ -150,7 +150,7 @@ impl QmsApp {
         let mut file = self.session.scenario.file.clone();
         // The gains in use become the file's overrides.
         for (c, name) in CHANNELS.iter().enumerate() {
-            let g = self.session.sim.controller.ric.gains[c];
+            let g = self.session.focused().sim.controller.ric.gains[c];
             file.ric.insert(
                 name.to_lowercase(),
                 crate::scenario::RicOverride {
@@ -162,7 +162,7 @@ impl QmsApp {
                     tau_c: Some(g.tau_c),
                 },
             );
-            let f = self.session.sim.controller.fmrlc.gains[c];
+            let f = self.session.focused().sim.controller.fmrlc.gains[c];
             file.fmrlc.insert(
                 name.to_lowercase(),
                 crate::scenario::FmrlcOverride {
@@ -177,7 +177,7 @@ impl QmsApp {
                 },
             );
         }
-        file.controller = self.session.kind.name().to_owned();
+        file.controller = self.session.focused().kind.name().to_owned();
         let text = match toml::to_string(&file) {
             Ok(t) => t,
             Err(e) => {
@@ -189,7 +189,7 @@ impl QmsApp {
     }
 
     pub(super) fn export_csv(&mut self) {
-        let csv = crate::run::samples_to_csv(&self.session.history.samples);
+        let csv = crate::run::samples_to_csv(&self.session.focused().history.samples);
         self.session.message = save_text(&self.export_path, &csv);
     }
 }

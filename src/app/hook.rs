@@ -25,15 +25,15 @@ impl QmsApp {
     /// The published state (see the module's documentation for the units of `screen`).
     pub fn state_json(&self) -> Value {
         let s = &self.session;
-        let st = &s.state.plant;
+        let st = &s.focused().state.plant;
         let (status, reason) = match &st.status {
             SimStatus::Running => ("running", None),
             SimStatus::Crashed { reason, .. } => ("crashed", Some(reason.clone())),
             SimStatus::Diverged { reason, .. } => ("diverged", Some(reason.clone())),
         };
         let c = self.gain_channel;
-        let ric = s.sim.controller.ric.gains[c];
-        let fm = s.sim.controller.fmrlc.gains[c];
+        let ric = s.focused().sim.controller.ric.gains[c];
+        let fm = s.focused().sim.controller.fmrlc.gains[c];
         let ric_gains: serde_json::Map<String, Value> = RicGains::NAMES
             .iter()
             .map(|n| ((*n).to_owned(), json!(ric.get(n))))
@@ -47,7 +47,7 @@ impl QmsApp {
             .iter()
             .map(|(k, r)| (k.clone(), rect(*r)))
             .collect();
-        let ee = s.sim.ee_actual(&s.state);
+        let ee = s.focused().sim.ee_actual(&s.focused().state);
         let mut state = json!({
             "frames": self.frames,
             "scenario": s.scenario.file.name,
@@ -59,7 +59,7 @@ impl QmsApp {
             "message": s.message,
             "q": st.q.as_slice(),
             "ee_position_m": ee.position,
-            "thrust_n": s.history.samples.back().map(|x| x.thrust_n),
+            "thrust_n": s.focused().history.samples.back().map(|x| x.thrust_n),
             "target": {
                 "position_m": s.target.position_m,
                 "gripper_rpy_rad": s.target.gripper_rpy_rad,
@@ -67,14 +67,14 @@ impl QmsApp {
                 "problem": s.target.problem,
             },
             "payload": {
-                "carried": s.payload.carried,
-                "mass_kg": s.payload.mass_kg,
-                "gripper_distance_m": s.gripper_to_payload_m(),
+                "carried": s.focused().payload.carried,
+                "mass_kg": s.focused().payload.mass_kg,
+                "gripper_distance_m": s.focused().gripper_to_payload_m(),
                 "pick_tolerance_m": s.pick_tolerance_m,
             },
-            "controller": s.kind.name(),
+            "controller": s.focused().kind.name(),
             // Which controller state the closed loop is running on (the switch's effect).
-            "controller_state": match &s.state.controller {
+            "controller_state": match &s.focused().state.controller {
                 ControllerState::Ric(_) => "ric",
                 ControllerState::Fuzzy(_) => "fuzzy",
             },
@@ -243,10 +243,10 @@ impl QmsApp {
     /// The live disturbance settings and what they do now.
     fn disturbances_json(&self) -> Value {
         let s = &self.session;
-        let air = s.sim.air(&s.state);
+        let air = s.focused().sim.air(&s.focused().state);
         json!({
-            "active": s.sim.disturbances.is_some(),
-            "drag": s.sim.plant.drag.is_some(),
+            "active": s.focused().sim.disturbances.is_some(),
+            "drag": s.focused().sim.plant.drag.is_some(),
             "wind_mean_m_s": s.wind_mean_m_s(),
             "wind_at_vehicle_m_s": air.wind_m_s,
             "turbulence_wind20_m_s": s.turbulence_wind20_m_s(),

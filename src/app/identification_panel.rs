@@ -219,7 +219,7 @@ impl QmsApp {
     /// --identification`, `?identification`).
     pub fn start_identification(&mut self) {
         self.identification.open = true;
-        let params = self.session.sim.plant.params().clone();
+        let params = self.session.focused().sim.plant.params().clone();
         self.identification.start(&params);
         self.identification.finish();
     }
@@ -266,7 +266,7 @@ impl QmsApp {
                 .on_hover_text("step the rotor through the speeds and read the sensor; the fit follows at the end");
             self.widgets.insert("ident/run".into(), run.rect);
             if run.clicked() {
-                let params = self.session.sim.plant.params().clone();
+                let params = self.session.focused().sim.plant.params().clone();
                 self.identification.start(&params);
             }
             let finish = ui
@@ -755,7 +755,7 @@ impl QmsApp {
             });
         });
         let (kf, km) = self.session.mixer_coefficients();
-        let plant = &self.session.sim.plant.rotors;
+        let plant = &self.session.focused().sim.plant.rotors;
         let table = egui::Grid::new("ident/mixer")
             .num_columns(3)
             .striped(true)

@@ -299,7 +299,7 @@ impl QmsApp {
         self.pixels_per_point = ui.ctx().pixels_per_point();
         self.widgets.clear();
         let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, 0.1);
-        let t0 = self.session.state.plant.time_s;
+        let t0 = self.session.focused().state.plant.time_s;
         let steps = if self.reviewing() {
             0
         } else {
@@ -307,16 +307,16 @@ impl QmsApp {
         };
         self.timeline_frame(dt);
         if dt > 0.0 {
-            let rtf = (self.session.state.plant.time_s - t0) / dt;
+            let rtf = (self.session.focused().state.plant.time_s - t0) / dt;
             self.rtf = 0.9 * self.rtf + 0.1 * rtf;
             self.frame_interval_s = 0.95 * self.frame_interval_s + 0.05 * dt;
         }
-        let sim_dt = steps as f64 * self.session.sim.plant_dt_s;
+        let sim_dt = steps as f64 * self.session.focused().sim.plant_dt_s;
         for (p, w) in self
             .visuals
             .rotor_phase_rad
             .iter_mut()
-            .zip(self.session.state.plant.rotor_speeds_rad_s)
+            .zip(self.session.focused().state.plant.rotor_speeds_rad_s)
         {
             // The blades turn at a fraction of their speed, so they read as turning on screen.
             *p = (*p + w * sim_dt * 0.05) % std::f64::consts::TAU;
@@ -328,7 +328,7 @@ impl QmsApp {
         self.notice_window(&ui.ctx().clone());
         self.guide_window(&ui.ctx().clone());
         self.poll_pictures(&ui.ctx().clone());
-        if self.session.playing && self.session.state.plant.status.is_running() {
+        if self.session.playing && self.session.focused().state.plant.status.is_running() {
             ui.ctx().request_repaint();
         }
     }

@@ -259,7 +259,7 @@ impl QmsApp {
     /// The plot window's samples as the figures `qms run` writes (native).
     #[cfg(not(target_arch = "wasm32"))]
     fn save_plots(&self) -> String {
-        let samples = &self.session.history.samples;
+        let samples = &self.session.focused().history.samples;
         if samples.len() < 2 {
             return "no samples to plot yet".into();
         }
@@ -272,10 +272,10 @@ impl QmsApp {
         crate::figures::write_sample_figures(
             std::path::Path::new("qms-plots"),
             &name,
-            self.session.kind,
+            self.session.focused().kind,
             samples.iter(),
-            &self.session.state.event_log,
-            self.session.sim.disturbances.is_some(),
+            &self.session.focused().state.event_log,
+            self.session.focused().sim.disturbances.is_some(),
         )
         .unwrap_or_else(|e| format!("qms-plots: {e}"))
     }

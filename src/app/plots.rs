@@ -151,7 +151,7 @@ impl QmsApp {
                         .collect()
                 });
             }
-            let mut window = self.session.history.window_s;
+            let mut window = self.session.focused().history.window_s;
             if ui
                 .add(egui::Slider::new(&mut window, 5.0..=120.0).text("window (s)"))
                 .changed()
@@ -176,13 +176,14 @@ impl QmsApp {
         });
         let events: Vec<f64> = self
             .session
+            .focused()
             .state
             .event_log
             .iter()
             .map(|e| e.time_s)
             .collect();
         let comparing = self.session.comparing();
-        let focused_kind = self.session.kind;
+        let focused_kind = self.session.focused().kind;
         // The instant the timeline shows (the plots end there), as a cursor.
         let shown_s = self.review.is_some().then(|| self.session.time_s());
         // The live histories are read in place (no per-frame copy); a paused plot shows its

@@ -51,8 +51,8 @@ impl QmsApp {
                 .filter(|(_, d)| *d < GRAB_RADIUS)
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((at, _)) = hit {
-                let st = &self.session.state.plant;
-                let (p, _) = spring::point_motion(&self.session.sim.plant, st, at);
+                let st = &self.session.focused().state.plant;
+                let (p, _) = spring::point_motion(&self.session.focused().sim.plant, st, at);
                 self.push_grab = Some(Grab {
                     at,
                     plane_point: Vector3::new(p.x, p.y, p.z),
@@ -92,8 +92,12 @@ impl QmsApp {
                 .project(p, size)
                 .map(|s| rect.min + egui::vec2(s[0] as f32, s[1] as f32))
         };
-        let q = self.session.state.plant.q;
-        let air = self.session.sim.air(&self.session.state);
+        let q = self.session.focused().state.plant.q;
+        let air = self
+            .session
+            .focused()
+            .sim
+            .air(&self.session.focused().state);
         let w = air.wind_m_s;
         let speed = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
         if speed > 0.05 {
@@ -116,8 +120,11 @@ impl QmsApp {
             }
         }
         if let Some(held) = self.session.held_push() {
-            let (p, _) =
-                spring::point_motion(&self.session.sim.plant, &self.session.state.plant, held.at);
+            let (p, _) = spring::point_motion(
+                &self.session.focused().sim.plant,
+                &self.session.focused().state.plant,
+                held.at,
+            );
             let f = self.session.applied_force_n();
             let n = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
             if let (Some(a), Some(b)) = (on_screen([p.x, p.y, p.z]), on_screen(held.anchor_world_m))

@@ -307,7 +307,7 @@ fn draw_vehicle(
 
 /// Draw the vehicle at `q` as lines (the IK ghost).
 fn draw_ghost(frame: &mut SceneFrame, session: &Session, q: &Q) {
-    let session: &Vehicle = session;
+    let session: &Vehicle = session.focused();
     let g = &session.sim.plant.multibody.geometry;
     let poses = g.link_poses(q);
     let b = &poses.world_from_body;

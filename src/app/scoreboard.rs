@@ -170,7 +170,7 @@ impl QmsApp {
             return;
         }
         let columns = self.scoreboard_columns();
-        let window = self.session.history.window_s;
+        let window = self.session.focused().history.window_s;
         ui.label(RichText::new(format!("Scoreboard (last {window:.0} s)")).strong())
             .on_hover_text("over the plot window; peaks and recoveries after the last pick and place in it (5 s windows, 1 cm band); best of each row highlighted");
         egui::Grid::new("scoreboard")

@@ -73,7 +73,7 @@ impl QmsApp {
         }
         self.session.message = format!(
             "opened a recorded run of {:.2} s at t = {:.2} s",
-            end as f64 * self.session.sim.plant_dt_s,
+            end as f64 * self.session.focused().sim.plant_dt_s,
             self.session.time_s()
         );
         Ok(())

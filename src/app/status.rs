@@ -18,7 +18,7 @@ impl QmsApp {
             }
             // A stopped run's ways back come first, where they stay put from frame to frame
             // (the numbers after them change width every frame and the line wraps).
-            if !self.session.state.plant.status.is_running() {
+            if !self.session.focused().state.plant.status.is_running() {
                 let reset = ui.button("reset");
                 if reset.clicked() {
                     self.session.reset();
@@ -36,7 +36,7 @@ impl QmsApp {
                     .insert("status/reset_defaults".into(), defaults.rect);
                 ui.separator();
             }
-            let st = &self.session.state.plant;
+            let st = &self.session.focused().state.plant;
             ui.label(format!("t = {:.2} s", st.time_s));
             ui.separator();
             ui.label(format!("real-time factor {:.2}", self.rtf));
@@ -53,7 +53,7 @@ impl QmsApp {
             ui.separator();
             ui.label(format!(
                 "controller {}",
-                self.session.kind.name().to_uppercase()
+                self.session.focused().kind.name().to_uppercase()
             ));
             ui.separator();
             if let Some(held) = self.session.held_push() {
@@ -116,7 +116,7 @@ impl QmsApp {
                     ui.label(RichText::new(what).color(Color32::RED).strong())
                         .on_hover_text(reason);
                 }
-                if self.session.state.plant.status.is_running() {
+                if self.session.focused().state.plant.status.is_running() {
                     let reset = ui.button("reset all");
                     self.widgets.insert("status/reset_all".into(), reset.rect);
                     if reset.clicked() {

@@ -85,7 +85,7 @@ impl QmsApp {
             None => self.timeline.observe(&self.session),
             Some(r) if r.playing => {
                 r.carry_s += real_dt_s.clamp(0.0, 0.25) * r.speed;
-                let dt = self.session.sim.plant_dt_s;
+                let dt = self.session.focused().sim.plant_dt_s;
                 let steps = (r.carry_s / dt).floor().min(2_000.0);
                 r.carry_s -= steps * dt;
                 let taken = self.timeline.play(&r.live, &mut self.session, steps as u64);
@@ -101,7 +101,7 @@ impl QmsApp {
     pub(super) fn timeline_bar(&mut self, ui: &mut egui::Ui) {
         let live = self.live();
         let (a, b) = self.timeline.range_steps(live);
-        let dt = live.sim.plant_dt_s;
+        let dt = live.focused().sim.plant_dt_s;
         let shown = self.session.steps();
         let markers = self.timeline.markers(live);
         ui.horizontal(|ui| {
@@ -243,7 +243,7 @@ impl QmsApp {
     pub(super) fn timeline_summary(&self) -> String {
         let live = self.live();
         let (a, b) = self.timeline.range_steps(live);
-        let dt = live.sim.plant_dt_s;
+        let dt = live.focused().sim.plant_dt_s;
         let kept = self.timeline.bytes(live);
         let per_minute = kept as f64 / ((b - a).max(1) as f64 * dt / 60.0);
         format!(

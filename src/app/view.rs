@@ -42,8 +42,13 @@ impl QmsApp {
                 .camera
                 .framing(&self.framed_points(), size[0] / size[1]);
         }
-        let q = self.session.state.plant.q;
-        let ee = self.session.sim.ee_actual(&self.session.state).position;
+        let q = self.session.focused().state.plant.q;
+        let ee = self
+            .session
+            .focused()
+            .sim
+            .ee_actual(&self.session.focused().state)
+            .position;
         if self.follow {
             // Between the body and the gripper: the arm stays in the view.
             self.camera.target = [

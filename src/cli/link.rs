@@ -29,7 +29,7 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
     let csv = run.csv().map_err(|e| e.to_string())?;
     let session = &run.session;
     let rows = csv.lines().count().saturating_sub(1);
-    let dt = session.sim.plant_dt_s;
+    let dt = session.focused().sim.plant_dt_s;
     println!(
         "replayed {} input(s) of a {:.2} s run on {}; shown instant t = {:.2} s",
         recording.journal.len(),
@@ -60,7 +60,7 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
         let said = qms::figures::write_sample_figures(
             out,
             &name,
-            session.kind,
+            session.focused().kind,
             run.samples.iter(),
             &run.events,
             run.air,

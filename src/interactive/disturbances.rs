@@ -66,7 +66,8 @@ fn rebuild_sensors(v: &mut Vehicle, noise: NoiseLevels, delay_steps: usize) {
 impl Session {
     /// The mean wind, {E}, m/s.
     pub fn wind_mean_m_s(&self) -> [f64; 3] {
-        self.sim
+        self.focused()
+            .sim
             .disturbances
             .as_ref()
             .map_or([0.0; 3], |d| d.wind.config.mean_m_s)
@@ -74,7 +75,8 @@ impl Session {
 
     /// The turbulence's intensity as the 20 ft wind speed, m/s (`None`: no turbulence).
     pub fn turbulence_wind20_m_s(&self) -> Option<f64> {
-        self.sim
+        self.focused()
+            .sim
             .disturbances
             .as_ref()
             .and_then(|d| d.wind.config.turbulence.map(|t| t.wind20_m_s))
@@ -120,7 +122,7 @@ impl Session {
 
     /// A 1-cosine gust starting now ([`LIVE_GUST`]).
     pub fn gust_now(&mut self) {
-        let now = self.state.plant.time_s;
+        let now = self.focused().state.plant.time_s;
         let [mx, my, _] = self.wind_mean_m_s();
         let h = (mx * mx + my * my).sqrt();
         let across = if h > 1e-9 {
@@ -147,7 +149,7 @@ impl Session {
 
     /// The sensors, if the controller does not see the true state.
     pub fn sensors(&self) -> Option<&Sensors> {
-        self.sim.disturbances.as_ref()?.sensors.as_ref()
+        self.focused().sim.disturbances.as_ref()?.sensors.as_ref()
     }
 
     /// The noise as a multiple of the `mocap` preset (0: none).
@@ -178,7 +180,7 @@ impl Session {
     /// The measurement delay, ms, in [0, 200] (rounded to whole plant steps).
     pub fn set_delay_ms(&mut self, ms: f64) -> Result<(), String> {
         super::limits::delay_ms(ms)?;
-        let steps = (ms * 1e-3 / self.sim.plant_dt_s).round() as usize;
+        let steps = (ms * 1e-3 / self.focused().sim.plant_dt_s).round() as usize;
         let noise = self.sensors().map_or(NoiseLevels::NONE, |s| s.noise);
         for v in &mut self.vehicles {
             rebuild_sensors(v, noise, steps);
@@ -190,12 +192,16 @@ impl Session {
 
     /// Each rotor's effectiveness now.
     pub fn rotor_effectiveness(&self) -> [f64; 4] {
-        self.sim.air(&self.state).rotor_effectiveness
+        self.focused()
+            .sim
+            .air(&self.focused().state)
+            .rotor_effectiveness
     }
 
     /// Rotor `rotor` (1 to 4) at `effectiveness` in [0, 1] from now on, on every vehicle.
     pub fn set_rotor_effectiveness(&mut self, rotor: u8, effectiveness: f64) -> Result<(), String> {
-        let fault = super::limits::rotor_fault(rotor, effectiveness, self.state.plant.time_s)?;
+        let fault =
+            super::limits::rotor_fault(rotor, effectiveness, self.focused().state.plant.time_s)?;
         for v in &mut self.vehicles {
             let faults = &mut disturbances_mut(v).0.faults;
             // Faults of this rotor that started by now are overridden for good (the last one
@@ -247,7 +253,7 @@ impl Session {
 
     /// The push held by hand, if any.
     pub fn held_push(&self) -> Option<&SpringPush> {
-        self.state.disturbance.as_ref()?.spring.as_ref()
+        self.focused().state.disturbance.as_ref()?.spring.as_ref()
     }
 
     /// The force the hand applies to the focused vehicle now (for the other vehicles).
@@ -255,12 +261,12 @@ impl Session {
         let spring = self.held_push()?;
         Some((
             spring.at,
-            spring.force_n(&self.sim.plant, &self.state.plant),
+            spring.force_n(&self.focused().sim.plant, &self.focused().state.plant),
         ))
     }
 
     /// The total external force the pushes apply now, {E}, N.
     pub fn applied_force_n(&self) -> [f64; 3] {
-        self.sim.air(&self.state).total_push_n()
+        self.focused().sim.air(&self.focused().state).total_push_n()
     }
 }

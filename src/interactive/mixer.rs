@@ -38,7 +38,7 @@ impl Session {
 
     /// The coefficients the focused vehicle's mixer assumes when they are not the plant's.
     pub fn mixer_override(&self) -> Option<MixerOverride> {
-        match &self.sim.mixer_model {
+        match &self.focused().sim.mixer_model {
             MixerModel::Plant => None,
             MixerModel::Given {
                 thrust_coefficients_n_s2,
@@ -52,7 +52,7 @@ impl Session {
 
     /// The coefficients the focused vehicle's mixer assumes: KF1..KF4, KM1..KM4.
     pub fn mixer_coefficients(&self) -> ([f64; 4], [f64; 4]) {
-        let plant = &self.sim.plant.rotors;
+        let plant = &self.focused().sim.plant.rotors;
         match self.mixer_override() {
             Some(m) => (m.thrust_coefficients_n_s2, m.drag_coefficients_n_m_s2),
             None => (plant.kf, plant.km),

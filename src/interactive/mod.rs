@@ -49,9 +49,8 @@ pub struct History {
 
 /// The interactive session: a shared world (the scenario, the target, time, the user's
 /// settings) and one vehicle, or several flying in lockstep in compare mode (one per
-/// controller, each with its own plant, all meeting the same disturbances). It dereferences
-/// to the focused vehicle, so the single-vehicle case reads as before (`session.sim`,
-/// `session.state`, ...).
+/// controller, each with its own plant, all meeting the same disturbances). The vehicle the
+/// user looks at and edits is [`Session::focused`].
 #[derive(Clone, Debug)]
 pub struct Session {
     /// The scenario it started from.
@@ -93,19 +92,6 @@ pub struct Session {
 /// The next session's epoch.
 static NEXT_EPOCH: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
-impl std::ops::Deref for Session {
-    type Target = Vehicle;
-    fn deref(&self) -> &Vehicle {
-        &self.vehicles[self.focus]
-    }
-}
-
-impl std::ops::DerefMut for Session {
-    fn deref_mut(&mut self) -> &mut Vehicle {
-        &mut self.vehicles[self.focus]
-    }
-}
-
 /// The most plant steps one call to [`Session::advance`] takes (keeps a frame bounded: 10x
 /// real time at 60 fps is 167 steps of 1 ms).
 pub const MAX_STEPS_PER_ADVANCE: usize = 400;
@@ -145,6 +131,16 @@ impl Session {
         s
     }
 
+    /// The vehicle the user looks at and edits (the only one unless comparing).
+    pub fn focused(&self) -> &Vehicle {
+        &self.vehicles[self.focus]
+    }
+
+    /// The focused vehicle, to change it.
+    pub fn focused_mut(&mut self) -> &mut Vehicle {
+        &mut self.vehicles[self.focus]
+    }
+
     /// Session steps taken since the start (the journal's and the timeline's clock).
     pub fn steps(&self) -> u64 {
         self.steps
@@ -152,7 +148,7 @@ impl Session {
 
     /// The session's time, s: its steps times the plant step.
     pub fn time_s(&self) -> f64 {
-        self.steps as f64 * self.sim.plant_dt_s
+        self.steps as f64 * self.focused().sim.plant_dt_s
     }
 
     /// Which session this is (a fresh one has a new epoch: new, reset, another scenario).
@@ -168,7 +164,7 @@ impl Session {
             self.accumulator_s = 0.0;
             return 0;
         }
-        let dt = self.sim.plant_dt_s;
+        let dt = self.focused().sim.plant_dt_s;
         self.accumulator_s += real_dt_s.clamp(0.0, 0.25) * self.time_scale.clamp(0.1, 10.0);
         let due =
             ((self.accumulator_s / dt + 1e-9).floor().max(0.0) as usize).min(MAX_STEPS_PER_ADVANCE);
@@ -212,8 +208,8 @@ impl Session {
         if chosen.is_empty() {
             return Err("compare: choose at least one controller".into());
         }
-        let focused_kind = self.kind;
-        let at_start = self.state.steps == 0;
+        let focused_kind = self.focused().kind;
+        let at_start = self.focused().state.steps == 0;
         let mut vehicles = Vec::with_capacity(chosen.len());
         for kind in &chosen {
             if let Some(v) = self.vehicles.iter().find(|v| v.kind == *kind) {
@@ -334,14 +330,14 @@ impl Session {
     pub fn preview_target(&mut self, position_m: [f64; 3], gripper_rpy_rad: [f64; 3]) -> bool {
         self.target.position_m = position_m;
         self.target.gripper_rpy_rad = gripper_rpy_rad;
-        let g = &self.sim.plant.multibody.geometry;
-        let psi_hint = Some(self.state.plant.q[idx::PSI]);
+        let g = &self.focused().sim.plant.multibody.geometry;
+        let psi_hint = Some(self.focused().state.plant.q[idx::PSI]);
         let result = g.inverse_gripper(&Vec3::from(position_m), gripper_rpy_rad, psi_hint);
         let (solution, problem) = match result {
             Err(e) => (None, Some(e.to_string())),
             Ok(ik) => match ik.chosen_solution() {
                 None => (None, ik.reason.clone()),
-                Some(sol) => match self.sim.plant.ground_contact(&sol.full_q()) {
+                Some(sol) => match self.focused().sim.plant.ground_contact(&sol.full_q()) {
                     Some(why) => (
                         None,
                         Some(format!("the vehicle would touch the ground: {why}")),
@@ -479,7 +475,7 @@ impl Session {
     /// Switch the focused vehicle's controller without a jump in the commands (see
     /// [`Vehicle::switch_controller`]). In compare mode the other vehicles keep theirs.
     pub fn switch_controller(&mut self, kind: ControllerKind) {
-        if kind == self.kind {
+        if kind == self.focused().kind {
             return;
         }
         let period = self.period_of(kind);
@@ -493,6 +489,7 @@ impl Session {
     pub fn set_ric_gain(&mut self, channel: usize, name: &str, value: f64) -> Result<(), String> {
         check_gain(channel, name, value, RicGains::must_be_positive(name))?;
         let g = self
+            .focused_mut()
             .sim
             .controller
             .ric

@@ -96,7 +96,7 @@ impl Session {
             .iter()
             .any(|e| matches!(e.input, super::Input::Compare { .. }))
             && self.vehicles.len() == snapshot.vehicles.len();
-        let before = snapshot.time_s - 0.5 * self.sim.plant_dt_s;
+        let before = snapshot.time_s - 0.5 * self.focused().sim.plant_dt_s;
         let mut vehicles = snapshot.vehicles.clone();
         if same_vehicles {
             for (v, live) in vehicles.iter_mut().zip(&self.vehicles) {

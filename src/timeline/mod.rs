@@ -86,7 +86,7 @@ impl Timeline {
 
     /// A timeline of `session` from now on.
     pub fn with_limits(session: &Session, limits: TimelineLimits) -> Self {
-        let dt_s = session.sim.plant_dt_s;
+        let dt_s = session.focused().sim.plant_dt_s;
         let mut t = Self {
             limits,
             epoch: session.epoch(),
@@ -226,7 +226,7 @@ impl Timeline {
     pub fn resume(&mut self, live: &Session, step: u64) -> Session {
         let (a, b) = self.range_steps(live);
         let step = step.clamp(a, b);
-        let window_steps = (live.history.window_s / self.dt_s).ceil() as u64;
+        let window_steps = (live.focused().history.window_s / self.dt_s).ceil() as u64;
         let from = self
             .snapshot_before(step.saturating_sub(window_steps))
             .or_else(|| self.snapshots.first())
@@ -248,6 +248,7 @@ impl Timeline {
         use crate::simulation::PayloadAction;
         let (start, _) = self.range_s(live);
         let mut markers: Vec<Marker> = live
+            .focused()
             .state
             .event_log
             .iter()
@@ -282,7 +283,8 @@ impl Timeline {
             });
         }
         if let crate::plant::SimStatus::Crashed { time_s, reason }
-        | crate::plant::SimStatus::Diverged { time_s, reason } = &live.state.plant.status
+        | crate::plant::SimStatus::Diverged { time_s, reason } =
+            &live.focused().state.plant.status
         {
             markers.push(Marker {
                 time_s: *time_s,

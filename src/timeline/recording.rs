@@ -221,9 +221,9 @@ impl Recording {
     pub fn replay(&self) -> Result<(Session, Timeline), RecordingError> {
         let scenario = self.scenario()?;
         let mut session = Session::new(scenario);
-        self.check(session.sim.plant_dt_s)?;
+        self.check(session.focused().sim.plant_dt_s)?;
         let mut timeline = Timeline::new(&session);
-        let every = (timeline.limits().every_s / session.sim.plant_dt_s)
+        let every = (timeline.limits().every_s / session.focused().sim.plant_dt_s)
             .round()
             .max(1.0) as u64;
         let mut next = 0;
@@ -242,6 +242,7 @@ impl Recording {
                 "the run stopped at step {} ({}) before the recording's end_step {}",
                 session.steps(),
                 session
+                    .focused()
                     .state
                     .plant
                     .status
@@ -259,15 +260,15 @@ impl Recording {
     pub fn run_samples(&self) -> Result<RunSamples, RecordingError> {
         let scenario = self.scenario()?;
         let mut session = Session::new(scenario);
-        self.check(session.sim.plant_dt_s)?;
+        self.check(session.focused().sim.plant_dt_s)?;
         session.history_window_s = f64::INFINITY;
         for v in &mut session.vehicles {
             v.history.window_s = f64::INFINITY;
         }
         replay(&mut session, &self.journal, 0, self.at_step);
         Ok(RunSamples {
-            samples: session.history.samples.iter().copied().collect(),
-            events: session.state.event_log.clone(),
+            samples: session.focused().history.samples.iter().copied().collect(),
+            events: session.focused().state.event_log.clone(),
             air: session
                 .vehicles
                 .iter()
