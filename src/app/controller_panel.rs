@@ -6,6 +6,28 @@
 
 use super::*;
 
+/// The Controller panel's own state.
+#[derive(Debug)]
+pub(super) struct ControllerPanelState {
+    /// The channel whose gains are edited.
+    pub(super) gain_channel: usize,
+    /// The channel whose compensation or rule base is shown.
+    pub(super) view_channel: usize,
+    /// The scale the compensation plot was simplified at last frame.
+    pub(super) compensation_scale: super::decimate::PlotScale,
+}
+
+impl Default for ControllerPanelState {
+    /// Z's gains and compensation.
+    fn default() -> Self {
+        Self {
+            gain_channel: 2,
+            view_channel: 2,
+            compensation_scale: Default::default(),
+        }
+    }
+}
+
 /// A grid of labelled gain fields (each published as `gain/{id}/{name}`, its tooltip from
 /// `help`: what it is, the paper's symbol and equation, its unit and range); returns the one
 /// the user edited this frame.
@@ -77,14 +99,14 @@ impl QmsApp {
         ui.separator();
         ui.horizontal(|ui| {
             egui::ComboBox::from_label("gains of channel")
-                .selected_text(CHANNELS[self.gain_channel])
+                .selected_text(CHANNELS[self.controller_panel.gain_channel])
                 .show_ui(ui, |ui| {
                     for (c, name) in CHANNELS.iter().enumerate() {
-                        ui.selectable_value(&mut self.gain_channel, c, *name);
+                        ui.selectable_value(&mut self.controller_panel.gain_channel, c, *name);
                     }
                 });
         });
-        let c = self.gain_channel;
+        let c = self.controller_panel.gain_channel;
         ui.label(RichText::new("RIC gains (Table 2)").strong());
         let ric = self.session.focused().sim.controller.ric.gains[c];
         let edit = gain_grid(
@@ -121,23 +143,24 @@ impl QmsApp {
         ui.separator();
         ui.horizontal(|ui| {
             egui::ComboBox::from_label("inspect channel")
-                .selected_text(CHANNELS[self.view_channel])
+                .selected_text(CHANNELS[self.controller_panel.view_channel])
                 .show_ui(ui, |ui| {
                     for (c, name) in CHANNELS.iter().enumerate() {
-                        ui.selectable_value(&mut self.view_channel, c, *name);
+                        ui.selectable_value(&mut self.controller_panel.view_channel, c, *name);
                     }
                 });
         });
         match &self.session.focused().state.controller {
             ControllerState::Ric(_) => {
                 ui.label("RIC internal-loop compensation u_k");
-                let c = self.view_channel;
+                let c = self.controller_panel.view_channel;
                 // Thinned as the live plots are (`decimate`).
                 let samples = self.session.focused_mut().history.samples.make_contiguous();
                 let width = ui.available_width();
                 let bucket = decimate::envelope_bucket(samples.len(), width);
                 let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
                 let scale = self
+                    .controller_panel
                     .compensation_scale
                     .of(std::iter::once(points.as_slice()), [width, 160.0]);
                 let points =
@@ -145,17 +168,21 @@ impl QmsApp {
                 let response = Plot::new("compensation")
                     .height(160.0)
                     .show(ui, |p| p.line(Line::new("u_k", PlotPoints::from(points))));
-                self.compensation_scale.remember(&response.transform);
+                self.controller_panel
+                    .compensation_scale
+                    .remember(&response.transform);
             }
             ControllerState::Fuzzy(ch) => {
                 ui.label(format!(
                     "rule base of {} (rows: error, columns: change of error)",
-                    CHANNELS[self.view_channel]
+                    CHANNELS[self.controller_panel.view_channel]
                 ));
                 heat_map(
                     ui,
-                    &ch[self.view_channel].rules,
-                    self.session.focused().sim.controller.fmrlc.gains[self.view_channel].g_u,
+                    &ch[self.controller_panel.view_channel].rules,
+                    self.session.focused().sim.controller.fmrlc.gains
+                        [self.controller_panel.view_channel]
+                        .g_u,
                 );
             }
         }

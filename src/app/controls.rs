@@ -149,7 +149,10 @@ impl QmsApp {
         ui.separator();
         let header = egui::CollapsingHeader::new(RichText::new("Disturbances").heading())
             .id_salt("disturbances")
-            .show(ui, |ui| self.disturbances_panel(ui));
+            .show(ui, |ui| {
+                self.disturbances_panel
+                    .ui(ui, &mut self.session, &mut self.widgets)
+            });
         self.widgets
             .insert("disturbance/header".into(), header.header_response.rect);
         ui.separator();
@@ -178,7 +181,7 @@ impl QmsApp {
         ui.heading("Files");
         ui.horizontal(|ui| {
             let label = ui.label("scenario file");
-            ui.text_edit_singleline(&mut self.scenario_path)
+            ui.text_edit_singleline(&mut self.paths.scenario)
                 .labelled_by(label.id);
         });
         ui.horizontal(|ui| {
@@ -211,7 +214,7 @@ impl QmsApp {
         });
         ui.horizontal(|ui| {
             let label = ui.label("CSV file");
-            ui.text_edit_singleline(&mut self.export_path)
+            ui.text_edit_singleline(&mut self.paths.export)
                 .labelled_by(label.id);
         });
         ui.horizontal(|ui| {

@@ -3,10 +3,18 @@
 //! The panel only calls the session's setters ([`crate::interactive::Session`]); the physics
 //! is the core's.
 
-use super::QmsApp;
+use super::Widgets;
 use crate::disturbance::TurbulenceLevel;
+use crate::interactive::Session;
 use crate::math;
 use eframe::egui;
+
+/// The Disturbances panel's own state.
+#[derive(Debug, Default)]
+pub(super) struct DisturbancesPanelState {
+    /// The wind direction shown (kept while the wind is calm), degrees.
+    pub(super) wind_heading_deg: f64,
+}
 
 /// The turbulence choices: label and 20 ft wind speed (none: off).
 const TURBULENCE: [(&str, Option<TurbulenceLevel>); 4] = [
@@ -16,11 +24,12 @@ const TURBULENCE: [(&str, Option<TurbulenceLevel>); 4] = [
     ("severe", Some(TurbulenceLevel::Severe)),
 ];
 
-impl QmsApp {
-    /// The panel's widgets (in the left side panel).
-    pub(super) fn disturbances_panel(&mut self, ui: &mut egui::Ui) {
+impl DisturbancesPanelState {
+    /// The panel's widgets (in the left side panel), acting on `session`; the rectangles of
+    /// the widgets the tests press go into `widgets`.
+    pub(super) fn ui(&mut self, ui: &mut egui::Ui, session: &mut Session, widgets: &mut Widgets) {
         let mut problem = None;
-        let mean = self.session.wind_mean_m_s();
+        let mean = session.wind_mean_m_s();
         let mut speed = math::hypot(mean[0], mean[1]);
         if speed > 1e-9 {
             self.wind_heading_deg = math::atan2(mean[1], mean[0]).to_degrees().rem_euclid(360.0);
@@ -28,7 +37,7 @@ impl QmsApp {
         let r = ui
             .add(egui::Slider::new(&mut speed, 0.0..=15.0).text("wind (m/s)"))
             .on_hover_text("mean wind speed at the vehicle, m/s (drag acts on the airspeed)");
-        self.widgets.insert("disturbance/wind_speed".into(), r.rect);
+        widgets.insert("disturbance/wind_speed".into(), r.rect);
         let speed_changed = r.changed();
         let r = ui
             .add(
@@ -37,15 +46,14 @@ impl QmsApp {
                     .suffix("°"),
             )
             .on_hover_text("where the wind blows to, degrees from +X towards +Y");
-        self.widgets
-            .insert("disturbance/wind_heading".into(), r.rect);
+        widgets.insert("disturbance/wind_heading".into(), r.rect);
         if speed_changed || r.changed() {
             let (s, c) = math::sin_cos(self.wind_heading_deg.to_radians());
-            if let Err(e) = self.session.set_wind([speed * c, speed * s, mean[2]]) {
+            if let Err(e) = session.set_wind([speed * c, speed * s, mean[2]]) {
                 problem = Some(e);
             }
         }
-        let current = self.session.turbulence_wind20_m_s();
+        let current = session.turbulence_wind20_m_s();
         ui.horizontal_wrapped(|ui| {
             ui.label("turbulence")
                 .on_hover_text("Dryden turbulence, MIL-F-8785C low altitude: the intensity of a 7.7, 15.4 or 23.2 m/s wind at 20 ft");
@@ -57,11 +65,11 @@ impl QmsApp {
                     _ => false,
                 };
                 let r = ui.selectable_label(on, name);
-                self.widgets
+                widgets
                     .insert(format!("disturbance/turbulence/{name}"), r.rect);
                 if r.clicked()
                     && !on
-                    && let Err(e) = self.session.set_turbulence(w20)
+                    && let Err(e) = session.set_turbulence(w20)
                 {
                     problem = Some(e);
                 }
@@ -79,21 +87,21 @@ impl QmsApp {
             crate::interactive::LIVE_GUST.0,
             crate::interactive::LIVE_GUST.1
         ));
-        self.widgets.insert("disturbance/gust".into(), r.rect);
+        widgets.insert("disturbance/gust".into(), r.rect);
         if r.clicked() {
-            self.session.gust_now();
+            session.gust_now();
         }
-        let mut noise = self.session.noise_scale();
+        let mut noise = session.noise_scale();
         let r = ui
             .add(egui::Slider::new(&mut noise, 0.0..=5.0).text("noise (x mocap)"))
             .on_hover_text("sensor noise on what the controller sees, as a multiple of RotorPy's motion capture (3.5 mm, 0.2 deg at 100 Hz)");
-        self.widgets.insert("disturbance/noise".into(), r.rect);
+        widgets.insert("disturbance/noise".into(), r.rect);
         if r.changed()
-            && let Err(e) = self.session.set_noise_scale(noise)
+            && let Err(e) = session.set_noise_scale(noise)
         {
             problem = Some(e);
         }
-        let mut delay = self.session.delay_ms();
+        let mut delay = session.delay_ms();
         let r = ui
             .add(
                 egui::Slider::new(&mut delay, 0.0..=100.0)
@@ -101,32 +109,27 @@ impl QmsApp {
                     .step_by(1.0),
             )
             .on_hover_text("measurement delay: the controller sees the state this long ago (whole plant steps)");
-        self.widgets.insert("disturbance/delay".into(), r.rect);
+        widgets.insert("disturbance/delay".into(), r.rect);
         if r.changed()
-            && let Err(e) = self.session.set_delay_ms(delay)
+            && let Err(e) = session.set_delay_ms(delay)
         {
             problem = Some(e);
         }
-        let effectiveness = self.session.rotor_effectiveness();
+        let effectiveness = session.rotor_effectiveness();
         for (i, e) in effectiveness.into_iter().enumerate() {
             let mut v = e;
             let r = ui
                 .add(egui::Slider::new(&mut v, 0.0..=1.0).text(format!("rotor {}", i + 1)))
                 .on_hover_text("the rotor's effectiveness: the fraction of its thrust and drag moment left (0: failed); the mixer does not know");
-            self.widgets
-                .insert(format!("disturbance/rotor{}", i + 1), r.rect);
+            widgets.insert(format!("disturbance/rotor{}", i + 1), r.rect);
             if r.changed()
-                && let Err(e) = self.session.set_rotor_effectiveness(i as u8 + 1, v)
+                && let Err(e) = session.set_rotor_effectiveness(i as u8 + 1, v)
             {
                 problem = Some(e);
             }
         }
-        let f = self.session.applied_force_n();
-        let air = self
-            .session
-            .focused()
-            .sim
-            .air(&self.session.focused().state);
+        let f = session.applied_force_n();
+        let air = session.focused().sim.air(&session.focused().state);
         let w = air.wind_m_s;
         ui.label(format!(
             "air at the vehicle {:.1}, {:.1}, {:.1} m/s; push {:.1} N",
@@ -137,7 +140,7 @@ impl QmsApp {
         ));
         ui.label("Ctrl + drag the vehicle or its gripper in the view to push it.");
         if let Some(e) = problem {
-            self.session.message = e;
+            session.message = e;
         }
     }
 }

@@ -5,6 +5,27 @@
 
 use super::*;
 
+/// The file paths typed or chosen in the panels.
+#[derive(Debug)]
+pub(super) struct Paths {
+    /// The scenario to load or save.
+    pub(super) scenario: String,
+    /// Where the run's CSV goes.
+    pub(super) export: String,
+    /// Where recordings are saved.
+    pub(super) recording: String,
+}
+
+impl Default for Paths {
+    fn default() -> Self {
+        Self {
+            scenario: "assets/scenarios/paper.toml".into(),
+            export: "qms-run.csv".into(),
+            recording: "qms-run.qms.json".into(),
+        }
+    }
+}
+
 /// What a cancelled (or unavailable) native file dialog leaves in the status line.
 pub(super) const NO_DIALOG: &str =
     "no file chosen (without a desktop file dialog, type a path and use load/save/export)";
@@ -53,25 +74,25 @@ impl QmsApp {
     /// "Save as": choose a path in a dialog, then save the scenario (or export the CSV).
     pub(super) fn save_as(&mut self, csv: bool) {
         let (current, kind, ext) = if csv {
-            (&self.export_path, "CSV", "csv")
+            (&self.paths.export, "CSV", "csv")
         } else {
-            (&self.scenario_path, "QMS scenario", "toml")
+            (&self.paths.scenario, "QMS scenario", "toml")
         };
         match dialog_save_path(current, kind, ext) {
             None => self.session.message = NO_DIALOG.into(),
             Some(p) if csv => {
-                self.export_path = p;
+                self.paths.export = p;
                 self.export_csv();
             }
             Some(p) => {
-                self.scenario_path = p;
+                self.paths.scenario = p;
                 self.save_scenario();
             }
         }
     }
 
     pub(super) fn load_scenario(&mut self) {
-        let path = std::path::PathBuf::from(self.scenario_path.trim());
+        let path = std::path::PathBuf::from(self.paths.scenario.trim());
         let loaded = crate::input::read_text(&path).map(|text| (path.display().to_string(), text));
         match loaded {
             Ok((name, text)) => self.load_scenario_text(&name, &text),
@@ -104,7 +125,7 @@ impl QmsApp {
                 .pick_file()
             {
                 Some(path) => {
-                    self.scenario_path = path.display().to_string();
+                    self.paths.scenario = path.display().to_string();
                     self.load_scenario();
                 }
                 None => self.session.message = NO_DIALOG.into(),
@@ -185,11 +206,11 @@ impl QmsApp {
                 return;
             }
         };
-        self.session.message = save_text(&self.scenario_path, &text);
+        self.session.message = save_text(&self.paths.scenario, &text);
     }
 
     pub(super) fn export_csv(&mut self) {
         let csv = crate::run::samples_to_csv(&self.session.focused().history.samples);
-        self.session.message = save_text(&self.export_path, &csv);
+        self.session.message = save_text(&self.paths.export, &csv);
     }
 }

@@ -31,7 +31,7 @@ impl QmsApp {
             SimStatus::Crashed { reason, .. } => ("crashed", Some(reason.clone())),
             SimStatus::Diverged { reason, .. } => ("diverged", Some(reason.clone())),
         };
-        let c = self.gain_channel;
+        let c = self.controller_panel.gain_channel;
         let ric = s.focused().sim.controller.ric.gains[c];
         let fm = s.focused().sim.controller.fmrlc.gains[c];
         let ric_gains: serde_json::Map<String, Value> = RicGains::NAMES
@@ -93,8 +93,8 @@ impl QmsApp {
             "identification": self.identification_json(),
             "layout": self.layout_json(),
             "plotted": self.plotted_labels(),
-            "frame_cpu_ms": self.frame_cpu_s * 1000.0,
-            "frame_interval_ms": self.frame_interval_s * 1000.0,
+            "frame_cpu_ms": self.frame_stats.cpu_s * 1000.0,
+            "frame_interval_ms": self.frame_stats.interval_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),
             "comparing": s.comparing(),
             "scene_instances": self.scene_instances,
@@ -146,8 +146,8 @@ impl QmsApp {
 
     /// The mean CPU time per frame after the first 30 frames, ms (none yet: null).
     fn frame_cpu_mean_ms(&self) -> Option<f64> {
-        (self.frame_cpu_frames > 0)
-            .then(|| self.frame_cpu_sum_s / self.frame_cpu_frames as f64 * 1e3)
+        (self.frame_stats.cpu_frames > 0)
+            .then(|| self.frame_stats.cpu_sum_s / self.frame_stats.cpu_frames as f64 * 1e3)
     }
 
     /// The Robustness window's sweep: progress and the plotted points (null before one).

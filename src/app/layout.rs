@@ -118,7 +118,15 @@ impl QmsApp {
     }
 
     fn wide_panels(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        egui::Panel::bottom("status").show(ui, |ui| {
+            status::status_line(
+                ui,
+                &self.frame_stats,
+                &mut self.session,
+                &mut self.widgets,
+                &mut self.guide_open,
+            )
+        });
         egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
         // While a recorded instant is shown, nothing may change it: resume or go back first.
         let editable = !self.reviewing();
@@ -147,7 +155,15 @@ impl QmsApp {
 
     fn narrow_panels(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("tabs").show(ui, |ui| self.tabs(ui));
-        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        egui::Panel::bottom("status").show(ui, |ui| {
+            status::status_line(
+                ui,
+                &self.frame_stats,
+                &mut self.session,
+                &mut self.widgets,
+                &mut self.guide_open,
+            )
+        });
         egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
         // The view from edge to edge: no margin around it.
         egui::CentralPanel::default()

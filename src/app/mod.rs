@@ -42,7 +42,6 @@ use camera::OrbitCamera;
 use eframe::egui::{self, Color32, RichText};
 use eframe::egui_wgpu;
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
-use plots::PLOT_VARS;
 use scene::{Visuals, build_scene};
 
 /// The app.
@@ -58,27 +57,17 @@ pub struct QmsApp {
     dragging_target: bool,
     /// The push held by Ctrl-drag, if any.
     push_grab: Option<push::Grab>,
-    /// The wind direction the panel shows (kept while the wind is calm), degrees.
-    wind_heading_deg: f64,
-    plot_vars: [bool; PLOT_VARS.len()],
-    plots_paused: bool,
-    /// The scales the live plots and the compensation plot simplify their lines at.
-    plots_scale: decimate::PlotScale,
-    compensation_scale: decimate::PlotScale,
-    frozen: Option<Vec<(ControllerKind, Vec<crate::run::Sample>)>>,
-    gain_channel: usize,
-    view_channel: usize,
+    /// The Disturbances panel's own state.
+    disturbances_panel: disturbances_panel::DisturbancesPanelState,
+    /// The live plots' state (the variables shown, paused, their scale).
+    plots: plots::PlotsState,
+    /// The Controller panel's own state (the channels chosen, the compensation plot's scale).
+    controller_panel: controller_panel::ControllerPanelState,
     has_renderer: bool,
-    /// CPU time of the last frame, s (from eframe).
-    pub frame_cpu_s: f32,
-    /// CPU time summed over the frames after the first 30, s, and how many.
-    frame_cpu_sum_s: f64,
-    frame_cpu_frames: u64,
-    rtf: f64,
-    /// Frame interval, smoothed, s.
-    frame_interval_s: f64,
-    scenario_path: String,
-    export_path: String,
+    /// What the frames cost and how fast the simulation runs (the status line).
+    pub frame_stats: status::FrameStats,
+    /// The file paths typed or chosen (scenario, export, recording).
+    paths: files::Paths,
     /// The 3D view's rectangle and the target marker's screen position last frame (for
     /// tests and for the browser state hook).
     pub view_rect: Option<egui::Rect>,
@@ -96,7 +85,7 @@ pub struct QmsApp {
     pub frames: u64,
     /// Rectangles of the widgets end-to-end tests press, by name ("controller/fmrlc",
     /// "gain/ric/kp", "button/pick", ...), from the last frame.
-    pub widgets: std::collections::BTreeMap<String, egui::Rect>,
+    pub widgets: Widgets,
     /// The GPU backend and adapter the 3D view draws with (none in headless tests).
     pub renderer_info: Option<String>,
     /// Physical pixels per egui point, last frame.
@@ -112,8 +101,6 @@ pub struct QmsApp {
     pub timeline: crate::timeline::Timeline,
     /// The live run set aside while a recorded instant is shown.
     pub review: Option<timeline_bar::Review>,
-    /// Where recordings are saved.
-    recording_path: String,
     /// The last share link made.
     pub last_link: Option<String>,
     /// A notice over the view (a link refused), until dismissed.
@@ -153,6 +140,9 @@ pub struct QmsApp {
     #[cfg(target_arch = "wasm32")]
     identification_upload: Inbox,
 }
+
+/// The rectangles of the widgets the end-to-end tests press, by name, from the last frame.
+pub type Widgets = std::collections::BTreeMap<String, egui::Rect>;
 
 /// A file picked in the browser (its name and text), waiting for the next frame.
 #[cfg(target_arch = "wasm32")]
@@ -209,9 +199,6 @@ impl QmsApp {
     pub fn with_session(mut session: Session, has_renderer: bool) -> Self {
         session.clock = Some(clock_ns);
         let timeline = crate::timeline::Timeline::new(&session);
-        let mut plot_vars = [false; PLOT_VARS.len()];
-        plot_vars[2] = true;
-        plot_vars[10] = true;
         Self {
             session,
             camera: OrbitCamera::default(),
@@ -219,25 +206,15 @@ impl QmsApp {
             visuals: Visuals::default(),
             dragging_target: false,
             push_grab: None,
-            wind_heading_deg: 0.0,
+            disturbances_panel: Default::default(),
             ee_screen: None,
             vehicle_screens: Vec::new(),
             scene_instances: 0,
-            plot_vars,
-            plots_paused: false,
-            plots_scale: Default::default(),
-            compensation_scale: Default::default(),
-            frozen: None,
-            gain_channel: 2,
-            view_channel: 2,
+            plots: Default::default(),
+            controller_panel: Default::default(),
             has_renderer,
-            frame_cpu_s: 0.0,
-            frame_cpu_sum_s: 0.0,
-            frame_cpu_frames: 0,
-            rtf: 0.0,
-            frame_interval_s: 1.0 / 60.0,
-            scenario_path: "assets/scenarios/paper.toml".into(),
-            export_path: "qms-run.csv".into(),
+            frame_stats: Default::default(),
+            paths: Default::default(),
             view_rect: None,
             target_screen: None,
             body_screen: None,
@@ -251,7 +228,6 @@ impl QmsApp {
             robustness: Default::default(),
             timeline,
             review: None,
-            recording_path: "qms-run.qms.json".into(),
             last_link: None,
             notice: None,
             pictures: Default::default(),
@@ -308,8 +284,8 @@ impl QmsApp {
         self.timeline_frame(dt);
         if dt > 0.0 {
             let rtf = (self.session.focused().state.plant.time_s - t0) / dt;
-            self.rtf = 0.9 * self.rtf + 0.1 * rtf;
-            self.frame_interval_s = 0.95 * self.frame_interval_s + 0.05 * dt;
+            self.frame_stats.real_time_factor = 0.9 * self.frame_stats.real_time_factor + 0.1 * rtf;
+            self.frame_stats.interval_s = 0.95 * self.frame_stats.interval_s + 0.05 * dt;
         }
         let sim_dt = steps as f64 * self.session.focused().sim.plant_dt_s;
         for (p, w) in self
@@ -446,11 +422,11 @@ impl QmsApp {
 
 impl eframe::App for QmsApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
-        self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
+        self.frame_stats.cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
         // The mean over the frames after the first 30 (start-up: fonts, pipelines).
-        if self.frames > 30 && self.frame_cpu_s > 0.0 {
-            self.frame_cpu_sum_s += f64::from(self.frame_cpu_s);
-            self.frame_cpu_frames += 1;
+        if self.frames > 30 && self.frame_stats.cpu_s > 0.0 {
+            self.frame_stats.cpu_sum_s += f64::from(self.frame_stats.cpu_s);
+            self.frame_stats.cpu_frames += 1;
         }
         self.guarded_frame(ui);
         #[cfg(not(target_arch = "wasm32"))]

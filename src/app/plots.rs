@@ -6,6 +6,34 @@
 use super::decimate::{self, envelope, envelope_bucket, simplify};
 use super::*;
 
+/// The live plots' own state.
+#[derive(Debug)]
+pub(super) struct PlotsState {
+    /// Which of `PLOT_VARS` are drawn.
+    pub(super) vars: [bool; PLOT_VARS.len()],
+    /// Whether the plots are paused.
+    pub(super) paused: bool,
+    /// The scale the lines were simplified at last frame.
+    pub(super) scale: super::decimate::PlotScale,
+    /// A frozen copy of the histories while paused.
+    pub(super) frozen: Option<Vec<(ControllerKind, Vec<crate::run::Sample>)>>,
+}
+
+impl Default for PlotsState {
+    /// Z and its desired value drawn, live.
+    fn default() -> Self {
+        let mut vars = [false; PLOT_VARS.len()];
+        vars[2] = true;
+        vars[10] = true;
+        Self {
+            vars,
+            paused: false,
+            scale: Default::default(),
+            frozen: None,
+        }
+    }
+}
+
 /// A plottable variable: label and how to read (desired, actual) from a sample.
 pub(super) struct PlotVar {
     pub(super) label: &'static str,
@@ -135,15 +163,15 @@ impl QmsApp {
     pub(super) fn plots(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             if ui
-                .button(if self.plots_paused {
+                .button(if self.plots.paused {
                     "resume plots"
                 } else {
                     "pause plots"
                 })
                 .clicked()
             {
-                self.plots_paused = !self.plots_paused;
-                self.frozen = self.plots_paused.then(|| {
+                self.plots.paused = !self.plots.paused;
+                self.plots.frozen = self.plots.paused.then(|| {
                     self.session
                         .vehicles
                         .iter()
@@ -160,7 +188,7 @@ impl QmsApp {
                     v.history.window_s = window;
                 }
             }
-            let shown = self.plot_vars.iter().filter(|on| **on).count();
+            let shown = self.plots.vars.iter().filter(|on| **on).count();
             // Open until a click outside it: several variables are ticked in a row.
             let (menu, _) = egui::containers::menu::MenuButton::new(format!(
                 "variables ({shown} of {})…",
@@ -188,7 +216,7 @@ impl QmsApp {
         let shown_s = self.review.is_some().then(|| self.session.time_s());
         // The live histories are read in place (no per-frame copy); a paused plot shows its
         // copy. One series per vehicle, in its controller's colour when comparing.
-        let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &self.frozen {
+        let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &self.plots.frozen {
             Some(f) => f.iter().map(|(k, v)| (*k, v.as_slice())).collect(),
             None => self
                 .session
@@ -204,7 +232,7 @@ impl QmsApp {
         let bucket = envelope_bucket(longest, size.x);
         let mut lines: Vec<PlotLine> = Vec::new();
         for (k, v) in PLOT_VARS.iter().enumerate() {
-            if !self.plot_vars[k] {
+            if !self.plots.vars[k] {
                 continue;
             }
             for (kind, samples) in &series {
@@ -248,7 +276,8 @@ impl QmsApp {
         }
         // Each line without the points that change it by less than a fraction of a pixel.
         let scale = self
-            .plots_scale
+            .plots
+            .scale
             .of(lines.iter().map(|l| l.points.as_slice()), size.into());
         let tolerance = decimate::tolerance(ui.pixels_per_point());
         let response = Plot::new("live plots")
@@ -277,7 +306,7 @@ impl QmsApp {
                     );
                 }
             });
-        self.plots_scale.remember(&response.transform);
+        self.plots.scale.remember(&response.transform);
     }
 }
 
@@ -304,14 +333,14 @@ impl QmsApp {
         for (heading, range) in VAR_GROUPS {
             ui.label(RichText::new(heading).strong());
             for k in range {
-                let on = ui.checkbox(&mut self.plot_vars[k], PLOT_VARS[k].label);
+                let on = ui.checkbox(&mut self.plots.vars[k], PLOT_VARS[k].label);
                 self.widgets
                     .insert(format!("plots/var/{}", PLOT_VARS[k].label), on.rect);
             }
             ui.separator();
         }
         if ui.button("none").clicked() {
-            self.plot_vars = [false; PLOT_VARS.len()];
+            self.plots.vars = [false; PLOT_VARS.len()];
         }
     }
 
@@ -319,7 +348,7 @@ impl QmsApp {
     pub(super) fn plotted_labels(&self) -> Vec<&'static str> {
         PLOT_VARS
             .iter()
-            .zip(self.plot_vars)
+            .zip(self.plots.vars)
             .filter_map(|(v, on)| on.then_some(v.label))
             .collect()
     }

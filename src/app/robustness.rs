@@ -163,13 +163,13 @@ impl QmsApp {
     /// --robustness`, `?robustness`).
     pub fn start_robustness(&mut self) {
         self.robustness.open = true;
-        let heading = self.wind_heading_deg;
+        let heading = self.disturbances_panel.wind_heading_deg;
         self.robustness.start(&self.session, heading);
     }
 
     /// The window, when open; the sweep advances every frame whether or not it is shown.
     pub(super) fn robustness_window(&mut self, ctx: &egui::Context) {
-        self.robustness.poll(self.frame_interval_s);
+        self.robustness.poll(self.frame_stats.interval_s);
         if self.robustness.running() {
             ctx.request_repaint();
         }
@@ -247,7 +247,7 @@ impl QmsApp {
                 );
                 self.widgets.insert("robustness/run".into(), r.rect);
                 if r.clicked() {
-                    let heading = self.wind_heading_deg;
+                    let heading = self.disturbances_panel.wind_heading_deg;
                     self.robustness.start(&self.session, heading);
                 }
             }

@@ -107,11 +107,11 @@ impl QmsApp {
         self.widgets
             .insert("share/save_recording".into(), save.rect);
         if save.clicked() {
-            match files::dialog_save_path(&self.recording_path, "QMS recording", "json") {
+            match files::dialog_save_path(&self.paths.recording, "QMS recording", "json") {
                 Some(p) => {
-                    self.recording_path = p;
+                    self.paths.recording = p;
                     let text = self.recording().to_json();
-                    self.session.message = files::save_text(&self.recording_path, &text);
+                    self.session.message = files::save_text(&self.paths.recording, &text);
                 }
                 None => self.session.message = files::NO_DIALOG.into(),
             }
@@ -153,9 +153,11 @@ impl QmsApp {
                 .pick_file()
             {
                 Some(path) => {
-                    self.recording_path = path.display().to_string();
+                    self.paths.recording = path.display().to_string();
                     match std::fs::read(&path) {
-                        Ok(bytes) => self.open_recording_text(&self.recording_path.clone(), &bytes),
+                        Ok(bytes) => {
+                            self.open_recording_text(&self.paths.recording.clone(), &bytes)
+                        }
                         Err(e) => self.session.message = format!("{}: {e}", path.display()),
                     }
                 }
