@@ -117,7 +117,8 @@ impl QmsApp {
         self.spacing_for_touch = Some(touch);
     }
 
-    fn wide_panels(&mut self, ui: &mut egui::Ui) {
+    /// The status line at the bottom, handed what it reads and acts on.
+    fn status_bar(&mut self, ui: &mut egui::Ui) {
         egui::Panel::bottom("status").show(ui, |ui| {
             status::status_line(
                 ui,
@@ -127,6 +128,10 @@ impl QmsApp {
                 &mut self.guide_open,
             )
         });
+    }
+
+    fn wide_panels(&mut self, ui: &mut egui::Ui) {
+        self.status_bar(ui);
         egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
         // While a recorded instant is shown, nothing may change it: resume or go back first.
         let editable = !self.reviewing();
@@ -155,15 +160,7 @@ impl QmsApp {
 
     fn narrow_panels(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("tabs").show(ui, |ui| self.tabs(ui));
-        egui::Panel::bottom("status").show(ui, |ui| {
-            status::status_line(
-                ui,
-                &self.frame_stats,
-                &mut self.session,
-                &mut self.widgets,
-                &mut self.guide_open,
-            )
-        });
+        self.status_bar(ui);
         egui::Panel::bottom("timeline").show(ui, |ui| self.timeline_bar(ui));
         // The view from edge to edge: no margin around it.
         egui::CentralPanel::default()
