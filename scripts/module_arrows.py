@@ -16,6 +16,7 @@ not counted. Unit tests (`#[cfg(test)] mod tests { ... }`) are left out: a test 
 anything. Prints each arrow that closes a circle and exits 1 if there is any; 0 otherwise.
 
 Usage: python3 scripts/module_arrows.py [SRC_DIR]
+       python3 scripts/module_arrows.py --self-test   (the check on small trees it must judge)
 """
 
 import re
@@ -166,8 +167,49 @@ def find_cycles(edges):
     return sccs
 
 
+def self_test():
+    """The check on small made-up trees: each circle found, and nothing where there is none."""
+    import contextlib
+    import io
+    import tempfile
+
+    cases = [
+        ("top-level modules", {"lib.rs": "mod a; mod b;", "a.rs": "use crate::b::B;",
+                               "b.rs": "fn f() { crate::a::g(); }"}, 1),
+        ("grouped use", {"lib.rs": "", "a.rs": "use crate::{b::{B, C}, c};",
+                         "b.rs": "use crate::a::A;", "c.rs": ""}, 1),
+        ("files of a folder", {"lib.rs": "", "d/mod.rs": "mod x; mod y; pub use x::X;",
+                               "d/x.rs": "use super::y::Y;", "d/y.rs": "use super::x::X;"}, 1),
+        ("a folder and its face", {"lib.rs": "", "d/mod.rs": "mod x; pub use x::X; pub struct H;",
+                                   "d/x.rs": "use super::H;"}, 0),
+        ("comments, strings and tests", {"lib.rs": "", "a.rs": "// crate::b\nconst S: &str = \"crate::b\";\n#[cfg(test)]\nmod tests { use crate::b::B; }",
+                                         "b.rs": "use crate::a::A;"}, 0),
+        ("one way", {"lib.rs": "", "a.rs": "use crate::b::B;", "b.rs": "use crate::c::C;",
+                     "c.rs": ""}, 0),
+    ]
+    failed = 0
+    for name, tree, want in cases:
+        with tempfile.TemporaryDirectory() as tmp:
+            for rel, text in tree.items():
+                path = Path(tmp) / rel
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_text(text)
+            with contextlib.redirect_stdout(io.StringIO()):
+                got = check(Path(tmp))
+        if got != want:
+            failed += 1
+            print(f"self-test `{name}`: exit {got}, expected {want}")
+    print(f"{len(cases) - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
 def main():
-    src = Path(sys.argv[1] if len(sys.argv) > 1 else "src")
+    if sys.argv[1:] == ["--self-test"]:
+        return self_test()
+    return check(Path(sys.argv[1] if len(sys.argv) > 1 else "src"))
+
+
+def check(src):
     files = sorted(src.rglob("*.rs"))
     modules = {"lib": set(), "bin": set()}
     for f in files:

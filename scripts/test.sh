@@ -51,6 +51,7 @@ cargo clippy --locked --target wasm32-unknown-unknown -- -D warnings
 cargo clippy --locked -p wasm-core --target wasm32-unknown-unknown -- -D warnings
 
 step "no import circles between modules (scripts/module_arrows.py)"
+python3 scripts/module_arrows.py --self-test
 python3 scripts/module_arrows.py
 
 step "the core depends on no GUI crate"
