@@ -304,6 +304,12 @@ impl Multibody {
         self.base_inertia.m + self.link1_inertia.m + self.link2_inertia.m + payload_kg
     }
 
+    /// The rotational inertia of the body (the quadrotor with link 0) about the body origin,
+    /// body coordinates, kg m^2.
+    pub fn body_inertia_kg_m2(&self) -> Mat3 {
+        self.base_inertia.ibar
+    }
+
     /// g, m/s^2.
     pub fn gravity_m_s2(&self) -> f64 {
         self.gravity_m_s2

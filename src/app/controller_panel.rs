@@ -150,41 +150,39 @@ impl QmsApp {
                     }
                 });
         });
-        match &self.session.focused().state.controller {
-            ControllerState::Ric(_) => {
-                ui.label("RIC internal-loop compensation u_k");
-                let c = self.controller_panel.view_channel;
-                // Thinned as the live plots are (`decimate`).
-                let samples = self.session.focused_mut().history.samples.make_contiguous();
-                let width = ui.available_width();
-                let bucket = decimate::envelope_bucket(samples.len(), width);
-                let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
-                let scale = self
-                    .controller_panel
-                    .compensation_scale
-                    .of(std::iter::once(points.as_slice()), [width, 160.0]);
-                let points =
-                    decimate::simplify(&points, scale, decimate::tolerance(ui.pixels_per_point()));
-                let response = Plot::new("compensation")
-                    .height(160.0)
-                    .show(ui, |p| p.line(Line::new("u_k", PlotPoints::from(points))));
-                self.controller_panel
-                    .compensation_scale
-                    .remember(&response.transform);
-            }
-            ControllerState::Fuzzy(ch) => {
-                ui.label(format!(
-                    "rule base of {} (rows: error, columns: change of error)",
-                    CHANNELS[self.controller_panel.view_channel]
-                ));
-                heat_map(
-                    ui,
-                    &ch[self.controller_panel.view_channel].rules,
-                    self.session.focused().sim.controller.fmrlc.gains
-                        [self.controller_panel.view_channel]
-                        .g_u,
-                );
-            }
+        let state = &self.session.focused().state.controller;
+        if state.get::<RicState>().is_some() {
+            ui.label("RIC internal-loop compensation u_k");
+            let c = self.controller_panel.view_channel;
+            // Thinned as the live plots are (`decimate`).
+            let samples = self.session.focused_mut().history.samples.make_contiguous();
+            let width = ui.available_width();
+            let bucket = decimate::envelope_bucket(samples.len(), width);
+            let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
+            let scale = self
+                .controller_panel
+                .compensation_scale
+                .of(std::iter::once(points.as_slice()), [width, 160.0]);
+            let points =
+                decimate::simplify(&points, scale, decimate::tolerance(ui.pixels_per_point()));
+            let response = Plot::new("compensation")
+                .height(160.0)
+                .show(ui, |p| p.line(Line::new("u_k", PlotPoints::from(points))));
+            self.controller_panel
+                .compensation_scale
+                .remember(&response.transform);
+        } else if let Some(fuzzy) = state.get::<FuzzyState>() {
+            ui.label(format!(
+                "rule base of {} (rows: error, columns: change of error)",
+                CHANNELS[self.controller_panel.view_channel]
+            ));
+            heat_map(
+                ui,
+                &fuzzy.channels[self.controller_panel.view_channel].rules,
+                self.session.focused().sim.controller.fmrlc.gains
+                    [self.controller_panel.view_channel]
+                    .g_u,
+            );
         }
     }
 }

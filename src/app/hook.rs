@@ -7,7 +7,7 @@
 //! for physical pixels.
 
 use super::QmsApp;
-use crate::control::{CHANNELS, ControllerState, FmrlcGains, RicGains};
+use crate::control::{CHANNELS, FmrlcGains, FuzzyState, RicGains, RicState};
 use crate::plant::SimStatus;
 use eframe::egui;
 use serde_json::{Value, json};
@@ -48,6 +48,16 @@ impl QmsApp {
             .map(|(k, r)| (k.clone(), rect(*r)))
             .collect();
         let ee = s.focused().sim.ee_actual(&s.focused().state);
+        let controller_state = {
+            let state = &s.focused().state.controller;
+            if state.get::<RicState>().is_some() {
+                "ric"
+            } else if state.get::<FuzzyState>().is_some() {
+                "fuzzy"
+            } else {
+                "other"
+            }
+        };
         let mut state = json!({
             "frames": self.frames,
             "scenario": s.scenario.file.name,
@@ -74,10 +84,7 @@ impl QmsApp {
             },
             "controller": s.focused().kind.name(),
             // Which controller state the closed loop is running on (the switch's effect).
-            "controller_state": match &s.focused().state.controller {
-                ControllerState::Ric(_) => "ric",
-                ControllerState::Fuzzy(_) => "fuzzy",
-            },
+            "controller_state": controller_state,
             "gain_channel": CHANNELS[c],
             "gains": { "ric": ric_gains, "fmrlc": fmrlc_gains },
             "renderer": self.renderer_info,

@@ -34,7 +34,9 @@ mod status;
 pub mod timeline_bar;
 mod view;
 
-use crate::control::{CHANNELS, ControllerKind, ControllerState, FUZZY_SETS, FmrlcGains, RicGains};
+use crate::control::{
+    CHANNELS, ControllerKind, FUZZY_SETS, FmrlcGains, FuzzyState, RicGains, RicState,
+};
 use crate::interactive::Session;
 use crate::plant::SimStatus;
 use crate::scenario::Scenario;

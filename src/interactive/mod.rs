@@ -219,13 +219,7 @@ impl Session {
                 let focused = &self.vehicles[self.focus];
                 v.sim.controller.ric = focused.sim.controller.ric;
                 v.sim.controller.fmrlc = focused.sim.controller.fmrlc;
-                v.sim.controller = crate::control::Controller::new(
-                    *kind,
-                    v.sim.controller.ric,
-                    v.sim.controller.fmrlc,
-                    v.sim.controller.cascade,
-                    v.sim.controller.period_s,
-                );
+                v.sim.controller = v.sim.controller.rebuilt();
                 v.sim.disturbances = focused.sim.disturbances.clone();
                 v.sim.plant = focused.sim.plant.clone();
                 v.sim.mixer = focused.sim.mixer.clone();
@@ -517,7 +511,7 @@ impl Session {
         check_gain(channel, name, value, FmrlcGains::must_be_positive(name))?;
         *slot = value;
         // The reference models depend on w_m and zeta_m.
-        *c = crate::control::Controller::new(c.kind, c.ric, c.fmrlc, c.cascade, c.period_s);
+        *c = c.rebuilt();
         self.log(Input::FmrlcGain {
             channel,
             name: name.into(),
@@ -531,7 +525,9 @@ impl Session {
         let (ric, fmrlc): (RicConfig, FmrlcConfig) = (self.scenario.ric, self.scenario.fmrlc);
         for v in &mut self.vehicles {
             let c = &mut v.sim.controller;
-            *c = crate::control::Controller::new(c.kind, ric, fmrlc, c.cascade, c.period_s);
+            c.ric = ric;
+            c.fmrlc = fmrlc;
+            *c = c.rebuilt();
         }
         self.log(Input::ResetGains);
         self.message = "gains reset to the scenario's".into();

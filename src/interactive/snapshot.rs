@@ -38,9 +38,7 @@ fn vehicle_bytes(v: &Vehicle) -> usize {
             .iter()
             .map(|e| e.error.as_ref().map_or(0, String::len))
             .sum::<usize>();
-    if let crate::control::ControllerState::Fuzzy(_) = v.state.controller {
-        bytes += size_of::<[crate::control::FmrlcChannelState; 8]>();
-    }
+    bytes += v.state.controller.size_bytes();
     if let Some(d) = &sim.disturbances {
         bytes += d.heap_bytes();
     }

@@ -3,7 +3,7 @@
 //! mode, all through this one stepping code.
 
 use super::History;
-use crate::control::{ControllerKind, ControllerState};
+use crate::control::ControllerKind;
 use crate::frames::Vec3;
 use crate::kinematics::Q;
 use crate::payload::Payload;
@@ -149,44 +149,17 @@ impl Vehicle {
             return;
         }
         let previous = self.state.output.channel_u;
-        let c = &self.sim.controller;
-        let rebuilt = crate::control::Controller::new(kind, c.ric, c.fmrlc, c.cascade, period_s);
+        let rebuilt = self.sim.controller.switched(kind, period_s);
         let mut cstate = rebuilt.initial_state();
-        // Probe the fresh controller at the current state, then shift it to match.
-        let mut probe = cstate.clone();
         let setpoint = self.sim.plan.sample(self.state.plant.time_s);
-        let out = rebuilt.step(
-            &mut probe,
+        let input = rebuilt.input(
+            self.state.plant.time_s,
+            (&self.state.plant.q, &self.state.plant.dq),
             &setpoint,
-            &self.state.plant.q,
-            &self.state.plant.dq,
+            0.0,
             Default::default(),
         );
-        match &mut cstate {
-            ControllerState::Ric(ch) => {
-                for c in 0..8 {
-                    let g = &rebuilt.ric.gains[c];
-                    let mismatch = previous[c] - out.channel_u[c];
-                    ch[c].y_m = self.state.plant.q[c];
-                    ch[c].dy_m = self.state.plant.dq[c];
-                    ch[c].initialized = true;
-                    if g.ki_i > 0.0 {
-                        ch[c].integral = mismatch / g.ki_i;
-                    }
-                }
-            }
-            ControllerState::Fuzzy(ch) => {
-                for c in 0..8 {
-                    let g_u = rebuilt.fmrlc.gains[c].g_u;
-                    let mismatch = previous[c] - out.channel_u[c];
-                    for row in ch[c].rules.iter_mut() {
-                        for v in row.iter_mut() {
-                            *v = (*v + mismatch).clamp(-g_u, g_u);
-                        }
-                    }
-                }
-            }
-        }
+        rebuilt.take_over(&mut cstate, &input, &previous);
         self.sim.controller = rebuilt;
         self.sim.control_every = (self.sim.controller.period_s / self.sim.plant_dt_s)
             .round()

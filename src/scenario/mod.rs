@@ -366,7 +366,14 @@ impl Scenario {
             ControllerKind::Ric => rates.ric_dt_s,
             ControllerKind::Fmrlc | ControllerKind::Dflc => rates.fmrlc_dt_s,
         };
-        let controller = Controller::new(kind, self.ric, self.fmrlc, self.cascade, period);
+        let controller = Controller::new(
+            kind,
+            self.ric,
+            self.fmrlc,
+            self.cascade,
+            period,
+            crate::dynamics::Multibody::new(&self.file.params),
+        );
         let (mixer, mixer_model) =
             mixer_for(&plant.rotors, mixer_override.or(self.file.mixer.as_ref()))
                 .expect("positive coefficients give an invertible G~");

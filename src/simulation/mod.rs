@@ -15,11 +15,14 @@ pub use events::{EventRecord, PayloadAction, PayloadEvent};
 pub use plan::{PlanCursor, ReferencePlan, Segment, advance_cursor};
 pub use sample::{Fanout, Recorder, Sample, sample_of};
 
-use crate::control::{ControlOutput, Controller, ControllerState, SaturationFeedback, Setpoint};
+use crate::control::attitude::AttitudeLoop;
+use crate::control::{
+    Command, ControlOutput, ControlStep, Controller, ControllerState, SaturationFeedback, Setpoint,
+};
 use crate::disturbance::{DisturbanceState, Disturbances};
 use crate::kinematics::{EePose, Q};
 use crate::payload;
-use crate::plant::{ActuatorSaturation, Air, Plant, PlantInput, PlantState};
+use crate::plant::{ActuatorSaturation, Air, Plant, PlantInput, PlantState, SimStatus};
 use crate::rotors::{Mixer, MixerOutput};
 
 /// A clock for timing the controller: nanoseconds since any fixed instant (the front end's:
@@ -177,18 +180,80 @@ impl Simulation {
             (Some(d), Some(ds)) => d.measure(ds, &s.plant.q, &s.plant.dq),
             _ => (s.plant.q, s.plant.dq),
         };
-        s.output = self
-            .controller
-            .step(&mut s.controller, &s.setpoint, &q, &dq, feedback);
-        if let Some(d) = &self.disturbances {
-            // Model uncertainty: a controller told the payload's (assumed) mass adds its
-            // weight to the Z feed-forward while the gripper holds something.
-            let assumed_kg = d.uncertainty.controller_payload_kg;
-            if assumed_kg > 0.0 && s.plant.payload_kg > 0.0 {
-                s.output.thrust_n += self.controller.cascade.weight_feedforward_n(&q, assumed_kg);
+        // Model uncertainty: the controller is told the payload's (assumed) mass while the
+        // gripper holds something.
+        let told_kg = match &self.disturbances {
+            Some(d) if s.plant.payload_kg > 0.0 => d.uncertainty.controller_payload_kg,
+            _ => 0.0,
+        };
+        let input =
+            self.controller
+                .input(s.plant.time_s, (&q, &dq), &s.setpoint, told_kg, feedback);
+        let step = self.controller.step(&mut s.controller, &input);
+        self.apply(s, step);
+    }
+
+    /// Take a controller step's command: through the attitude loop and the mixer as its level
+    /// asks, held until the next controller step. A command that is not finite or absurd
+    /// stops the run as diverged, naming the controller and the value.
+    fn apply(&self, s: &mut SimState, step: ControlStep) {
+        s.output = ControlOutput {
+            joint_torques_nm: step.command.joint_torques_nm(),
+            attitude_desired_rad: step.attitude_desired_rad,
+            tilt_limited: step.tilt_limited,
+            channel_u: step.channel_u,
+            compensation: step.compensation,
+            ..ControlOutput::default()
+        };
+        if let Some((what, value)) = step.command.first_bad_value() {
+            let name = self.controller.with_law(|law| law.name().to_owned());
+            s.plant.status = SimStatus::Diverged {
+                time_s: s.plant.time_s,
+                reason: format!("the controller `{name}` commanded {what} = {value:e}"),
+            };
+            s.output.joint_torques_nm = [0.0; 2];
+            s.mixer_output = MixerOutput::default();
+            return;
+        }
+        match step.command {
+            Command::ThrustMoments {
+                thrust_n,
+                moments_nm,
+                ..
+            } => {
+                s.output.thrust_n = thrust_n;
+                s.output.moments_nm = moments_nm;
+                s.mixer_output = self.mixer.mix(thrust_n, moments_nm);
+            }
+            Command::ThrustAttitude {
+                thrust_n,
+                attitude_rad,
+                ..
+            } => {
+                let (q, dq) = self.measured(s);
+                let moments_nm = AttitudeLoop::default().moments_nm(
+                    &q,
+                    &dq,
+                    attitude_rad,
+                    &self.controller.model,
+                );
+                s.output.thrust_n = thrust_n;
+                s.output.moments_nm = moments_nm;
+                s.mixer_output = self.mixer.mix(thrust_n, moments_nm);
+            }
+            Command::RotorSpeeds { speeds_rad_s, .. } => {
+                let max = self.plant.rotors.max_speed_rad_s;
+                let mut out = MixerOutput::default();
+                for i in 0..4 {
+                    out.speeds_rad_s[i] = speeds_rad_s[i].clamp(0.0, max);
+                    out.saturated[i] = out.speeds_rad_s[i] != speeds_rad_s[i];
+                }
+                let tm = self.plant.rotors.thrust_moments(&out.speeds_rad_s);
+                s.output.thrust_n = tm.thrust_n;
+                s.output.moments_nm = tm.moments_nm;
+                s.mixer_output = out;
             }
         }
-        s.mixer_output = self.mixer.mix(s.output.thrust_n, s.output.moments_nm);
     }
 
     /// One plant step with the held commands.

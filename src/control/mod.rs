@@ -1,0 +1,643 @@
+//! The controllers: one interface ([`ControlLaw`]) that every front end flies, the shared
+//! cascade of the paper's Fig. 5 used by its three laws, and the built-in laws, each in a file
+//! of its own (`ric`, `fuzzy`).
+//!
+//! A law is a system: it holds its gains, never its state. Each sample period it takes a
+//! [`ControlInput`] (the time, the state as the sensors give it, the plan's setpoint, the
+//! payload it is told about, last step's saturation, the vehicle's nominal model) and the
+//! state it evolves ([`ControllerState`], any `Clone + PartialEq` type of the law's, copied and
+//! restored exactly by snapshots, rewind and compare mode), and returns a [`Command`] at one of
+//! three levels: rotor speeds, collective thrust and body moments (through the mixer), or
+//! thrust and a desired attitude (through the built-in attitude loop, [`attitude`]), each with
+//! the two joint torques.
+//!
+//! The shared cascade (`docs/control.md`), [`cascade`]:
+//! - X and Y laws give world-frame commands `u_X`, `u_Y` (rad of tilt); the rotation of eqs.
+//!   (49)-(50) turns them into `theta_d = u_X cos(psi) + u_Y sin(psi)`,
+//!   `phi_d = u_X sin(psi) - u_Y cos(psi)`. For the PD terms this equals rotating the errors,
+//!   as the paper writes it; applied to the outputs it keeps each law's internal state in the
+//!   world frame, where yaw motion does not disturb it. The tilt is limited (`max_tilt_rad`).
+//! - The attitude laws track `phi_d`, `theta_d` (desired rates 0) and give `tau_a1`,
+//!   `tau_a2`; the psi law gives `tau_a3`; the Z law gives `u_z` plus the nominal weight
+//!   `m_nom g` (quadrotor and arm without payload: the payload is unknown to the controller),
+//!   and `T = u_z / (cos(phi) cos(theta))`.
+//! - The joint laws give Tm1 and Tm2.
+
+pub mod attitude;
+mod fuzzy;
+mod ric;
+
+pub use fuzzy::{
+    FUZZY_SETS, FmrlcChannelState, FmrlcConfig, FmrlcGains, Fuzzy, FuzzyState, ReferenceModel,
+    initial_rule_base,
+};
+pub use ric::{Ric, RicChannelState, RicConfig, RicGains, RicState, TABLE2};
+
+use crate::dynamics::Multibody;
+use crate::kinematics::{Q, idx};
+use crate::math;
+use crate::trajectory::Sample;
+use serde::{Deserialize, Serialize};
+use std::any::Any;
+
+/// The eight controlled channels, in the order of `q`.
+pub const CHANNELS: [&str; 8] = ["X", "Y", "Z", "phi", "theta", "psi", "theta1", "theta2"];
+
+/// Channel indices (equal to the `q` indices).
+pub mod ch {
+    pub use crate::kinematics::idx::*;
+}
+
+/// Whether a channel is an angle (its errors are wrapped to (-pi, pi]).
+fn is_angle(channel: usize) -> bool {
+    channel == idx::PSI
+}
+
+/// The desired trajectory of the six commanded coordinates `(X, Y, Z, psi, theta1, theta2)`
+/// at one instant; phi and theta are set by the X and Y laws.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Setpoint {
+    /// X, Y, Z, psi, theta1, theta2 samples (value, rate, acceleration).
+    pub q6: [Sample; 6],
+}
+
+impl Setpoint {
+    /// At rest at `q6 = [X, Y, Z, psi, theta1, theta2]`.
+    pub fn rest(q6: [f64; 6]) -> Self {
+        Self {
+            q6: q6.map(|pos| Sample {
+                pos,
+                vel: 0.0,
+                acc: 0.0,
+            }),
+        }
+    }
+
+    /// The full desired `q` with the given desired roll and pitch.
+    pub fn full_q(&self, phi_d: f64, theta_d: f64) -> Q {
+        let s = &self.q6;
+        [
+            s[0].pos, s[1].pos, s[2].pos, phi_d, theta_d, s[3].pos, s[4].pos, s[5].pos,
+        ]
+    }
+}
+
+/// Which actuators saturated at the last plant step (fed back for anti-windup).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SaturationFeedback {
+    /// Any rotor saturated (mixer or plant).
+    pub rotors: bool,
+    /// Servo 1, servo 2 at their torque limits.
+    pub joints: [bool; 2],
+    /// The tilt limit clamped the X/Y laws' output.
+    pub tilt: bool,
+}
+
+/// What a controller step produced.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ControlOutput {
+    /// T, N.
+    pub thrust_n: f64,
+    /// tau_a1, tau_a2, tau_a3, N m.
+    pub moments_nm: [f64; 3],
+    /// Tm1, Tm2, N m.
+    pub joint_torques_nm: [f64; 2],
+    /// The desired roll and pitch the X and Y laws asked for (after the tilt limit), rad.
+    pub attitude_desired_rad: [f64; 2],
+    /// Whether the tilt limit clamped the desired attitude.
+    pub tilt_limited: bool,
+    /// Each channel law's output (X, Y in rad of tilt; Z in N without the weight; attitude
+    /// and joints in N m).
+    pub channel_u: [f64; 8],
+    /// Each channel's compensation signal: RIC's internal-loop `u_k`; FMRLC's change of the
+    /// fired rules at this step (`p`); zero for the direct fuzzy controller.
+    pub compensation: [f64; 8],
+}
+
+/// Settings common to every controller.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CascadeSettings {
+    /// Limit of the desired roll and pitch, rad.
+    pub max_tilt_rad: f64,
+    /// The nominal mass the Z feed-forward `m_nom g` uses, kg (quadrotor plus arm, no
+    /// payload; set from the plant parameters when the simulation is built).
+    pub nominal_mass_kg: f64,
+    /// g, m/s^2.
+    pub gravity_m_s2: f64,
+}
+
+impl CascadeSettings {
+    /// The thrust that holds up `mass_kg` more at the attitude of `q`: `m g / (cos phi cos
+    /// theta)`, the tilt compensation of the Z law (the cosine product kept above 0.5).
+    pub fn weight_feedforward_n(&self, q: &crate::kinematics::Q, mass_kg: f64) -> f64 {
+        let tilt_cos = (math::cos(q[idx::PHI]) * math::cos(q[idx::THETA])).max(0.5);
+        mass_kg * self.gravity_m_s2 / tilt_cos
+    }
+}
+
+impl Default for CascadeSettings {
+    fn default() -> Self {
+        Self {
+            max_tilt_rad: 0.5,
+            nominal_mass_kg: 1.197,
+            gravity_m_s2: 9.81,
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// RIC
+
+/// Check a gain value: finite, and > 0 or >= 0 as the gain requires.
+pub fn check_gain(channel: usize, name: &str, value: f64, positive: bool) -> Result<(), String> {
+    let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} {name}: must be a finite number {} 0, got {value}",
+            CHANNELS.get(channel).copied().unwrap_or("?"),
+            if positive { ">" } else { ">=" }
+        ))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The interface
+
+/// What a controller may know at one of its steps.
+#[derive(Clone, Copy, Debug)]
+pub struct ControlInput<'a> {
+    /// Simulated time, s.
+    pub time_s: f64,
+    /// The controller's sample period, s.
+    pub period_s: f64,
+    /// The generalized coordinates as the sensors give them (noise and delay applied).
+    pub q: &'a Q,
+    /// Their rates, as the sensors give them.
+    pub dq: &'a Q,
+    /// The plan's setpoint: the six commanded coordinates with rates and accelerations.
+    pub setpoint: &'a Setpoint,
+    /// The payload mass the controller is told the gripper holds, kg (0 when it holds nothing
+    /// or the controller is not told: `[disturbances.uncertainty] controller_payload_kg`).
+    pub payload_kg: f64,
+    /// Which actuators saturated at the last plant step.
+    pub saturation: SaturationFeedback,
+    /// The settings every controller shares (tilt limit, nominal mass, g).
+    pub cascade: &'a CascadeSettings,
+    /// The vehicle's nominal model (the scenario's parameters, not the plant's scaled ones).
+    pub model: &'a Multibody,
+}
+
+/// A command, at one of three levels, each with the two joint torques (Tm1, Tm2, N m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Command {
+    /// Rotor speed commands W1..W4, rad/s (clamped to [0, Wmax] by the plant).
+    RotorSpeeds {
+        /// W1..W4, rad/s.
+        speeds_rad_s: [f64; 4],
+        /// Tm1, Tm2, N m.
+        joint_torques_nm: [f64; 2],
+    },
+    /// Collective thrust and body moments, through the mixer (eq. 43).
+    ThrustMoments {
+        /// T, N.
+        thrust_n: f64,
+        /// tau_a1, tau_a2, tau_a3 about the body axes, N m.
+        moments_nm: [f64; 3],
+        /// Tm1, Tm2, N m.
+        joint_torques_nm: [f64; 2],
+    },
+    /// Collective thrust and a desired attitude, through the built-in attitude loop
+    /// ([`attitude::AttitudeLoop`]) and the mixer.
+    ThrustAttitude {
+        /// T, N.
+        thrust_n: f64,
+        /// The desired roll, pitch, yaw (Z-Y-X), rad.
+        attitude_rad: [f64; 3],
+        /// Tm1, Tm2, N m.
+        joint_torques_nm: [f64; 2],
+    },
+}
+
+impl Command {
+    /// The joint torques, N m.
+    pub fn joint_torques_nm(&self) -> [f64; 2] {
+        match *self {
+            Command::RotorSpeeds {
+                joint_torques_nm, ..
+            }
+            | Command::ThrustMoments {
+                joint_torques_nm, ..
+            }
+            | Command::ThrustAttitude {
+                joint_torques_nm, ..
+            } => joint_torques_nm,
+        }
+    }
+
+    /// The first value that is not finite or is absurd (above 1e9 in magnitude), with its
+    /// name, if any.
+    pub fn first_bad_value(&self) -> Option<(&'static str, f64)> {
+        let bad = |x: f64| !x.is_finite() || x.abs() > 1e9;
+        let joints = self.joint_torques_nm();
+        let mut values: Vec<(&'static str, f64)> = vec![
+            ("joint torque Tm1", joints[0]),
+            ("joint torque Tm2", joints[1]),
+        ];
+        match *self {
+            Command::RotorSpeeds { speeds_rad_s, .. } => {
+                for (name, v) in ["W1", "W2", "W3", "W4"].into_iter().zip(speeds_rad_s) {
+                    values.push((name, v));
+                }
+            }
+            Command::ThrustMoments {
+                thrust_n,
+                moments_nm,
+                ..
+            } => {
+                values.push(("thrust", thrust_n));
+                for (name, v) in ["moment tau_a1", "moment tau_a2", "moment tau_a3"]
+                    .into_iter()
+                    .zip(moments_nm)
+                {
+                    values.push((name, v));
+                }
+            }
+            Command::ThrustAttitude {
+                thrust_n,
+                attitude_rad,
+                ..
+            } => {
+                values.push(("thrust", thrust_n));
+                for (name, v) in ["desired roll", "desired pitch", "desired yaw"]
+                    .into_iter()
+                    .zip(attitude_rad)
+                {
+                    values.push((name, v));
+                }
+            }
+        }
+        values.into_iter().find(|&(_, v)| bad(v))
+    }
+}
+
+/// What a controller step returns: the command and what the law says of itself (shown in the
+/// plots and the Controller panel; zeros where a law has nothing to say).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlStep {
+    /// The command.
+    pub command: Command,
+    /// The desired roll and pitch the law asked for, rad (the plots' desired attitude).
+    pub attitude_desired_rad: [f64; 2],
+    /// Whether a tilt limit clamped the desired attitude (fed back as
+    /// [`SaturationFeedback::tilt`]).
+    pub tilt_limited: bool,
+    /// Each channel's output, in the law's own units (see [`ControlOutput::channel_u`]).
+    pub channel_u: [f64; 8],
+    /// Each channel's compensation signal (see [`ControlOutput::compensation`]).
+    pub compensation: [f64; 8],
+}
+
+impl ControlStep {
+    /// A step that only commands (nothing said of the channels).
+    pub fn of(command: Command) -> Self {
+        Self {
+            command,
+            attitude_desired_rad: [0.0; 2],
+            tilt_limited: false,
+            channel_u: [0.0; 8],
+            compensation: [0.0; 8],
+        }
+    }
+}
+
+/// A control law: a system that holds its gains and never its state.
+///
+/// `Send + Sync` so that sweeps fly it on several threads.
+pub trait ControlLaw: std::fmt::Debug + Send + Sync {
+    /// The law's name, lower case (`ric`, `se3`, ...): what the command line, sweeps and links
+    /// call it.
+    fn name(&self) -> &str;
+
+    /// A fresh state (before the first step).
+    fn initial_state(&self) -> ControllerState;
+
+    /// One step: the command for the next period, from what the controller may know.
+    fn step(&self, state: &mut ControllerState, input: &ControlInput<'_>) -> ControlStep;
+
+    /// Prepare a fresh `state` to take over from another controller without a jump: its first
+    /// step at `input` should give the channel outputs `previous` (the other law's
+    /// [`ControlStep::channel_u`]). The default does nothing.
+    fn take_over(
+        &self,
+        state: &mut ControllerState,
+        input: &ControlInput<'_>,
+        previous: &[f64; 8],
+    ) {
+        let _ = (state, input, previous);
+    }
+}
+
+/// What a law's state must be: copied and compared exactly (snapshots, rewind, replays).
+pub trait LawState: Any + std::fmt::Debug + Send + Sync {
+    /// A copy.
+    fn clone_box(&self) -> Box<dyn LawState>;
+    /// Whether it equals another state (of any law).
+    fn equals(&self, other: &dyn LawState) -> bool;
+    /// As `Any`, to downcast.
+    fn as_any(&self) -> &dyn Any;
+    /// As `Any`, to downcast mutably.
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+    /// Its size, bytes (the timeline's memory account).
+    fn size_bytes(&self) -> usize;
+}
+
+impl<T: Any + Clone + PartialEq + std::fmt::Debug + Send + Sync> LawState for T {
+    fn clone_box(&self) -> Box<dyn LawState> {
+        Box::new(self.clone())
+    }
+    fn equals(&self, other: &dyn LawState) -> bool {
+        other.as_any().downcast_ref::<T>() == Some(self)
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+    fn size_bytes(&self) -> usize {
+        std::mem::size_of::<T>()
+    }
+}
+
+/// A controller's evolving quantities, whatever the law: a box around the law's own state
+/// type, copied and compared exactly.
+#[derive(Debug)]
+pub struct ControllerState(Box<dyn LawState>);
+
+impl ControllerState {
+    /// Wrap a law's state.
+    pub fn new<T: LawState>(state: T) -> Self {
+        Self(Box::new(state))
+    }
+
+    /// The state as the law's own type, if it is one.
+    pub fn get<T: LawState>(&self) -> Option<&T> {
+        self.0.as_any().downcast_ref::<T>()
+    }
+
+    /// The state as the law's own type, mutably, if it is one.
+    pub fn get_mut<T: LawState>(&mut self) -> Option<&mut T> {
+        self.0.as_any_mut().downcast_mut::<T>()
+    }
+
+    /// The state as the law's type, replaced by `fresh()` first if it is another law's (a
+    /// state handed to the wrong law starts over rather than failing).
+    pub fn get_or_reset<T: LawState>(&mut self, fresh: impl FnOnce() -> T) -> &mut T {
+        if self.get::<T>().is_none() {
+            *self = Self::new(fresh());
+        }
+        self.get_mut::<T>().expect("just set")
+    }
+
+    /// Its size on the heap, bytes.
+    pub fn size_bytes(&self) -> usize {
+        self.0.size_bytes()
+    }
+}
+
+impl Clone for ControllerState {
+    fn clone(&self) -> Self {
+        Self(self.0.clone_box())
+    }
+}
+
+impl PartialEq for ControllerState {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.equals(&*other.0)
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shared cascade
+
+/// The paper's cascade (Fig. 5; the module's doc), with `law(channel, r, dr, saturated)`
+/// giving each channel's output and compensation signal, called in the order X, Y, phi,
+/// theta, psi, Z, theta1, theta2. Commands thrust and moments.
+pub fn cascade(
+    input: &ControlInput<'_>,
+    mut law: impl FnMut(usize, f64, f64, bool) -> (f64, f64),
+) -> ControlStep {
+    let q = input.q;
+    let sp = &input.setpoint.q6;
+    let saturation = input.saturation;
+    let settings = input.cascade;
+    let mut compensation = [0.0; 8];
+    let mut channel = |c: usize, r: f64, dr: f64, sat: bool| -> f64 {
+        let (u, comp) = law(c, r, dr, sat);
+        compensation[c] = comp;
+        u
+    };
+    // X and Y through the attitude (eqs. 49-50, applied to the outputs).
+    let u_x = channel(idx::X, sp[0].pos, sp[0].vel, saturation.tilt);
+    let u_y = channel(idx::Y, sp[1].pos, sp[1].vel, saturation.tilt);
+    let (s_psi, c_psi) = math::sin_cos(q[idx::PSI]);
+    let theta_raw = u_x * c_psi + u_y * s_psi;
+    let phi_raw = u_x * s_psi - u_y * c_psi;
+    let lim = settings.max_tilt_rad;
+    let theta_d = theta_raw.clamp(-lim, lim);
+    let phi_d = phi_raw.clamp(-lim, lim);
+    let tilt_limited = theta_d != theta_raw || phi_d != phi_raw;
+    let u_phi = channel(idx::PHI, phi_d, 0.0, saturation.rotors);
+    let u_theta = channel(idx::THETA, theta_d, 0.0, saturation.rotors);
+    let u_psi = channel(idx::PSI, sp[3].pos, sp[3].vel, saturation.rotors);
+    let u_z = channel(idx::Z, sp[2].pos, sp[2].vel, saturation.rotors);
+    let tm1 = channel(idx::THETA1, sp[4].pos, sp[4].vel, saturation.joints[0]);
+    let tm2 = channel(idx::THETA2, sp[5].pos, sp[5].vel, saturation.joints[1]);
+    let weight = settings.nominal_mass_kg * settings.gravity_m_s2;
+    let tilt_cos = (math::cos(q[idx::PHI]) * math::cos(q[idx::THETA])).max(0.5);
+    let mut thrust_n = (u_z + weight) / tilt_cos;
+    if input.payload_kg > 0.0 {
+        // A controller told the payload's mass adds its weight to the Z feed-forward.
+        thrust_n += settings.weight_feedforward_n(q, input.payload_kg);
+    }
+    ControlStep {
+        command: Command::ThrustMoments {
+            thrust_n,
+            moments_nm: [u_phi, u_theta, u_psi],
+            joint_torques_nm: [tm1, tm2],
+        },
+        attitude_desired_rad: [phi_d, theta_d],
+        tilt_limited,
+        channel_u: [u_x, u_y, u_z, u_phi, u_theta, u_psi, tm1, tm2],
+        compensation,
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The built-in controllers
+
+/// Which built-in controller.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ControllerKind {
+    /// Robust internal-loop compensator.
+    Ric,
+    /// Fuzzy model reference learning control.
+    Fmrlc,
+    /// Direct fuzzy logic controller (FMRLC with learning off).
+    Dflc,
+}
+
+impl ControllerKind {
+    /// All of them.
+    pub const ALL: [ControllerKind; 3] = [
+        ControllerKind::Ric,
+        ControllerKind::Fmrlc,
+        ControllerKind::Dflc,
+    ];
+
+    /// Lower-case name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControllerKind::Ric => "ric",
+            ControllerKind::Fmrlc => "fmrlc",
+            ControllerKind::Dflc => "dflc",
+        }
+    }
+
+    /// Parse a lower-case name.
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// The colour it is drawn in everywhere (figures, plots, the 3D view, the scoreboard):
+    /// RIC blue, FMRLC red, the direct fuzzy controller green (matplotlib's first three).
+    pub const fn colour_rgb(self) -> [u8; 3] {
+        match self {
+            ControllerKind::Ric => [31, 119, 180],
+            ControllerKind::Fmrlc => [214, 39, 40],
+            ControllerKind::Dflc => [44, 160, 44],
+        }
+    }
+}
+
+/// A controller system: which law flies, the gains of every built-in law (kept when the law
+/// is switched), the shared settings, the sample period and the vehicle's nominal model.
+/// Holds no state.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    /// Which law flies.
+    pub kind: ControllerKind,
+    /// RIC gains.
+    pub ric: RicConfig,
+    /// FMRLC gains (the direct fuzzy controller takes them with `g_p` = 0).
+    pub fmrlc: FmrlcConfig,
+    /// Settings every law shares.
+    pub cascade: CascadeSettings,
+    /// Sample period, s.
+    pub period_s: f64,
+    /// The vehicle's nominal model (the scenario's parameters).
+    pub model: Multibody,
+    /// The fuzzy laws' discretized reference models (from `fmrlc` and `period_s`).
+    models: [ReferenceModel; 8],
+}
+
+impl Controller {
+    /// A controller flying `kind`, with the given gains, settings, period and nominal model.
+    pub fn new(
+        kind: ControllerKind,
+        ric: RicConfig,
+        fmrlc: FmrlcConfig,
+        cascade: CascadeSettings,
+        period_s: f64,
+        model: Multibody,
+    ) -> Self {
+        let models = fmrlc
+            .gains
+            .map(|g| ReferenceModel::new(g.omega_m_rad_s, g.zeta_m, period_s));
+        Self {
+            kind,
+            ric,
+            fmrlc,
+            cascade,
+            period_s,
+            model,
+            models,
+        }
+    }
+
+    /// The same gains and model flying `kind` at `period_s`.
+    pub fn switched(&self, kind: ControllerKind, period_s: f64) -> Self {
+        Self::new(
+            kind,
+            self.ric,
+            self.fmrlc,
+            self.cascade,
+            period_s,
+            self.model.clone(),
+        )
+    }
+
+    /// Built again from its gains (after they were edited: the fuzzy laws' reference models
+    /// depend on them).
+    pub fn rebuilt(&self) -> Self {
+        self.switched(self.kind, self.period_s)
+    }
+
+    /// Run `f` with the law that flies.
+    pub fn with_law<R>(&self, f: impl FnOnce(&dyn ControlLaw) -> R) -> R {
+        match self.kind {
+            ControllerKind::Ric => f(&ric::Ric { gains: &self.ric }),
+            ControllerKind::Fmrlc | ControllerKind::Dflc => f(&fuzzy::Fuzzy {
+                gains: &self.fmrlc,
+                models: &self.models,
+                learning: self.kind == ControllerKind::Fmrlc,
+            }),
+        }
+    }
+
+    /// A fresh state for the law that flies.
+    pub fn initial_state(&self) -> ControllerState {
+        self.with_law(|law| law.initial_state())
+    }
+
+    /// What the controller may know, with this controller's period, settings and model.
+    pub fn input<'a>(
+        &'a self,
+        time_s: f64,
+        measured: (&'a Q, &'a Q),
+        setpoint: &'a Setpoint,
+        payload_kg: f64,
+        saturation: SaturationFeedback,
+    ) -> ControlInput<'a> {
+        ControlInput {
+            time_s,
+            period_s: self.period_s,
+            q: measured.0,
+            dq: measured.1,
+            setpoint,
+            payload_kg,
+            saturation,
+            cascade: &self.cascade,
+            model: &self.model,
+        }
+    }
+
+    /// One step of the law that flies.
+    pub fn step(&self, state: &mut ControllerState, input: &ControlInput<'_>) -> ControlStep {
+        self.with_law(|law| law.step(state, input))
+    }
+
+    /// [`ControlLaw::take_over`] of the law that flies.
+    pub fn take_over(
+        &self,
+        state: &mut ControllerState,
+        input: &ControlInput<'_>,
+        previous: &[f64; 8],
+    ) {
+        self.with_law(|law| law.take_over(state, input, previous))
+    }
+}
