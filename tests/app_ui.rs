@@ -479,7 +479,7 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
     assert_eq!(kinds, ControllerKind::ALL.to_vec());
     assert!(h.query_by_label_contains("Scoreboard").is_some());
     assert!(h.query_by_label("copy as Markdown").is_some());
-    // Move the direct fuzzy vehicle 0.6 m aside (the three fly on top of each other), then
+    // Move the direct fuzzy vehicle 0.6 m aside (they fly on top of each other), then
     // click it where it is drawn.
     let dflc = 2;
     h.state_mut().session.vehicles[dflc].state.plant.q[1] += 0.6;
@@ -521,7 +521,10 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
     assert_eq!(s.vehicles[dflc].sim.controller.ric.gains[2].kp, 5.0);
     // The hook reports every vehicle.
     let hook = h.state().state_json();
-    assert_eq!(hook["vehicles"].as_array().unwrap().len(), 3);
+    assert_eq!(
+        hook["vehicles"].as_array().unwrap().len(),
+        ControllerKind::ALL.len()
+    );
     assert_eq!(hook["vehicles"][2]["controller"], "dflc");
     // Compare off: the focused vehicle flies on alone.
     h.get_by_label("compare").click();
@@ -557,7 +560,9 @@ fn a_crashed_compared_vehicle_is_shown_and_reset() {
     h.get_by_label("reset all").click();
     h.run_steps(2);
     let s = &h.state().session;
-    assert!(s.vehicles.iter().all(|v| v.running()) && s.vehicles.len() == 3);
+    assert!(
+        s.vehicles.iter().all(|v| v.running()) && s.vehicles.len() == ControllerKind::ALL.len()
+    );
 }
 
 /// Frames until the Robustness window's sweep ends (the worker thread runs meanwhile).

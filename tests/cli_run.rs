@@ -29,7 +29,7 @@ fn no_files_json_prints_metrics_for_every_controller() {
         .iter()
         .map(|r| r["controller"].as_str().unwrap())
         .collect();
-    assert_eq!(names, ["ric", "fmrlc", "dflc"]);
+    assert_eq!(names, ["ric", "fmrlc", "dflc", "se3", "pid"]);
     for r in runs {
         assert_eq!(r["status"]["status"], "completed");
         assert_eq!(r["mixer_model"]["model"], "plant");
@@ -101,9 +101,9 @@ fn bad_scenario_and_bad_controller_fail_clearly() {
         ),
         "{stderr}"
     );
-    let (ok, _, stderr) = qms(&["run", &paper(), "--controller", "pid", "--no-files"]);
+    let (ok, _, stderr) = qms(&["run", &paper(), "--controller", "lqr", "--no-files"]);
     assert!(!ok);
-    assert!(stderr.contains("unknown controller `pid`"), "{stderr}");
+    assert!(stderr.contains("unknown controller `lqr`"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -200,9 +200,9 @@ fn qms_bench_times_the_closed_loop_and_names_a_bad_controller() {
     let median = v["median_ms"].as_f64().unwrap();
     assert!(min > 0.0 && min <= median, "{v}");
     assert!(runs.iter().all(|r| r.as_f64().unwrap() >= min));
-    let (ok, _, stderr) = common::qms(&["bench", "--controller", "pid"]);
+    let (ok, _, stderr) = common::qms(&["bench", "--controller", "lqr"]);
     assert!(!ok);
-    assert!(stderr.contains("unknown controller `pid`"), "{stderr}");
+    assert!(stderr.contains("unknown controller `lqr`"), "{stderr}");
     let (ok, _, stderr) = common::qms(&["bench", "--repeats", "0"]);
     assert!(!ok);
     assert!(stderr.contains("--repeats"), "{stderr}");

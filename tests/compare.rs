@@ -129,7 +129,7 @@ fn one_vehicle_crashing_leaves_the_others_flying() {
     assert!(s.any_running());
     // Reset brings every vehicle back, each with its controller.
     s.reset();
-    assert_eq!(s.vehicles.len(), 3);
+    assert_eq!(s.vehicles.len(), ControllerKind::ALL.len());
     assert!(s.vehicles.iter().all(|v| v.running() && v.state.steps == 0));
 }
 

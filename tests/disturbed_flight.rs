@@ -180,8 +180,9 @@ fn bad_disturbances_name_their_line_and_field() {
 }
 
 /// Without disturbances the paper scenario flies exactly as before: its recorded `q`, every
-/// second, against the stored reference (`tests/data/paper_q_1s.csv`, written before the
-/// disturbances were added), within 1e-9.
+/// second, against the stored reference (`tests/data/paper_q_1s.csv`: the paper's three
+/// controllers written before the disturbances were added, `se3` and `pid` when they came),
+/// within 1e-9.
 #[test]
 fn the_undisturbed_paper_scenario_keeps_its_reference_trajectory() {
     let reference = include_str!("data/paper_q_1s.csv");

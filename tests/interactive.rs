@@ -55,6 +55,11 @@ fn switching_controllers_does_not_jump_the_commands() {
         ControllerKind::Fmrlc,
         ControllerKind::Dflc,
         ControllerKind::Ric,
+        ControllerKind::Se3,
+        ControllerKind::Ric,
+        ControllerKind::Pid,
+        ControllerKind::Se3,
+        ControllerKind::Pid,
     ] {
         let before = s.focused().state.output;
         s.switch_controller(kind);

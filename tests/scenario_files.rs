@@ -73,10 +73,10 @@ fn controller_period_must_be_a_multiple_of_the_plant_step() {
 
 #[test]
 fn unknown_controller_is_refused() {
-    let e = err_of("duration_s = 20.0\ncontroller = \"pid\"\n");
+    let e = err_of("duration_s = 20.0\ncontroller = \"lqr\"\n");
     assert!(
         e.starts_with(
-            "s.toml:2: field `controller`: unknown controller `pid` (allowed: ric, fmrlc, dflc)"
+            "s.toml:2: field `controller`: unknown controller `lqr` (allowed: ric, fmrlc, dflc, se3, pid)"
         ),
         "{e}"
     );

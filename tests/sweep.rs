@@ -67,8 +67,8 @@ fn each_kind_of_spec_error_gives_its_message() {
             ":5: field `axes[0].variable`: unknown variable `payload` (allowed: payload_kg,",
         ),
         (
-            "controllers = [\"pid\"]\n",
-            ":3: field `controllers[0]`: unknown controller `pid` (allowed: ric, fmrlc, dflc)",
+            "controllers = [\"lqr\"]\n",
+            ":3: field `controllers[0]`: unknown controller `lqr` (allowed: ric, fmrlc, dflc, se3, pid)",
         ),
         ("controllers = []\n", "name at least one controller"),
         (
@@ -409,10 +409,10 @@ fn runs_csv_reads_back_to_the_same_rows() {
         .collect();
     let text = runs_csv(&sweep, &rows);
     assert_eq!(parse_runs_csv(&sweep, &text, "runs.csv").unwrap(), rows);
-    let bad = text.replacen("ric", "pid", 2);
+    let bad = text.replacen("ric", "lqr", 2);
     let e = parse_runs_csv(&sweep, &bad, "runs.csv").unwrap_err();
     assert!(
-        e.contains("runs.csv:2: column `controller`: unknown controller `pid`"),
+        e.contains("runs.csv:2: column `controller`: unknown controller `lqr`"),
         "{e}"
     );
 }

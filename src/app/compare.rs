@@ -17,6 +17,8 @@ pub fn label(kind: ControllerKind) -> &'static str {
         ControllerKind::Ric => "RIC",
         ControllerKind::Fmrlc => "FMRLC",
         ControllerKind::Dflc => "direct fuzzy",
+        ControllerKind::Se3 => "SE(3)",
+        ControllerKind::Pid => "PID",
     }
 }
 

@@ -12,7 +12,7 @@ use std::time::Instant;
 pub struct BenchArgs {
     /// The scenario file (default: the paper's scenario).
     scenario: Option<PathBuf>,
-    /// ric, fmrlc or dflc.
+    /// ric, fmrlc, dflc, se3 or pid.
     #[arg(long, default_value = "ric")]
     controller: String,
     /// Timed runs after one untimed warm-up run (1 to 1000).
@@ -34,8 +34,9 @@ pub fn bench_command(args: &BenchArgs) -> Result<(), String> {
     let start = Instant::now();
     let kind = ControllerKind::parse(&args.controller).ok_or_else(|| {
         format!(
-            "--controller: unknown controller `{}` (allowed: ric, fmrlc, dflc)",
-            args.controller
+            "--controller: unknown controller `{}` (allowed: {})",
+            args.controller,
+            ControllerKind::names()
         )
     })?;
     let report = bench(&scenario, &name, kind, usize::from(args.repeats), || {

@@ -22,7 +22,7 @@ pub(super) struct RunArgs {
     /// Replay a recording file (`*.qms.json`) as `--link` does.
     #[arg(long, value_name = "FILE", conflicts_with = "scenario")]
     recording: Option<PathBuf>,
-    /// ric, fmrlc, dflc or all (default: the scenario's `controller`).
+    /// ric, fmrlc, dflc, se3, pid or all (default: the scenario's `controller`).
     #[arg(long)]
     controller: Option<String>,
     /// Output folder (created if missing).
@@ -87,7 +87,10 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         None => vec![scenario.controller],
         Some("all") => ControllerKind::ALL.to_vec(),
         Some(name) => vec![ControllerKind::parse(name).ok_or_else(|| {
-            format!("--controller: unknown controller `{name}` (allowed: ric, fmrlc, dflc, all)")
+            format!(
+                "--controller: unknown controller `{name}` (allowed: {}, all)",
+                ControllerKind::names()
+            )
         })?],
     };
     let mixer = match &args.mixer_from {

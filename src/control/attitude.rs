@@ -103,7 +103,11 @@ pub fn attitude_for_force(force_world: &Vec3, yaw_rad: f64, max_tilt_rad: f64) -
         // Keep the direction of the tilt, at the limit.
         let horizontal = crate::math::hypot(b3.x, b3.y);
         if horizontal > 0.0 {
-            b3 = Vec3::new(b3.x / horizontal * sin_max, b3.y / horizontal * sin_max, cos_max);
+            b3 = Vec3::new(
+                b3.x / horizontal * sin_max,
+                b3.y / horizontal * sin_max,
+                cos_max,
+            );
         }
         limited = true;
     }

@@ -2,7 +2,10 @@
 //! controller (the same with learning off) as channel laws of the shared cascade: the fuzzy
 //! sets, the rule base, the reference model, one channel's update, and [`Fuzzy`], the law.
 
-use super::{CHANNELS, ControlInput, ControlLaw, ControlStep, ControllerState, cascade, is_angle};
+use super::{
+    CHANNELS, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, cascade,
+    cascade_channels_of, is_angle,
+};
 use crate::frames::wrap_angle;
 use crate::math;
 use serde::{Deserialize, Serialize};
@@ -361,10 +364,11 @@ impl ControlLaw for Fuzzy<'_> {
         &self,
         state: &mut ControllerState,
         input: &ControlInput<'_>,
-        previous: &[f64; 8],
+        previous: &ControlOutput,
     ) {
         let mut probe = state.clone();
         let out = self.step(&mut probe, input);
+        let previous = cascade_channels_of(previous, input.q, input.cascade);
         let s = state.get_or_reset(|| FuzzyState::new(self.gains));
         for c in 0..CHANNELS.len() {
             let g_u = self.gains.gains[c].g_u;

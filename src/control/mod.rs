@@ -23,15 +23,20 @@
 //!   and `T = u_z / (cos(phi) cos(theta))`.
 //! - The joint laws give Tm1 and Tm2.
 
+pub mod arm;
 pub mod attitude;
 mod fuzzy;
+mod pid;
 mod ric;
+mod se3;
 
 pub use fuzzy::{
     FUZZY_SETS, FmrlcChannelState, FmrlcConfig, FmrlcGains, Fuzzy, FuzzyState, ReferenceModel,
     initial_rule_base,
 };
+pub use pid::{Pid, PidGains, PidState};
 pub use ric::{Ric, RicChannelState, RicConfig, RicGains, RicState, TABLE2};
+pub use se3::{Se3, Se3Gains, Se3State};
 
 use crate::dynamics::Multibody;
 use crate::kinematics::{Q, idx};
@@ -328,13 +333,13 @@ pub trait ControlLaw: std::fmt::Debug + Send + Sync {
     fn step(&self, state: &mut ControllerState, input: &ControlInput<'_>) -> ControlStep;
 
     /// Prepare a fresh `state` to take over from another controller without a jump: its first
-    /// step at `input` should give the channel outputs `previous` (the other law's
-    /// [`ControlStep::channel_u`]). The default does nothing.
+    /// step at `input` should give about the commands `previous` (the other law's last
+    /// output). The default does nothing.
     fn take_over(
         &self,
         state: &mut ControllerState,
         input: &ControlInput<'_>,
-        previous: &[f64; 8],
+        previous: &ControlOutput,
     ) {
         let _ = (state, input, previous);
     }
@@ -421,6 +426,52 @@ impl PartialEq for ControllerState {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Taking over from another controller
+
+/// What the cascade's eight channels would output to give the commands of `previous` at `q`
+/// (for a law of the cascade taking over from any law): X and Y from the desired tilt (eqs.
+/// 49-50 inverted), Z from the thrust less the nominal weight, the moments and joint torques
+/// as they are.
+pub fn cascade_channels_of(
+    previous: &ControlOutput,
+    q: &Q,
+    settings: &CascadeSettings,
+) -> [f64; 8] {
+    let [phi_d, theta_d] = previous.attitude_desired_rad;
+    let (s_psi, c_psi) = math::sin_cos(q[idx::PSI]);
+    let tilt_cos = (math::cos(q[idx::PHI]) * math::cos(q[idx::THETA])).max(0.5);
+    let [m1, m2, m3] = previous.moments_nm;
+    let [t1, t2] = previous.joint_torques_nm;
+    [
+        theta_d * c_psi + phi_d * s_psi,
+        theta_d * s_psi - phi_d * c_psi,
+        previous.thrust_n * tilt_cos - settings.nominal_mass_kg * settings.gravity_m_s2,
+        m1,
+        m2,
+        m3,
+        t1,
+        t2,
+    ]
+}
+
+/// The body's acceleration the commands of `previous` ask for, world, m/s^2: the thrust
+/// along the desired attitude (its roll and pitch, the yaw of `q`), over the mass `mass_kg`,
+/// less g.
+pub fn acceleration_of(
+    previous: &ControlOutput,
+    q: &Q,
+    mass_kg: f64,
+    gravity_m_s2: f64,
+) -> [f64; 3] {
+    let [phi_d, theta_d] = previous.attitude_desired_rad;
+    let b3 = crate::frames::world_from_body_rotation(phi_d, theta_d, q[idx::PSI])
+        .column(2)
+        .into_owned();
+    let a = b3 * (previous.thrust_n / mass_kg);
+    [a.x, a.y, a.z - gravity_m_s2]
+}
+
+// ---------------------------------------------------------------------------------------------
 // The shared cascade
 
 /// The paper's cascade (Fig. 5; the module's doc), with `law(channel, r, dr, saturated)`
@@ -489,14 +540,20 @@ pub enum ControllerKind {
     Fmrlc,
     /// Direct fuzzy logic controller (FMRLC with learning off).
     Dflc,
+    /// The geometric tracking controller on SE(3), the arm by computed torque.
+    Se3,
+    /// A cascaded PID (PX4, ArduPilot), with a joint PID.
+    Pid,
 }
 
 impl ControllerKind {
     /// All of them.
-    pub const ALL: [ControllerKind; 3] = [
+    pub const ALL: [ControllerKind; 5] = [
         ControllerKind::Ric,
         ControllerKind::Fmrlc,
         ControllerKind::Dflc,
+        ControllerKind::Se3,
+        ControllerKind::Pid,
     ];
 
     /// Lower-case name.
@@ -505,7 +562,14 @@ impl ControllerKind {
             ControllerKind::Ric => "ric",
             ControllerKind::Fmrlc => "fmrlc",
             ControllerKind::Dflc => "dflc",
+            ControllerKind::Se3 => "se3",
+            ControllerKind::Pid => "pid",
         }
+    }
+
+    /// Every name, comma-separated (for the messages that list what is allowed).
+    pub fn names() -> String {
+        Self::ALL.map(|k| k.name()).join(", ")
     }
 
     /// Parse a lower-case name.
@@ -514,14 +578,30 @@ impl ControllerKind {
     }
 
     /// The colour it is drawn in everywhere (figures, plots, the 3D view, the scoreboard):
-    /// RIC blue, FMRLC red, the direct fuzzy controller green (matplotlib's first three).
+    /// RIC blue, FMRLC red, the direct fuzzy controller green, the geometric controller purple,
+    /// the PID brown (matplotlib's first five).
     pub const fn colour_rgb(self) -> [u8; 3] {
         match self {
             ControllerKind::Ric => [31, 119, 180],
             ControllerKind::Fmrlc => [214, 39, 40],
             ControllerKind::Dflc => [44, 160, 44],
+            ControllerKind::Se3 => [148, 103, 189],
+            ControllerKind::Pid => [140, 86, 75],
         }
     }
+}
+
+/// The gains of every built-in law.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    /// RIC's.
+    pub ric: RicConfig,
+    /// FMRLC's (the direct fuzzy controller's with `g_p` = 0).
+    pub fmrlc: FmrlcConfig,
+    /// The geometric controller's.
+    pub se3: Se3Gains,
+    /// The cascaded PID's.
+    pub pid: PidGains,
 }
 
 /// A controller system: which law flies, the gains of every built-in law (kept when the law
@@ -535,6 +615,10 @@ pub struct Controller {
     pub ric: RicConfig,
     /// FMRLC gains (the direct fuzzy controller takes them with `g_p` = 0).
     pub fmrlc: FmrlcConfig,
+    /// The geometric controller's gains.
+    pub se3: Se3Gains,
+    /// The cascaded PID's gains.
+    pub pid: PidGains,
     /// Settings every law shares.
     pub cascade: CascadeSettings,
     /// Sample period, s.
@@ -549,19 +633,21 @@ impl Controller {
     /// A controller flying `kind`, with the given gains, settings, period and nominal model.
     pub fn new(
         kind: ControllerKind,
-        ric: RicConfig,
-        fmrlc: FmrlcConfig,
+        gains: Gains,
         cascade: CascadeSettings,
         period_s: f64,
         model: Multibody,
     ) -> Self {
-        let models = fmrlc
+        let models = gains
+            .fmrlc
             .gains
             .map(|g| ReferenceModel::new(g.omega_m_rad_s, g.zeta_m, period_s));
         Self {
             kind,
-            ric,
-            fmrlc,
+            ric: gains.ric,
+            fmrlc: gains.fmrlc,
+            se3: gains.se3,
+            pid: gains.pid,
             cascade,
             period_s,
             model,
@@ -573,12 +659,21 @@ impl Controller {
     pub fn switched(&self, kind: ControllerKind, period_s: f64) -> Self {
         Self::new(
             kind,
-            self.ric,
-            self.fmrlc,
+            self.gains(),
             self.cascade,
             period_s,
             self.model.clone(),
         )
+    }
+
+    /// The gains of every built-in law.
+    pub fn gains(&self) -> Gains {
+        Gains {
+            ric: self.ric,
+            fmrlc: self.fmrlc,
+            se3: self.se3,
+            pid: self.pid,
+        }
     }
 
     /// Built again from its gains (after they were edited: the fuzzy laws' reference models
@@ -596,6 +691,8 @@ impl Controller {
                 models: &self.models,
                 learning: self.kind == ControllerKind::Fmrlc,
             }),
+            ControllerKind::Se3 => f(&se3::Se3 { gains: &self.se3 }),
+            ControllerKind::Pid => f(&pid::Pid { gains: &self.pid }),
         }
     }
 
@@ -636,7 +733,7 @@ impl Controller {
         &self,
         state: &mut ControllerState,
         input: &ControlInput<'_>,
-        previous: &[f64; 8],
+        previous: &ControlOutput,
     ) {
         self.with_law(|law| law.take_over(state, input, previous))
     }

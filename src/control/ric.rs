@@ -1,7 +1,10 @@
 //! The robust internal-loop compensator (RIC, eqs. 44-48) as the channel law of the shared
 //! cascade: Table 2's gains, one channel's update, and [`Ric`], the law.
 
-use super::{CHANNELS, ControlInput, ControlLaw, ControlStep, ControllerState, cascade, is_angle};
+use super::{
+    CHANNELS, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, cascade,
+    cascade_channels_of, is_angle,
+};
 use crate::frames::wrap_angle;
 use crate::kinematics::idx;
 use serde::{Deserialize, Serialize};
@@ -220,10 +223,11 @@ impl ControlLaw for Ric<'_> {
         &self,
         state: &mut ControllerState,
         input: &ControlInput<'_>,
-        previous: &[f64; 8],
+        previous: &ControlOutput,
     ) {
         let mut probe = state.clone();
         let out = self.step(&mut probe, input);
+        let previous = cascade_channels_of(previous, input.q, input.cascade);
         let s = state.get_or_reset(RicState::default);
         for c in 0..CHANNELS.len() {
             let g = &self.gains.gains[c];

@@ -189,10 +189,7 @@ impl Session {
 
     /// The controller period of `kind` in this scenario, s.
     fn period_of(&self, kind: ControllerKind) -> f64 {
-        match kind {
-            ControllerKind::Ric => self.scenario.file.rates.ric_dt_s,
-            _ => self.scenario.file.rates.fmrlc_dt_s,
-        }
+        self.scenario.file.rates.period_s(kind)
     }
 
     /// Fly these controllers side by side (one vehicle each, in [`ControllerKind::ALL`]'s

@@ -148,7 +148,7 @@ impl Vehicle {
         if kind == self.kind {
             return;
         }
-        let previous = self.state.output.channel_u;
+        let previous = self.state.output;
         let rebuilt = self.sim.controller.switched(kind, period_s);
         let mut cstate = rebuilt.initial_state();
         let setpoint = self.sim.plan.sample(self.state.plant.time_s);

@@ -6,7 +6,9 @@
 
 use super::{CascadeOverride, EventSpec, MixerOverride, Rates, Scenario, ScenarioFile, Start};
 use super::{FmrlcOverride, RicOverride, Waypoint, joint_inertias_at_home};
-use crate::control::{CHANNELS, CascadeSettings, ControllerKind, FmrlcConfig, RicConfig};
+use crate::control::{
+    CHANNELS, CascadeSettings, ControllerKind, FmrlcConfig, PidGains, RicConfig, Se3Gains,
+};
 use crate::frames::Vec3;
 use crate::input::InputError;
 use crate::kinematics::{Q, idx};
@@ -31,6 +33,21 @@ pub(super) fn scenario(file: ScenarioFile) -> Result<Scenario, InputError> {
         RicConfig::table2(joint_inertias_at_home(&file.params)),
     )?;
     let fmrlc = fmrlc(&file.fmrlc, FmrlcConfig::tuned())?;
+    let (se3, pid) = (file.se3, file.pid);
+    let value = |mut g: Se3Gains, n: &str| g.slot_mut(n).map_or(f64::NAN, |v| *v);
+    baseline(
+        "se3",
+        &Se3Gains::NAMES,
+        |n| value(se3, n),
+        Se3Gains::must_be_positive,
+    )?;
+    let value = |mut g: PidGains, n: &str| g.slot_mut(n).map_or(f64::NAN, |v| *v);
+    baseline(
+        "pid",
+        &PidGains::NAMES,
+        |n| value(pid, n),
+        PidGains::must_be_positive,
+    )?;
     let cascade = cascade(&file.cascade, &plant, file.params.environment.gravity_m_s2)?;
     mixer(file.mixer.as_ref())?;
     let disturbances = match &file.disturbances {
@@ -47,6 +64,8 @@ pub(super) fn scenario(file: ScenarioFile) -> Result<Scenario, InputError> {
         events,
         ric,
         fmrlc,
+        se3,
+        pid,
         cascade,
         disturbances,
     };
@@ -93,7 +112,10 @@ fn controller(name: &str) -> Result<ControllerKind, InputError> {
     ControllerKind::parse(name).ok_or_else(|| {
         InputError::field(
             "controller",
-            format!("unknown controller `{name}` (allowed: ric, fmrlc, dflc)"),
+            format!(
+                "unknown controller `{name}` (allowed: {})",
+                ControllerKind::names()
+            ),
         )
     })
 }
@@ -106,6 +128,8 @@ fn rates(duration_s: f64, r: &Rates) -> Result<(), InputError> {
     positive(&mut e, "rates.plant_dt_s", r.plant_dt_s);
     positive(&mut e, "rates.ric_dt_s", r.ric_dt_s);
     positive(&mut e, "rates.fmrlc_dt_s", r.fmrlc_dt_s);
+    positive(&mut e, "rates.se3_dt_s", r.se3_dt_s);
+    positive(&mut e, "rates.pid_dt_s", r.pid_dt_s);
     positive(&mut e, "rates.log_dt_s", r.log_dt_s);
     first(e)?;
     if r.plant_dt_s > 0.01 {
@@ -120,6 +144,8 @@ fn rates(duration_s: f64, r: &Rates) -> Result<(), InputError> {
     for (name, dt) in [
         ("rates.ric_dt_s", r.ric_dt_s),
         ("rates.fmrlc_dt_s", r.fmrlc_dt_s),
+        ("rates.se3_dt_s", r.se3_dt_s),
+        ("rates.pid_dt_s", r.pid_dt_s),
         ("rates.log_dt_s", r.log_dt_s),
     ] {
         let n = dt / r.plant_dt_s;
@@ -418,6 +444,30 @@ fn fmrlc(
         )?;
     }
     Ok(fmrlc)
+}
+
+/// `[se3]`, `[pid]`: every gain finite, and > 0 where the law needs it (else >= 0).
+fn baseline(
+    section: &str,
+    names: &[&str],
+    value: impl Fn(&str) -> f64,
+    must_be_positive: fn(&str) -> bool,
+) -> Result<(), InputError> {
+    for name in names {
+        let v = value(name);
+        let positive = must_be_positive(name);
+        let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+        if !ok {
+            return Err(InputError::field(
+                format!("{section}.{name}"),
+                format!(
+                    "must be a finite number {} 0, got {v}",
+                    if positive { ">" } else { ">=" }
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// `[cascade]`: the tilt limit in (0, 1.5) rad; the nominal mass and gravity from the plant.

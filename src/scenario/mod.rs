@@ -8,7 +8,9 @@
 
 mod check;
 
-use crate::control::{CascadeSettings, Controller, ControllerKind, FmrlcConfig, RicConfig};
+use crate::control::{
+    CascadeSettings, Controller, ControllerKind, FmrlcConfig, PidGains, RicConfig, Se3Gains,
+};
 use crate::disturbance::{Disturbances, DisturbancesFile};
 use crate::input::{InputError, parse_toml};
 use crate::kinematics::idx;
@@ -30,6 +32,10 @@ pub struct Rates {
     pub ric_dt_s: f64,
     /// FMRLC and direct fuzzy period T_f, s.
     pub fmrlc_dt_s: f64,
+    /// The geometric controller's period, s.
+    pub se3_dt_s: f64,
+    /// The cascaded PID's period, s.
+    pub pid_dt_s: f64,
     /// Recording period of the CSV and the figures, s.
     pub log_dt_s: f64,
 }
@@ -40,7 +46,21 @@ impl Default for Rates {
             plant_dt_s: 0.001,
             ric_dt_s: 0.001,
             fmrlc_dt_s: 0.01,
+            se3_dt_s: 0.001,
+            pid_dt_s: 0.001,
             log_dt_s: 0.01,
+        }
+    }
+}
+
+impl Rates {
+    /// The period of a controller, s.
+    pub fn period_s(&self, kind: ControllerKind) -> f64 {
+        match kind {
+            ControllerKind::Ric => self.ric_dt_s,
+            ControllerKind::Fmrlc | ControllerKind::Dflc => self.fmrlc_dt_s,
+            ControllerKind::Se3 => self.se3_dt_s,
+            ControllerKind::Pid => self.pid_dt_s,
         }
     }
 }
@@ -210,6 +230,12 @@ pub struct ScenarioFile {
     /// FMRLC gain overrides per channel.
     #[serde(default)]
     pub fmrlc: BTreeMap<String, FmrlcOverride>,
+    /// The geometric controller's gains (each one left out keeps its default).
+    #[serde(default)]
+    pub se3: Se3Gains,
+    /// The cascaded PID's gains (each one left out keeps its default).
+    #[serde(default)]
+    pub pid: PidGains,
     /// Cascade overrides.
     #[serde(default)]
     pub cascade: CascadeOverride,
@@ -269,6 +295,10 @@ pub struct Scenario {
     pub ric: RicConfig,
     /// FMRLC gains with overrides applied.
     pub fmrlc: FmrlcConfig,
+    /// The geometric controller's gains.
+    pub se3: Se3Gains,
+    /// The cascaded PID's gains.
+    pub pid: PidGains,
     /// Cascade settings.
     pub cascade: CascadeSettings,
     /// The disturbances, checked (none: the paper's undisturbed flight).
@@ -362,14 +392,15 @@ impl Scenario {
             plant = plant.with_drag();
         }
         let rates = &self.file.rates;
-        let period = match kind {
-            ControllerKind::Ric => rates.ric_dt_s,
-            ControllerKind::Fmrlc | ControllerKind::Dflc => rates.fmrlc_dt_s,
-        };
+        let period = rates.period_s(kind);
         let controller = Controller::new(
             kind,
-            self.ric,
-            self.fmrlc,
+            crate::control::Gains {
+                ric: self.ric,
+                fmrlc: self.fmrlc,
+                se3: self.se3,
+                pid: self.pid,
+            },
             self.cascade,
             period,
             crate::dynamics::Multibody::new(&self.file.params),

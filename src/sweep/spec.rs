@@ -216,7 +216,10 @@ impl SweepFile {
         if self.controllers.is_empty() {
             return Err(err(
                 "controllers",
-                "name at least one controller (allowed: ric, fmrlc, dflc)",
+                format!(
+                    "name at least one controller (allowed: {})",
+                    ControllerKind::names()
+                ),
             ));
         }
         let mut controllers = Vec::new();
@@ -224,7 +227,10 @@ impl SweepFile {
             let k = ControllerKind::parse(c).ok_or_else(|| {
                 err(
                     format!("controllers[{i}]"),
-                    format!("unknown controller `{c}` (allowed: ric, fmrlc, dflc)"),
+                    format!(
+                        "unknown controller `{c}` (allowed: {})",
+                        ControllerKind::names()
+                    ),
                 )
             })?;
             if controllers.contains(&k) {

@@ -173,6 +173,38 @@ impl Variable {
                     g.g_u *= value;
                 }
             }
+            ControllerKind::Se3 => {
+                let g = &mut scenario.se3;
+                for k in [
+                    &mut g.k_x,
+                    &mut g.k_v,
+                    &mut g.k_i,
+                    &mut g.k_r,
+                    &mut g.k_w,
+                    &mut g.arm_k_p,
+                    &mut g.arm_k_d,
+                ] {
+                    *k *= value;
+                }
+            }
+            ControllerKind::Pid => {
+                let g = &mut scenario.pid;
+                for k in [
+                    &mut g.pos_k_p,
+                    &mut g.vel_k_p,
+                    &mut g.vel_k_i,
+                    &mut g.vel_k_d,
+                    &mut g.att_k_p,
+                    &mut g.rate_k_p,
+                    &mut g.rate_k_i,
+                    &mut g.rate_k_d,
+                    &mut g.joint_k_p,
+                    &mut g.joint_k_i,
+                    &mut g.joint_k_d,
+                ] {
+                    *k *= value;
+                }
+            }
         }
     }
 }
