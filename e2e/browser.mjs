@@ -344,15 +344,16 @@ async function runBackend(backend, port) {
     s = await waitState("the refusal", (s) => /bad\.toml/.test(s.message), 10);
     check.that(/^bad\.toml:\d+: field `duration_s`/.test(s.message) && s.scenario === "browser test: start elsewhere", `bad.toml refused, the open scenario kept: "${s.message}"`);
 
-    // 11. Compare mode: all three controllers fly side by side, each its own vehicle drawn in
-    //     its controller's colour; a target drag moves all of them; P picks with each.
+    // 11. Compare mode: all five controllers fly side by side, each its own vehicle drawn in
+    //     its controller's colour; a target drag moves all of them; P picks with each; then
+    //     RIC beside the geometric controller alone.
     s = await state();
     const instancesAlone = s.scene_instances;
     const rgbRic = [31, 119, 180];
     const blueAlone = countTint(await shot("before-compare"), s.screen.body, s.pixels_per_point, rgbRic);
     await click("compare/on");
-    s = await waitState("three vehicles", (s) => s.comparing && s.vehicles.length === 3, 10);
-    check.that(s.vehicles.map((v) => v.controller).join(",") === "ric,fmrlc,dflc", `compare on: ${s.vehicles.map((v) => v.controller).join(", ")}`);
+    s = await waitState("five vehicles", (s) => s.comparing && s.vehicles.length === 5, 10);
+    check.that(s.vehicles.map((v) => v.controller).join(",") === "ric,fmrlc,dflc,se3,pid", `compare on: ${s.vehicles.map((v) => v.controller).join(", ")}`);
     s = await waitState("the next frames", (s) => s.scene_instances > instancesAlone, 10);
     // The scoreboard widens the right panel: let the layout settle, then read it afresh.
     await sleep(1500);
@@ -379,9 +380,19 @@ async function runBackend(backend, port) {
     check.that(flown.every((m) => m > 0.5 * shift) && s.vehicles.every((v) => v.status === "running"), `the drag moved the target ${shift.toFixed(2)} m and every vehicle with it: ${flown.map((m) => m.toFixed(2)).join(", ")} m, all flying`);
     await page.mouse.click(view[0] + 20, view[1] + 20);
     await page.keyboard.press("p");
-    s = await waitState("a pick message for every vehicle", (s) => /RIC:.*FMRLC:.*DFLC:/.test(s.message), 10);
+    s = await waitState("a pick message for every vehicle", (s) => /RIC:.*FMRLC:.*DFLC:.*SE3:.*PID:/.test(s.message), 10);
     check.that(true, `P picks with each: "${s.message}"`);
     await shot("compare");
+    for (const k of ["fmrlc", "dflc", "pid"]) {
+      await click(`compare/${k}`);
+      await waitState(`${k} to leave`, (s) => s.vehicles.every((v) => v.controller !== k), 10);
+    }
+    s = await state();
+    check.that(s.vehicles.map((v) => v.controller).join(",") === "ric,se3", `compare mode with RIC and se3: ${s.vehicles.map((v) => v.controller).join(", ")}`);
+    const tPair = s.time_s;
+    s = await waitState("3 s of RIC beside se3", (s) => s.time_s > tPair + 3, 60);
+    check.that(s.vehicles.length === 2 && s.vehicles.every((v) => v.status === "running"), `RIC and se3 fly side by side: ${s.vehicles.map((v) => `${v.controller} ${v.status}`).join(", ")}`);
+    await shot("compare-ric-se3");
 
     // 12. Timeline, share links and video. A fresh page: a move, then paused and a link
     //     copied; the link opened in a new page shows the same instant and state (the replay
@@ -480,7 +491,7 @@ async function runBackend(backend, port) {
     const fpsBefore = check.measured.fps;
     await page.goto(`http://127.0.0.1:${port}/?backend=${backend}&robustness`);
     s = await waitState("the sweep to start", (s) => s.sweep && s.sweep.running === true, 30);
-    check.that(s.sweep.total === 15, `?robustness starts the default sweep: ${s.sweep.total} runs (5 payloads x 3 controllers)`);
+    check.that(s.sweep.total === 25, `?robustness starts the default sweep: ${s.sweep.total} runs (5 payloads x 5 controllers)`);
     const tSweep = Date.now();
     s = await waitState("a first finished run", (s) => s.sweep.done >= 1, 120);
     const firstRunS = (Date.now() - tSweep) / 1000;

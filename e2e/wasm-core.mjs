@@ -36,7 +36,7 @@ for (const scenario of scenarios) {
     process.exit(1);
   }
   const text = readFileSync(scenario, "utf8");
-  for (const controller of ["ric", "fmrlc", "dflc"]) {
+  for (const controller of ["ric", "fmrlc", "dflc", "se3", "pid"]) {
     checks += 1;
     const label = `${name} ${controller}`;
     const want = readFileSync(join(nativeDir, `${controller}.csv`), "utf8");

@@ -42,6 +42,7 @@ cargo fmt --all -- --check
 
 step "clippy, default features (-D warnings)"
 cargo clippy --all-targets --locked -- -D warnings
+cargo clippy --all-targets --locked -p own-controller -- -D warnings
 
 step "clippy, core only (--no-default-features, -D warnings)"
 cargo clippy --all-targets --locked --no-default-features -- -D warnings
@@ -65,6 +66,9 @@ echo "none"
 
 step "tests, default features"
 cargo test --locked
+
+step "your own controller: examples/own_controller builds and flies the paper scenario"
+cargo test --locked -p own-controller
 
 # The desktop test and the native side of the wasm comparison use the binary the tests just
 # built (the test profile: opt-level 2, the same floating-point results as a release build),

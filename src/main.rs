@@ -2,11 +2,8 @@
 //! app.
 
 #[cfg(not(target_arch = "wasm32"))]
-mod cli;
-
-#[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
-    cli::main()
+    qms::cli::main()
 }
 
 #[cfg(target_arch = "wasm32")]

@@ -119,6 +119,19 @@ fn requested(flag: &str) -> bool {
         .any(|kv| kv == flag || kv == format!("{flag}=1") || kv == format!("{flag}=true"))
 }
 
+/// Start the app on `<canvas id="the_canvas_id">` with the user's own controllers registered
+/// first (compare mode, links and the scoreboard know them by name); one that cannot be
+/// registered is shown as the page's error.
+pub fn start_with(controllers: impl IntoIterator<Item = crate::control::CustomController>) {
+    for c in controllers {
+        if let Err(e) = crate::control::register(c) {
+            show_error(&format!("QMS could not register a controller: {e}"));
+            return;
+        }
+    }
+    start();
+}
+
 /// Start the app on `<canvas id="the_canvas_id">`.
 pub fn start() {
     std::panic::set_hook(Box::new(|info| {
@@ -183,7 +196,7 @@ pub fn start() {
                     if requested("compare") {
                         let _ = app
                             .session
-                            .set_compare(&crate::control::ControllerKind::ALL);
+                            .set_compare(&crate::control::ControllerKind::all());
                     }
                     if requested("robustness") {
                         app.start_robustness();

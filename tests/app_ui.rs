@@ -55,6 +55,43 @@ fn pick_far_away_does_not_attach_and_says_why() {
     );
 }
 
+/// The baselines' gains are in the panel, open while that controller flies, each editable
+/// live with its help text; a bad value is refused with why.
+#[test]
+fn a_baseline_gain_edit_reaches_the_controller() {
+    let mut h = harness(app());
+    h.run();
+    h.state_mut().session.switch_controller(ControllerKind::Se3);
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::SpinButton, "k_x")
+        .set_value_accesskit(20.0);
+    h.run();
+    let s = &h.state().session;
+    assert_eq!(s.focused().sim.controller.se3.k_x, 20.0);
+    assert!(s.journal().iter().any(|e| matches!(
+        &e.input,
+        qms::interactive::Input::BaselineGain { name, value, .. } if name == "k_x" && *value == 20.0
+    )));
+    let e = h
+        .state_mut()
+        .session
+        .set_baseline_gain(ControllerKind::Pid, "vel_k_p", -1.0)
+        .unwrap_err();
+    assert!(
+        e.contains("pid vel_k_p: must be a finite number > 0"),
+        "{e}"
+    );
+    let e = h
+        .state_mut()
+        .session
+        .set_baseline_gain(ControllerKind::Ric, "kp", 1.0)
+        .unwrap_err();
+    assert!(e.contains("se3 and pid have"), "{e}");
+    h.get_by_label("reset gains to defaults").click();
+    h.run();
+    assert_eq!(h.state().session.focused().sim.controller.se3.k_x, 27.0);
+}
+
 #[test]
 fn a_gain_edit_reaches_the_controller() {
     let mut h = harness(app());
@@ -593,7 +630,7 @@ fn the_robustness_window_runs_a_sweep_plots_it_and_loads_a_run() {
     // A bad setting says why and runs nothing: 12 s is shorter than the scenario's moves.
     {
         let p = &mut h.state_mut().robustness;
-        p.controllers = [true, false, true];
+        p.controllers = vec![true, false, true, false, false];
         p.range = [0.0, 0.4, 0.2];
         p.duration_s = 12.0;
     }
@@ -664,7 +701,7 @@ fn the_robustness_sweep_can_be_cancelled() {
     let live = p.live.as_ref().unwrap();
     assert!(live.cancelled);
     let (done, total) = live.progress();
-    assert_eq!(total, 15, "5 payloads x 3 controllers");
+    assert_eq!(total, 25, "5 payloads x 5 controllers");
     assert!(done < total, "{done}");
     assert!(h.query_by_label_contains("cancelled").is_some());
     // Time-sliced (the browser's way), natively: the same rows as the thread's.

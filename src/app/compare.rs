@@ -19,6 +19,7 @@ pub fn label(kind: ControllerKind) -> &'static str {
         ControllerKind::Dflc => "direct fuzzy",
         ControllerKind::Se3 => "SE(3)",
         ControllerKind::Pid => "PID",
+        ControllerKind::Custom(_) => kind.name(),
     }
 }
 
@@ -33,7 +34,7 @@ impl QmsApp {
         self.widgets.insert("compare/on".into(), r.rect);
         if r.changed() {
             let kinds: Vec<ControllerKind> = if comparing {
-                ControllerKind::ALL.to_vec()
+                ControllerKind::all()
             } else {
                 vec![self.session.focused().kind]
             };
@@ -44,7 +45,7 @@ impl QmsApp {
         if !self.session.comparing() {
             let mut kind = self.session.focused().kind;
             ui.horizontal(|ui| {
-                for k in ControllerKind::ALL {
+                for k in ControllerKind::all() {
                     let r = ui.radio_value(&mut kind, k, label(k));
                     self.widgets
                         .insert(format!("controller/{}", k.name()), r.rect);
@@ -57,12 +58,12 @@ impl QmsApp {
         }
         let flying: Vec<ControllerKind> = self.session.vehicles.iter().map(|v| v.kind).collect();
         ui.horizontal(|ui| {
-            for k in ControllerKind::ALL {
+            for k in ControllerKind::all() {
                 let mut on = flying.contains(&k);
                 let r = ui.checkbox(&mut on, RichText::new(label(k)).color(colour32(k)));
                 self.widgets.insert(format!("compare/{}", k.name()), r.rect);
                 if r.changed() {
-                    let kinds: Vec<ControllerKind> = ControllerKind::ALL
+                    let kinds: Vec<ControllerKind> = ControllerKind::all()
                         .into_iter()
                         .filter(|x| if *x == k { on } else { flying.contains(x) })
                         .collect();

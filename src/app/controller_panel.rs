@@ -137,6 +137,44 @@ impl QmsApp {
         {
             self.session.message = e;
         }
+        // The baselines' gains (for every channel at once), open while that controller flies.
+        let flying = self.session.focused().kind;
+        for (kind, title, names) in [
+            (ControllerKind::Se3, "SE(3) gains", &Se3Gains::NAMES[..]),
+            (ControllerKind::Pid, "PID gains", &PidGains::NAMES[..]),
+        ] {
+            let controller = &self.session.focused().sim.controller;
+            let values: Vec<f64> = names
+                .iter()
+                .map(|n| controller.baseline_gain(kind, n).unwrap_or(0.0))
+                .collect();
+            let widgets = &mut self.widgets;
+            let edit = egui::CollapsingHeader::new(RichText::new(title).strong())
+                .id_salt(kind.name())
+                .open((kind == flying).then_some(true))
+                .show(ui, |ui| {
+                    gain_grid(
+                        ui,
+                        kind.name(),
+                        names,
+                        widgets,
+                        |n| {
+                            names
+                                .iter()
+                                .position(|m| *m == n)
+                                .map_or(0.0, |i| values[i])
+                        },
+                        |n| crate::help::baseline_gain(kind, n),
+                    )
+                })
+                .body_returned
+                .flatten();
+            if let Some((name, v)) = edit
+                && let Err(e) = self.session.set_baseline_gain(kind, name, v)
+            {
+                self.session.message = e;
+            }
+        }
         if ui.button("reset gains to defaults").clicked() {
             self.session.reset_gains();
         }

@@ -170,6 +170,8 @@ impl QmsApp {
     pub(super) fn save_scenario(&mut self) {
         let mut file = self.session.scenario.file.clone();
         // The gains in use become the file's overrides.
+        file.se3 = self.session.focused().sim.controller.se3;
+        file.pid = self.session.focused().sim.controller.pid;
         for (c, name) in CHANNELS.iter().enumerate() {
             let g = self.session.focused().sim.controller.ric.gains[c];
             file.ric.insert(

@@ -35,7 +35,8 @@ pub mod timeline_bar;
 mod view;
 
 use crate::control::{
-    CHANNELS, ControllerKind, FUZZY_SETS, FmrlcGains, FuzzyState, RicGains, RicState,
+    CHANNELS, ControllerKind, FUZZY_SETS, FmrlcGains, FuzzyState, PidGains, RicGains, RicState,
+    Se3Gains,
 };
 use crate::interactive::Session;
 use crate::plant::SimStatus;

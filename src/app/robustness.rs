@@ -46,8 +46,8 @@ pub struct RobustnessPanel {
     pub axis: usize,
     /// From, to, step.
     pub range: [f64; 3],
-    /// Which controllers (in `ControllerKind::ALL` order).
-    pub controllers: [bool; 3],
+    /// Which controllers (in `ControllerKind::all()` order).
+    pub controllers: Vec<bool>,
     /// Seeds per value.
     pub seeds: u32,
     /// The rotor of `rotor_effectiveness`, 1-4.
@@ -70,7 +70,7 @@ impl Default for RobustnessPanel {
             open: false,
             axis: 0,
             range: AXES[0].2,
-            controllers: [true; 3],
+            controllers: vec![true; ControllerKind::all().len()],
             seeds: 1,
             rotor: 1,
             duration_s: 0.0,
@@ -96,9 +96,9 @@ impl RobustnessPanel {
         SweepFile {
             name: format!("{} (the app's sweep)", AXES[self.axis].0),
             scenario: "the app's scenario".into(),
-            controllers: ControllerKind::ALL
+            controllers: ControllerKind::all()
                 .iter()
-                .zip(self.controllers)
+                .zip(self.controllers.iter().copied())
                 .filter(|(_, on)| *on)
                 .map(|(k, _)| k.name().to_owned())
                 .collect(),
@@ -218,7 +218,7 @@ impl QmsApp {
                 }
             });
             ui.horizontal_wrapped(|ui| {
-                for (k, on) in ControllerKind::ALL.iter().zip(p.controllers.iter_mut()) {
+                for (k, on) in ControllerKind::all().iter().zip(p.controllers.iter_mut()) {
                     ui.checkbox(on, k.name().to_uppercase());
                 }
                 let label = ui.label("seeds");

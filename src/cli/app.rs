@@ -19,7 +19,7 @@ pub(super) struct StartWith {
 pub(super) fn run_app(
     screenshot: Option<(PathBuf, u64)>,
     start: StartWith,
-    open: Option<qms::timeline::recording::Recording>,
+    open: Option<crate::timeline::recording::Recording>,
 ) -> ExitCode {
     let options = eframe::NativeOptions {
         depth_buffer: 24,
@@ -28,16 +28,18 @@ pub(super) fn run_app(
             .with_inner_size([1400.0, 900.0]),
         ..Default::default()
     };
-    let capture = screenshot.map(|(path, frames)| qms::app::capture::Capture::new(path, frames));
+    let capture = screenshot.map(|(path, frames)| crate::app::capture::Capture::new(path, frames));
     let result = capture.as_ref().map(|c| c.result.clone());
     let started = eframe::run_native(
         "QMS",
         options,
         Box::new(move |cc| {
-            let mut app = qms::app::QmsApp::new(cc);
+            let mut app = crate::app::QmsApp::new(cc);
             app.capture = capture;
             if start.compare {
-                let _ = app.session.set_compare(&qms::control::ControllerKind::ALL);
+                let _ = app
+                    .session
+                    .set_compare(&crate::control::ControllerKind::all());
             }
             if start.robustness {
                 app.start_robustness();
@@ -82,7 +84,7 @@ pub(super) fn run_app(
 pub(super) fn run_app(
     _screenshot: Option<(PathBuf, u64)>,
     _start: StartWith,
-    _open: Option<qms::timeline::recording::Recording>,
+    _open: Option<crate::timeline::recording::Recording>,
 ) -> ExitCode {
     eprintln!("qms: built without the `app` feature; give a subcommand (see `qms --help`)");
     ExitCode::from(2)

@@ -1,10 +1,10 @@
 //! `qms bench`: time the closed loop natively, the same run that the wasm benchmark times in
 //! Node (`e2e/wasm-bench.mjs`) and the page behind `?bench`: the scenario with a controller,
-//! metrics computed online, nothing kept (`qms::run::bench`).
+//! metrics computed online, nothing kept (`crate::run::bench`).
 
-use qms::control::ControllerKind;
-use qms::run::bench::bench;
-use qms::scenario::Scenario;
+use crate::control::ControllerKind;
+use crate::run::bench::bench;
+use crate::scenario::Scenario;
 use std::path::PathBuf;
 use std::time::Instant;
 

@@ -2,7 +2,7 @@
 //! `[disturbances]` section through its setters, the same ones a sweep's axes use; the file is
 //! checked once, after them.
 
-use qms::disturbance::{DisturbancesFile, Gust, Push, PushPoint};
+use crate::disturbance::{DisturbancesFile, Gust, Push, PushPoint};
 
 /// Wind, turbulence, gusts, pushes, faults, noise, delay and model uncertainty from the
 /// command line.
@@ -144,13 +144,13 @@ impl DisturbanceFlags {
 }
 
 /// `ROTOR:EFFECTIVENESS@START`.
-fn parse_fault(text: &str) -> Result<qms::disturbance::RotorFault, String> {
+fn parse_fault(text: &str) -> Result<crate::disturbance::RotorFault, String> {
     let bad = || {
         format!("--fault: expected ROTOR:EFFECTIVENESS@START (for example 2:0.8@40), got `{text}`")
     };
     let (rotor, rest) = text.split_once(':').ok_or_else(bad)?;
     let (e, t) = rest.split_once('@').ok_or_else(bad)?;
-    Ok(qms::disturbance::RotorFault {
+    Ok(crate::disturbance::RotorFault {
         rotor: rotor.trim().parse().map_err(|_| bad())?,
         effectiveness: e.trim().parse().map_err(|_| bad())?,
         start_s: t.trim().parse().map_err(|_| bad())?,

@@ -63,7 +63,7 @@ pub(super) struct IdentifyArgs {
 }
 
 pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
-    use qms::identification::{
+    use crate::identification::{
         IdentifyReport, RotorReport, SensorModel, SpeedSchedule, TestStand, fit_rotor, load_csv,
         points_to_csv, samples_to_csv,
     };
@@ -87,10 +87,10 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         },
     };
     if !args.no_files {
-        qms::output::create_folder(&args.out)?;
+        crate::output::create_folder(&args.out)?;
     }
     let write =
-        |file: &str, bytes: &[u8]| qms::output::write_into(&args.out, file, bytes).map(|_| ());
+        |file: &str, bytes: &[u8]| crate::output::write_into(&args.out, file, bytes).map(|_| ());
     let mut report = IdentifyReport { rotors: Vec::new() };
     if let Some(csv) = &args.csv {
         if rotors.len() != 1 {
@@ -101,7 +101,7 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         let rotor = rotors[0];
         if !args.no_files {
             let stem = format!("rotor{rotor}_fit");
-            qms::figures::write_identification_figure(
+            crate::figures::write_identification_figure(
                 &args.out,
                 &stem,
                 &format!("Rotor {rotor}: fit of {}", csv.display()),
@@ -141,7 +141,7 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
                     &format!("rotor{rotor}_samples.csv"),
                     samples_to_csv(&state.samples).as_bytes(),
                 )?;
-                qms::figures::write_identification_figure(
+                crate::figures::write_identification_figure(
                     &args.out,
                     &format!("rotor{rotor}_fit"),
                     &format!(

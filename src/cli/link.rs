@@ -3,8 +3,8 @@
 //! draws (Fig. 3, Fig. 4, and the disturbances' when it had any); and `qms link`:
 //! the share link of a recording file, or of the built-in paper scenario run to an instant.
 
-use qms::timeline::link;
-use qms::timeline::recording::{Recording, ScenarioSource};
+use crate::timeline::link;
+use crate::timeline::recording::{Recording, ScenarioSource};
 use std::path::{Path, PathBuf};
 
 /// The recording of a link or a file.
@@ -45,7 +45,7 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
     }
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("link.csv");
-    qms::output::write_atomically(&path, csv.as_bytes())
+    crate::output::write_atomically(&path, csv.as_bytes())
         .map_err(|e| format!("{}: {e}", path.display()))?;
     println!(
         "wrote {} ({rows} rows, t = 0 to the shown instant)",
@@ -57,7 +57,7 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
             session.scenario.file.name,
             recording.at_step as f64 * dt
         );
-        let said = qms::figures::write_sample_figures(
+        let said = crate::figures::write_sample_figures(
             out,
             &name,
             session.focused().kind,
@@ -99,7 +99,7 @@ pub fn link_command(args: &LinkArgs) -> Result<(), String> {
                 .rates
                 .plant_dt_s
         }
-        None => qms::scenario::Scenario::paper().file.rates.plant_dt_s,
+        None => crate::scenario::Scenario::paper().file.rates.plant_dt_s,
     };
     let step_of = |t: f64| -> Result<u64, String> {
         if !(t.is_finite() && t >= 0.0) {
@@ -112,7 +112,7 @@ pub fn link_command(args: &LinkArgs) -> Result<(), String> {
         None => {
             let at = step_of(args.at.unwrap_or(15.0))?;
             Recording {
-                qms_recording: qms::timeline::recording::RECORDING_VERSION,
+                qms_recording: crate::timeline::recording::RECORDING_VERSION,
                 scenario: ScenarioSource::Builtin("paper".into()),
                 end_step: at,
                 at_step: at,

@@ -11,9 +11,9 @@ mod sweep;
 
 use app::{StartWith, run_app};
 
+use crate::jsonl::{Service, serve};
+use crate::{Params, Plant};
 use clap::{Parser, Subcommand};
-use qms::jsonl::{Service, serve};
-use qms::{Params, Plant};
 use std::io::{BufReader, BufWriter};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -111,7 +111,24 @@ pub(crate) fn load_plant(arg: &ParamsArg) -> Result<Plant, String> {
     })
 }
 
+/// The whole command line (`qms`), as the `qms` binary runs it.
 pub fn main() -> ExitCode {
+    main_with(Vec::new())
+}
+
+/// The whole command line with the user's own controllers registered first: `run`, `sweep`,
+/// `bench`, links, recordings and the app (compare mode, the scoreboard) know them by name. A
+/// controller that cannot be registered (its name taken or malformed, its period not
+/// positive) stops with the reason.
+pub fn main_with(
+    controllers: impl IntoIterator<Item = crate::control::CustomController>,
+) -> ExitCode {
+    for c in controllers {
+        if let Err(e) = crate::control::register(c) {
+            eprintln!("qms: {e}");
+            return ExitCode::from(2);
+        }
+    }
     let cli = Cli::parse();
     let Some(command) = &cli.command else {
         let open = if cli.link.is_some() || cli.recording.is_some() {

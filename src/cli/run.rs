@@ -4,8 +4,8 @@
 
 use super::disturbance_flags::DisturbanceFlags;
 use super::link;
-use qms::control::ControllerKind;
-use qms::scenario::{Scenario, ScenarioFile};
+use crate::control::ControllerKind;
+use crate::scenario::{Scenario, ScenarioFile};
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
@@ -49,7 +49,7 @@ fn load_scenario(path: &Path, flags: &DisturbanceFlags) -> Result<Scenario, Stri
     if flags.given().is_empty() {
         return Scenario::load(path).map_err(|e| e.to_string());
     }
-    let text = qms::input::read_text(path).map_err(|e| e.to_string())?;
+    let text = crate::input::read_text(path).map_err(|e| e.to_string())?;
     let mut file = ScenarioFile::parse(&text, Some(path)).map_err(|e| e.to_string())?;
     flags.apply(file.disturbances_mut())?;
     Scenario::check(file).map_err(|e| match Scenario::from_toml_str(&text, Some(path)) {
@@ -85,7 +85,7 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
     let scenario = load_scenario(scenario_path, &args.disturbances)?;
     let kinds: Vec<ControllerKind> = match args.controller.as_deref() {
         None => vec![scenario.controller],
-        Some("all") => ControllerKind::ALL.to_vec(),
+        Some("all") => ControllerKind::all(),
         Some(name) => vec![ControllerKind::parse(name).ok_or_else(|| {
             format!(
                 "--controller: unknown controller `{name}` (allowed: {}, all)",
@@ -98,8 +98,8 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         Some(path) => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| format!("{}: cannot read the file: {e}", path.display()))?;
-            let report: qms::identification::IdentifyReport =
-                serde_json::from_str(&text).map_err(|e| {
+            let report: crate::identification::IdentifyReport = serde_json::from_str(&text)
+                .map_err(|e| {
                     format!(
                         "{}: not a `qms identify --json` report: {e}",
                         path.display()
@@ -108,7 +108,7 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
             let (kf, km) = report
                 .mixer_coefficients()
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            Some(qms::scenario::MixerOverride {
+            Some(crate::scenario::MixerOverride {
                 thrust_coefficients_n_s2: kf,
                 drag_coefficients_n_m_s2: km,
             })
@@ -120,7 +120,7 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         scenario.file.name.clone()
     };
     if !args.no_files {
-        qms::output::create_folder(&args.out)?;
+        crate::output::create_folder(&args.out)?;
     }
     // Each run streams: its CSV is written as it goes, its metrics computed online, and only
     // the figures' decimated trace is kept (nothing at all with --no-files).
@@ -130,18 +130,18 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
     let mut outcomes = Vec::new();
     for kind in kinds {
         let sim = scenario.simulation(kind, mixer.as_ref());
-        let mut acc = qms::run::MetricsAccumulator::new(&scenario);
+        let mut acc = crate::run::MetricsAccumulator::new(&scenario);
         let outcome = if args.no_files {
-            qms::run::run_with(&sim, true, &mut acc)
+            crate::run::run_with(&sim, true, &mut acc)
         } else {
             let path = args.out.join(format!("{}.csv", kind.name()));
             let mut csv = StreamedFile::create(&path, &scenario)?;
-            let mut trace = qms::run::FigureTrace::new(kind, planned);
+            let mut trace = crate::run::FigureTrace::new(kind, planned);
             let outcome = {
-                let mut fan = qms::run::Fanout {
+                let mut fan = crate::run::Fanout {
                     recorders: vec![&mut acc, &mut trace, &mut csv.recorder],
                 };
-                qms::run::run_with(&sim, true, &mut fan)
+                crate::run::run_with(&sim, true, &mut fan)
             };
             csv.commit()?;
             traces.push(trace);
@@ -155,14 +155,14 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         ));
         outcomes.push(outcome);
     }
-    let markdown = qms::run::metrics_markdown(&name, &metrics);
+    let markdown = crate::run::metrics_markdown(&name, &metrics);
     let json = serde_json::to_string_pretty(&metrics).map_err(|e| e.to_string())?;
     if !args.no_files {
-        let write = |file: &str, bytes: &[u8]| qms::output::write_into(&args.out, file, bytes);
+        let write = |file: &str, bytes: &[u8]| crate::output::write_into(&args.out, file, bytes);
         write("metrics.md", markdown.as_bytes())?;
         write("metrics.json", json.as_bytes())?;
         let disturbed = scenario.disturbances.is_some();
-        qms::figures::write_figures(&args.out, &name, &traces, disturbed)?;
+        crate::figures::write_figures(&args.out, &name, &traces, disturbed)?;
         eprintln!(
             "qms: wrote {} (CSV per controller, fig3/fig4{} PNG and SVG, metrics.md, metrics.json)",
             args.out.display(),
@@ -192,11 +192,14 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
 struct StreamedFile {
     path: PathBuf,
     part: PathBuf,
-    recorder: qms::run::CsvRecorder<BufWriter<std::fs::File>>,
+    recorder: crate::run::CsvRecorder<BufWriter<std::fs::File>>,
 }
 
 impl StreamedFile {
-    fn create(path: &std::path::Path, scenario: &qms::scenario::Scenario) -> Result<Self, String> {
+    fn create(
+        path: &std::path::Path,
+        scenario: &crate::scenario::Scenario,
+    ) -> Result<Self, String> {
         let mut part = path.as_os_str().to_owned();
         part.push(".part");
         let part = PathBuf::from(part);
@@ -204,7 +207,7 @@ impl StreamedFile {
             .map_err(|e| format!("{}: cannot create the file: {e}", part.display()))?;
         Ok(Self {
             path: path.to_owned(),
-            recorder: qms::run::CsvRecorder::for_scenario(
+            recorder: crate::run::CsvRecorder::for_scenario(
                 BufWriter::with_capacity(1 << 16, file),
                 scenario,
             ),

@@ -2,8 +2,8 @@
 //! progress bar (stderr, only on a terminal), Ctrl-C stopping cleanly with the finished runs
 //! written, shards for batch schedulers, and their merge.
 
-use qms::sweep::batch::{Manifest, merge, run_batch, write_outputs};
-use qms::sweep::{Shard, Summary, spec};
+use crate::sweep::batch::{Manifest, merge, run_batch, write_outputs};
+use crate::sweep::{Shard, Summary, spec};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -61,12 +61,12 @@ pub struct MergeArgs {
 fn write_folder(
     dir: &std::path::Path,
     manifest: &Manifest,
-    sweep: &qms::sweep::Sweep,
-    rows: &[qms::sweep::execute::RunRow],
-    timings: &[qms::sweep::execute::RunTiming],
+    sweep: &crate::sweep::Sweep,
+    rows: &[crate::sweep::execute::RunRow],
+    timings: &[crate::sweep::execute::RunTiming],
 ) -> Result<(Summary, Vec<std::path::PathBuf>), String> {
     let (summary, mut files) = write_outputs(dir, manifest, sweep, rows, timings)?;
-    files.extend(qms::figures::sweep::write_sweep_figures(dir, &summary)?);
+    files.extend(crate::figures::sweep::write_sweep_figures(dir, &summary)?);
     Ok((summary, files))
 }
 

@@ -27,6 +27,7 @@ pub mod arm;
 pub mod attitude;
 mod fuzzy;
 mod pid;
+pub mod registry;
 mod ric;
 mod se3;
 
@@ -35,6 +36,7 @@ pub use fuzzy::{
     initial_rule_base,
 };
 pub use pid::{Pid, PidGains, PidState};
+pub use registry::{CustomController, register};
 pub use ric::{Ric, RicChannelState, RicConfig, RicGains, RicState, TABLE2};
 pub use se3::{Se3, Se3Gains, Se3State};
 
@@ -44,6 +46,7 @@ use crate::math;
 use crate::trajectory::Sample;
 use serde::{Deserialize, Serialize};
 use std::any::Any;
+use std::sync::Arc;
 
 /// The eight controlled channels, in the order of `q`.
 pub const CHANNELS: [&str; 8] = ["X", "Y", "Z", "phi", "theta", "psi", "theta1", "theta2"];
@@ -163,6 +166,39 @@ pub fn check_gain(channel: usize, name: &str, value: f64, positive: bool) -> Res
         Err(format!(
             "{} {name}: must be a finite number {} 0, got {value}",
             CHANNELS.get(channel).copied().unwrap_or("?"),
+            if positive { ">" } else { ">=" }
+        ))
+    }
+}
+
+/// Check a gain of the geometric (`se3`) or PID (`pid`) controller: the kind one of them, the
+/// name one of its gains', the value finite, and > 0 or >= 0 as the gain requires.
+pub fn check_baseline_gain(kind: ControllerKind, name: &str, value: f64) -> Result<(), String> {
+    let (names, positive): (&[&str], fn(&str) -> bool) = match kind {
+        ControllerKind::Se3 => (&Se3Gains::NAMES, Se3Gains::must_be_positive),
+        ControllerKind::Pid => (&PidGains::NAMES, PidGains::must_be_positive),
+        other => {
+            return Err(format!(
+                "{} has no gains of this kind (se3 and pid have)",
+                other.name()
+            ));
+        }
+    };
+    if !names.contains(&name) {
+        return Err(format!(
+            "unknown {} gain `{name}` (allowed: {})",
+            kind.name(),
+            names.join(", ")
+        ));
+    }
+    let positive = positive(name);
+    let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} {name}: must be a finite number {} 0, got {value}",
+            kind.name(),
             if positive { ">" } else { ">=" }
         ))
     }
@@ -530,9 +566,9 @@ pub fn cascade(
 // ---------------------------------------------------------------------------------------------
 // The built-in controllers
 
-/// Which built-in controller.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+/// Which controller: a built-in one or one a user registered ([`registry`]). Written and read
+/// as its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ControllerKind {
     /// Robust internal-loop compensator.
     Ric,
@@ -544,10 +580,30 @@ pub enum ControllerKind {
     Se3,
     /// A cascaded PID (PX4, ArduPilot), with a joint PID.
     Pid,
+    /// The registered controller of this index ([`registry::register`]).
+    Custom(u8),
+}
+
+impl Serialize for ControllerKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> Deserialize<'de> for ControllerKind {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        ControllerKind::parse(&name).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "unknown controller `{name}` (allowed: {})",
+                ControllerKind::names()
+            ))
+        })
+    }
 }
 
 impl ControllerKind {
-    /// All of them.
+    /// The built-in ones.
     pub const ALL: [ControllerKind; 5] = [
         ControllerKind::Ric,
         ControllerKind::Fmrlc,
@@ -564,22 +620,46 @@ impl ControllerKind {
             ControllerKind::Dflc => "dflc",
             ControllerKind::Se3 => "se3",
             ControllerKind::Pid => "pid",
+            ControllerKind::Custom(i) => registry::name(*i),
         }
+    }
+
+    /// The built-in ones and every registered one.
+    pub fn all() -> Vec<ControllerKind> {
+        let mut all = Self::ALL.to_vec();
+        all.extend(registry::registered());
+        all
     }
 
     /// Every name, comma-separated (for the messages that list what is allowed).
     pub fn names() -> String {
-        Self::ALL.map(|k| k.name()).join(", ")
+        Self::all()
+            .iter()
+            .map(|k| k.name())
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 
-    /// Parse a lower-case name.
+    /// Parse a lower-case name (a built-in's or a registered one's).
     pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s)
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .or_else(|| registry::find(s))
+    }
+
+    /// The sample period of a registered controller, s (`None` for a built-in: the scenario's
+    /// rates give those).
+    pub fn registered_period_s(self) -> Option<f64> {
+        match self {
+            ControllerKind::Custom(i) => registry::law(i).map(|(_, p)| p),
+            _ => None,
+        }
     }
 
     /// The colour it is drawn in everywhere (figures, plots, the 3D view, the scoreboard):
     /// RIC blue, FMRLC red, the direct fuzzy controller green, the geometric controller purple,
-    /// the PID brown (matplotlib's first five).
+    /// the PID brown (matplotlib's first five); registered ones the next five in turn.
     pub const fn colour_rgb(self) -> [u8; 3] {
         match self {
             ControllerKind::Ric => [31, 119, 180],
@@ -587,7 +667,37 @@ impl ControllerKind {
             ControllerKind::Dflc => [44, 160, 44],
             ControllerKind::Se3 => [148, 103, 189],
             ControllerKind::Pid => [140, 86, 75],
+            ControllerKind::Custom(i) => {
+                const MORE: [[u8; 3]; 5] = [
+                    [227, 119, 194],
+                    [127, 127, 127],
+                    [188, 189, 34],
+                    [23, 190, 207],
+                    [255, 127, 14],
+                ];
+                MORE[i as usize % MORE.len()]
+            }
         }
+    }
+}
+
+/// What flies a [`ControllerKind::Custom`] index that was never registered: nothing (zero
+/// thrust), so the run falls rather than the program failing.
+#[derive(Debug)]
+struct Unregistered;
+
+impl ControlLaw for Unregistered {
+    fn name(&self) -> &str {
+        "unregistered"
+    }
+    fn initial_state(&self) -> ControllerState {
+        ControllerState::new(())
+    }
+    fn step(&self, _: &mut ControllerState, _: &ControlInput<'_>) -> ControlStep {
+        ControlStep::of(Command::RotorSpeeds {
+            speeds_rad_s: [0.0; 4],
+            joint_torques_nm: [0.0; 2],
+        })
     }
 }
 
@@ -627,6 +737,8 @@ pub struct Controller {
     pub model: Multibody,
     /// The fuzzy laws' discretized reference models (from `fmrlc` and `period_s`).
     models: [ReferenceModel; 8],
+    /// A registered controller's law, when `kind` is one.
+    custom: Option<Arc<dyn ControlLaw>>,
 }
 
 impl Controller {
@@ -652,6 +764,10 @@ impl Controller {
             period_s,
             model,
             models,
+            custom: match kind {
+                ControllerKind::Custom(i) => registry::law(i).map(|(law, _)| law),
+                _ => None,
+            },
         }
     }
 
@@ -682,6 +798,33 @@ impl Controller {
         self.switched(self.kind, self.period_s)
     }
 
+    /// A gain of the geometric (`Se3`) or PID (`Pid`) controller by name; `None` for another
+    /// kind or an unknown name.
+    pub fn baseline_gain(&self, kind: ControllerKind, name: &str) -> Option<f64> {
+        match kind {
+            ControllerKind::Se3 => self.se3.clone().slot_mut(name).map(|v| *v),
+            ControllerKind::Pid => self.pid.clone().slot_mut(name).map(|v| *v),
+            _ => None,
+        }
+    }
+
+    /// Set a gain of the geometric or PID controller, checked ([`check_baseline_gain`]).
+    pub fn set_baseline_gain(
+        &mut self,
+        kind: ControllerKind,
+        name: &str,
+        value: f64,
+    ) -> Result<(), String> {
+        check_baseline_gain(kind, name, value)?;
+        let slot = match kind {
+            ControllerKind::Se3 => self.se3.slot_mut(name),
+            ControllerKind::Pid => self.pid.slot_mut(name),
+            _ => None,
+        };
+        *slot.ok_or_else(|| format!("`{name}` is not a gain of {}", kind.name()))? = value;
+        Ok(())
+    }
+
     /// Run `f` with the law that flies.
     pub fn with_law<R>(&self, f: impl FnOnce(&dyn ControlLaw) -> R) -> R {
         match self.kind {
@@ -693,6 +836,10 @@ impl Controller {
             }),
             ControllerKind::Se3 => f(&se3::Se3 { gains: &self.se3 }),
             ControllerKind::Pid => f(&pid::Pid { gains: &self.pid }),
+            ControllerKind::Custom(_) => match &self.custom {
+                Some(law) => f(law.as_ref()),
+                None => f(&Unregistered),
+            },
         }
     }
 

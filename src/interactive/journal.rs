@@ -75,6 +75,15 @@ pub enum Input {
         /// The value.
         value: f64,
     },
+    /// One gain of the focused vehicle's geometric (`se3`) or PID (`pid`) controller.
+    BaselineGain {
+        /// `se3` or `pid`.
+        controller: ControllerKind,
+        /// One of its gains' names (`Se3Gains::NAMES`, `PidGains::NAMES`).
+        name: String,
+        /// The value.
+        value: f64,
+    },
     /// Every vehicle's gains back to the scenario's.
     ResetGains,
     /// The mean wind, {E}, m/s.
@@ -167,6 +176,11 @@ impl Input {
                 "{} {name} = {value}",
                 crate::control::CHANNELS.get(*channel).unwrap_or(&"?")
             ),
+            Input::BaselineGain {
+                controller,
+                name,
+                value,
+            } => format!("{} {name} = {value}", controller.name().to_uppercase()),
             Input::ResetGains => "gains reset".into(),
             Input::Wind { mean_m_s: w } => {
                 format!("wind ({:.1}, {:.1}, {:.1}) m/s", w[0], w[1], w[2])
@@ -247,6 +261,11 @@ impl Session {
                 name,
                 value,
             } => self.set_fmrlc_gain(channel, &name, value),
+            Input::BaselineGain {
+                controller,
+                name,
+                value,
+            } => self.set_baseline_gain(controller, &name, value),
             Input::ResetGains => {
                 self.reset_gains();
                 Ok(())
@@ -317,6 +336,24 @@ impl Session {
                         gains.push(Input::FmrlcGain {
                             channel,
                             name: name.into(),
+                            value: a,
+                        });
+                    }
+                }
+            }
+            for (kind, names) in [
+                (ControllerKind::Se3, &crate::control::Se3Gains::NAMES[..]),
+                (ControllerKind::Pid, &crate::control::PidGains::NAMES[..]),
+            ] {
+                for name in names {
+                    let now = c.baseline_gain(kind, name);
+                    let was = self.scenario.baseline_gain(kind, name);
+                    if let (Some(a), Some(b)) = (now, was)
+                        && a.to_bits() != b.to_bits()
+                    {
+                        gains.push(Input::BaselineGain {
+                            controller: kind,
+                            name: (*name).into(),
                             value: a,
                         });
                     }

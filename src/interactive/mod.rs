@@ -198,7 +198,7 @@ impl Session {
     /// controller switched without a jump), so all of them start from the same moment. A
     /// vehicle already flying a chosen controller keeps flying.
     pub fn set_compare(&mut self, kinds: &[ControllerKind]) -> Result<(), String> {
-        let chosen: Vec<ControllerKind> = ControllerKind::ALL
+        let chosen: Vec<ControllerKind> = ControllerKind::all()
             .into_iter()
             .filter(|k| kinds.contains(k))
             .collect();
@@ -517,13 +517,35 @@ impl Session {
         Ok(())
     }
 
+    /// Set one gain of the focused vehicle's geometric (`se3`) or PID (`pid`) controller.
+    pub fn set_baseline_gain(
+        &mut self,
+        kind: ControllerKind,
+        name: &str,
+        value: f64,
+    ) -> Result<(), String> {
+        self.focused_mut()
+            .sim
+            .controller
+            .set_baseline_gain(kind, name, value)?;
+        self.log(Input::BaselineGain {
+            controller: kind,
+            name: name.into(),
+            value,
+        });
+        Ok(())
+    }
+
     /// Every vehicle's gains back to the scenario's.
     pub fn reset_gains(&mut self) {
         let (ric, fmrlc): (RicConfig, FmrlcConfig) = (self.scenario.ric, self.scenario.fmrlc);
+        let (se3, pid) = (self.scenario.se3, self.scenario.pid);
         for v in &mut self.vehicles {
             let c = &mut v.sim.controller;
             c.ric = ric;
             c.fmrlc = fmrlc;
+            c.se3 = se3;
+            c.pid = pid;
             *c = c.rebuilt();
         }
         self.log(Input::ResetGains);

@@ -61,6 +61,7 @@ impl Rates {
             ControllerKind::Fmrlc | ControllerKind::Dflc => self.fmrlc_dt_s,
             ControllerKind::Se3 => self.se3_dt_s,
             ControllerKind::Pid => self.pid_dt_s,
+            ControllerKind::Custom(_) => kind.registered_period_s().unwrap_or(self.ric_dt_s),
         }
     }
 }
@@ -443,6 +444,15 @@ impl Scenario {
             }
         }
         p
+    }
+
+    /// A gain of the geometric or PID controller as the scenario sets it.
+    pub fn baseline_gain(&self, kind: ControllerKind, name: &str) -> Option<f64> {
+        match kind {
+            ControllerKind::Se3 => self.se3.clone().slot_mut(name).map(|v| *v),
+            ControllerKind::Pid => self.pid.clone().slot_mut(name).map(|v| *v),
+            _ => None,
+        }
     }
 
     /// Plant steps in the run.

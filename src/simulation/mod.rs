@@ -17,7 +17,8 @@ pub use sample::{Fanout, Recorder, Sample, sample_of};
 
 use crate::control::attitude::AttitudeLoop;
 use crate::control::{
-    Command, ControlOutput, ControlStep, Controller, ControllerState, SaturationFeedback, Setpoint,
+    Command, ControlOutput, ControlStep, Controller, ControllerKind, ControllerState,
+    SaturationFeedback, Setpoint,
 };
 use crate::disturbance::{DisturbanceState, Disturbances};
 use crate::kinematics::{EePose, Q};
@@ -189,7 +190,34 @@ impl Simulation {
         let input =
             self.controller
                 .input(s.plant.time_s, (&q, &dq), &s.setpoint, told_kg, feedback);
-        let step = self.controller.step(&mut s.controller, &input);
+        let step = if matches!(self.controller.kind, ControllerKind::Custom(_)) {
+            // A user's controller that panics ends this run, named, and nothing else (the
+            // sweep goes on, the app shows why). Natively: wasm32 aborts on a panic.
+            let state = &mut s.controller;
+            let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                self.controller.step(state, &input)
+            }));
+            match caught {
+                Ok(step) => step,
+                Err(payload) => {
+                    let message = payload
+                        .downcast_ref::<&str>()
+                        .map(|m| (*m).to_owned())
+                        .or_else(|| payload.downcast_ref::<String>().cloned())
+                        .unwrap_or_else(|| "(no message)".to_owned());
+                    let name = self.controller.with_law(|law| law.name().to_owned());
+                    s.plant.status = SimStatus::Diverged {
+                        time_s: s.plant.time_s,
+                        reason: format!("the controller `{name}` panicked: {message}"),
+                    };
+                    s.output = ControlOutput::default();
+                    s.mixer_output = MixerOutput::default();
+                    return;
+                }
+            }
+        } else {
+            self.controller.step(&mut s.controller, &input)
+        };
         self.apply(s, step);
     }
 

@@ -289,6 +289,19 @@ impl SweepFile {
         let mut axes: Vec<Axis> = Vec::new();
         for (i, a) in self.axes.iter().enumerate() {
             let axis = check_axis(i, a, samples, self.seed)?;
+            if axis.variable == Variable::GainScale
+                && let Some(c) = controllers
+                    .iter()
+                    .find(|k| matches!(k, ControllerKind::Custom(_)))
+            {
+                return Err(err(
+                    format!("axes[{i}].variable"),
+                    format!(
+                        "gain_scale scales the built-in controllers' gains; `{}` holds its own",
+                        c.name()
+                    ),
+                ));
+            }
             if axes
                 .iter()
                 .any(|b| b.variable.name() == axis.variable.name() && b.variable == axis.variable)

@@ -187,6 +187,8 @@ impl Variable {
                     *k *= value;
                 }
             }
+            // A registered controller holds its own gains (the spec's check refuses the axis).
+            ControllerKind::Custom(_) => {}
             ControllerKind::Pid => {
                 let g = &mut scenario.pid;
                 for k in [

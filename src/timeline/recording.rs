@@ -348,9 +348,17 @@ fn check_input(input: &Input) -> Result<(), String> {
         Input::Compare { kinds } if kinds.is_empty() => {
             return Err("compare: choose at least one controller".into());
         }
-        Input::Focus { vehicle } if *vehicle >= 3 => {
-            return Err(format!("vehicle must be 0, 1 or 2, got {vehicle}"));
+        Input::Focus { vehicle } if *vehicle >= crate::control::ControllerKind::all().len() => {
+            return Err(format!(
+                "vehicle must be in 0..{} (one per controller), got {vehicle}",
+                crate::control::ControllerKind::all().len()
+            ));
         }
+        Input::BaselineGain {
+            controller,
+            name,
+            value,
+        } => crate::control::check_baseline_gain(*controller, name, *value)?,
         Input::RicGain {
             channel,
             name,
