@@ -232,12 +232,15 @@ fn hand_written_scenario(payload_kg: f64, wind_m_s: f64, seed: u64) -> String {
 #[test]
 fn a_grid_sweeps_rows_equal_single_qms_run_results() {
     let sweep = sweep_of(
-        "controllers = [\"ric\", \"fmrlc\"]\nseeds = 2\nseed = 4\n[[axes]]\nvariable = \"payload_kg\"\nvalues = [0.1, 0.25]\n[[axes]]\nvariable = \"wind_speed_m_s\"\nvalues = [3.0]\nturbulence = true\n",
+        "controllers = [\"ric\", \"fmrlc\", \"se3\"]\nseeds = 2\nseed = 4\n[[axes]]\nvariable = \"payload_kg\"\nvalues = [0.1, 0.25]\n[[axes]]\nvariable = \"wind_speed_m_s\"\nvalues = [3.0]\nturbulence = true\n",
     );
     let dir = temp("single");
-    // Runs 5 (fmrlc, 0.1 kg, seed 5) and 6 (ric, 0.25 kg, seed 4).
-    for index in [5u64, 6] {
+    // Three consecutive runs: one per controller (controllers fastest), across payloads and
+    // seeds.
+    let mut flown = Vec::new();
+    for index in [5u64, 6, 7] {
         let (row, _) = execute(&sweep, index, false).unwrap();
+        flown.push(row.spec.controller.name());
         let spec = &row.spec;
         let path = dir.join(format!("run{index}.toml"));
         std::fs::write(
@@ -295,6 +298,8 @@ fn a_grid_sweeps_rows_equal_single_qms_run_results() {
         assert_eq!(row.outcome, Outcome::Completed);
         assert_eq!(m["status"]["status"], "completed");
     }
+    flown.sort_unstable();
+    assert_eq!(flown, ["fmrlc", "ric", "se3"]);
 }
 
 /// Run the sweep binary: (exit code, stderr).
@@ -581,7 +586,7 @@ fn monte_carlo_draws_come_from_the_seed_and_fill_their_bounds() {
 #[test]
 fn the_example_studies_are_valid() {
     for (file, runs) in [
-        ("assets/sweeps/payload-wind.toml", 9 * 9 * 5 * 3),
+        ("assets/sweeps/payload-wind.toml", 9 * 9 * 5 * 5),
         ("assets/sweeps/model-uncertainty.toml", 200 * 2 * 3),
     ] {
         let s = load(Path::new(&asset(file))).unwrap_or_else(|e| panic!("{e}"));
