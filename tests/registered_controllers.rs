@@ -3,8 +3,9 @@
 
 use qms::control::{
     Command, ControlInput, ControlLaw, ControlStep, ControllerKind, ControllerState,
-    CustomController, register,
+    CustomController, GainInfo, register,
 };
+use qms::interactive::{Input, Session};
 use qms::plant::SimStatus;
 use qms::scenario::Scenario;
 use std::sync::Arc;
@@ -143,4 +144,75 @@ fn a_panic_or_a_nan_ends_that_run_named() {
         }
         assert!(again.plant.status.is_running());
     }
+}
+
+/// A hover law with one declared gain: its thrust over the weight.
+#[derive(Debug)]
+struct Tunable {
+    thrust_ratio: f64,
+}
+
+impl ControlLaw for Tunable {
+    fn name(&self) -> &str {
+        "tunable"
+    }
+    fn initial_state(&self) -> ControllerState {
+        ControllerState::new(())
+    }
+    fn step(&self, _: &mut ControllerState, input: &ControlInput<'_>) -> ControlStep {
+        let weight = input.cascade.nominal_mass_kg * input.cascade.gravity_m_s2;
+        ControlStep::of(Command::ThrustAttitude {
+            thrust_n: self.thrust_ratio * weight,
+            attitude_rad: [0.0, 0.0, 0.0],
+            joint_torques_nm: [0.0; 2],
+        })
+    }
+    fn gains(&self) -> Vec<GainInfo> {
+        vec![GainInfo {
+            name: "thrust_ratio".into(),
+            value: self.thrust_ratio,
+            help: "thrust over the nominal weight".into(),
+            min: 0.0,
+            max: 2.0,
+        }]
+    }
+    fn with_gain(&self, name: &str, value: f64) -> Result<Arc<dyn ControlLaw>, String> {
+        match name {
+            "thrust_ratio" if (0.0..=2.0).contains(&value) => Ok(Arc::new(Tunable {
+                thrust_ratio: value,
+            })),
+            "thrust_ratio" => Err(format!("thrust_ratio must be in [0, 2], got {value}")),
+            _ => Err(format!("no gain `{name}`")),
+        }
+    }
+}
+
+#[test]
+fn declared_gains_are_edited_live_journaled_and_reset() {
+    let kind = register(CustomController {
+        law: Arc::new(Tunable { thrust_ratio: 1.0 }),
+        period_s: 0.001,
+    })
+    .unwrap();
+    let mut s = Session::new(Scenario::paper());
+    s.switch_controller(kind);
+    assert_eq!(s.focused().sim.controller.declared_gains()[0].value, 1.0);
+    s.set_declared_gain(kind, "thrust_ratio", 1.2).unwrap();
+    assert_eq!(s.focused().sim.controller.declared_gains()[0].value, 1.2);
+    assert!(s.journal().iter().any(|e| matches!(
+        &e.input,
+        Input::DeclaredGain { name, value, .. } if name == "thrust_ratio" && *value == 1.2
+    )));
+    // More thrust than weight: it climbs.
+    let z0 = s.focused().state.plant.q[2];
+    for _ in 0..500 {
+        s.step_once();
+    }
+    assert!(s.focused().state.plant.q[2] > z0 + 0.1);
+    let e = s.set_declared_gain(kind, "thrust_ratio", 3.0).unwrap_err();
+    assert!(e.contains("must be in [0, 2]"), "{e}");
+    let e = s.set_declared_gain(kind, "nope", 1.0).unwrap_err();
+    assert!(e.contains("no gain `nope`"), "{e}");
+    s.reset_gains();
+    assert_eq!(s.focused().sim.controller.declared_gains()[0].value, 1.0);
 }

@@ -137,6 +137,41 @@ impl QmsApp {
         {
             self.session.message = e;
         }
+        // A registered controller's own gains, as it declares them.
+        let declared = self.session.focused().sim.controller.declared_gains();
+        if !declared.is_empty() {
+            let kind = self.session.focused().kind;
+            ui.label(RichText::new(format!("{} gains", kind.name())).strong());
+            let mut edited = None;
+            egui::Grid::new("declared gains")
+                .num_columns(2)
+                .show(ui, |ui| {
+                    for g in &declared {
+                        let mut v = g.value;
+                        let label = ui.label(&g.name).on_hover_text(&g.help);
+                        let speed = v.abs().max(1e-3) * 0.01;
+                        let field = ui
+                            .add(
+                                egui::DragValue::new(&mut v)
+                                    .speed(speed)
+                                    .range(g.min..=g.max),
+                            )
+                            .labelled_by(label.id)
+                            .on_hover_text(&g.help);
+                        self.widgets
+                            .insert(format!("gain/{}/{}", kind.name(), g.name), field.rect);
+                        if field.changed() {
+                            edited = Some((g.name.clone(), v));
+                        }
+                        ui.end_row();
+                    }
+                });
+            if let Some((name, v)) = edited
+                && let Err(e) = self.session.set_declared_gain(kind, &name, v)
+            {
+                self.session.message = e;
+            }
+        }
         // The baselines' gains (for every channel at once), open while that controller flies.
         let flying = self.session.focused().kind;
         for (kind, title, names) in [

@@ -354,6 +354,21 @@ impl ControlStep {
     }
 }
 
+/// A gain a law declares: shown, explained and edited live in the app's Controller panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GainInfo {
+    /// Its name (what the journal, links and recordings call it).
+    pub name: String,
+    /// Its value now.
+    pub value: f64,
+    /// What it is and its unit (the panel's tooltip).
+    pub help: String,
+    /// The smallest value the panel offers.
+    pub min: f64,
+    /// The largest value the panel offers.
+    pub max: f64,
+}
+
 /// A control law: a system that holds its gains and never its state.
 ///
 /// `Send + Sync` so that sweeps fly it on several threads.
@@ -378,6 +393,19 @@ pub trait ControlLaw: std::fmt::Debug + Send + Sync {
         previous: &ControlOutput,
     ) {
         let _ = (state, input, previous);
+    }
+
+    /// The gains it declares (for a registered law; the built-in ones have their own tables).
+    /// The default declares none.
+    fn gains(&self) -> Vec<GainInfo> {
+        Vec::new()
+    }
+
+    /// The same law with gain `name` set to `value`, or why not (an unknown name, a value out
+    /// of range). The default knows no gain.
+    fn with_gain(&self, name: &str, value: f64) -> Result<Arc<dyn ControlLaw>, String> {
+        let _ = value;
+        Err(format!("`{}` declares no gain `{name}`", self.name()))
     }
 }
 
@@ -771,15 +799,40 @@ impl Controller {
         }
     }
 
-    /// The same gains and model flying `kind` at `period_s`.
+    /// The same gains and model flying `kind` at `period_s` (a registered law keeps its
+    /// edited gains while it flies on).
     pub fn switched(&self, kind: ControllerKind, period_s: f64) -> Self {
-        Self::new(
+        let mut c = Self::new(
             kind,
             self.gains(),
             self.cascade,
             period_s,
             self.model.clone(),
-        )
+        );
+        if kind == self.kind && self.custom.is_some() {
+            c.custom = self.custom.clone();
+        }
+        c
+    }
+
+    /// The gains the flying registered law declares (none for a built-in one).
+    pub fn declared_gains(&self) -> Vec<GainInfo> {
+        self.custom
+            .as_ref()
+            .map_or_else(Vec::new, |law| law.gains())
+    }
+
+    /// Set a gain the flying registered law declares.
+    pub fn set_declared_gain(&mut self, name: &str, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("{name}: must be a finite number, got {value}"));
+        }
+        let law = self
+            .custom
+            .as_ref()
+            .ok_or_else(|| format!("{} declares no gains of its own", self.kind.name()))?;
+        self.custom = Some(law.with_gain(name, value)?);
+        Ok(())
     }
 
     /// The gains of every built-in law.

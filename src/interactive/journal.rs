@@ -84,6 +84,15 @@ pub enum Input {
         /// The value.
         value: f64,
     },
+    /// One gain a registered controller declares, of the focused vehicle.
+    DeclaredGain {
+        /// The controller.
+        controller: ControllerKind,
+        /// The gain's name.
+        name: String,
+        /// The value.
+        value: f64,
+    },
     /// Every vehicle's gains back to the scenario's.
     ResetGains,
     /// The mean wind, {E}, m/s.
@@ -180,6 +189,11 @@ impl Input {
                 controller,
                 name,
                 value,
+            }
+            | Input::DeclaredGain {
+                controller,
+                name,
+                value,
             } => format!("{} {name} = {value}", controller.name().to_uppercase()),
             Input::ResetGains => "gains reset".into(),
             Input::Wind { mean_m_s: w } => {
@@ -266,6 +280,11 @@ impl Session {
                 name,
                 value,
             } => self.set_baseline_gain(controller, &name, value),
+            Input::DeclaredGain {
+                controller,
+                name,
+                value,
+            } => self.set_declared_gain(controller, &name, value),
             Input::ResetGains => {
                 self.reset_gains();
                 Ok(())
@@ -355,6 +374,26 @@ impl Session {
                             controller: kind,
                             name: (*name).into(),
                             value: a,
+                        });
+                    }
+                }
+            }
+            if let ControllerKind::Custom(_) = v.kind {
+                let fresh = crate::control::Controller::new(
+                    v.kind,
+                    c.gains(),
+                    c.cascade,
+                    c.period_s,
+                    c.model.clone(),
+                )
+                .declared_gains();
+                for g in c.declared_gains() {
+                    let was = fresh.iter().find(|f| f.name == g.name).map(|f| f.value);
+                    if was.map(f64::to_bits) != Some(g.value.to_bits()) {
+                        gains.push(Input::DeclaredGain {
+                            controller: v.kind,
+                            name: g.name,
+                            value: g.value,
                         });
                     }
                 }

@@ -536,6 +536,31 @@ impl Session {
         Ok(())
     }
 
+    /// Set one gain the focused vehicle's registered controller declares (`controller` must
+    /// be the one it flies).
+    pub fn set_declared_gain(
+        &mut self,
+        controller: ControllerKind,
+        name: &str,
+        value: f64,
+    ) -> Result<(), String> {
+        let v = self.focused_mut();
+        if v.kind != controller {
+            return Err(format!(
+                "the focused vehicle flies {}, not {}",
+                v.kind.name(),
+                controller.name()
+            ));
+        }
+        v.sim.controller.set_declared_gain(name, value)?;
+        self.log(Input::DeclaredGain {
+            controller,
+            name: name.into(),
+            value,
+        });
+        Ok(())
+    }
+
     /// Every vehicle's gains back to the scenario's.
     pub fn reset_gains(&mut self) {
         let (ric, fmrlc): (RicConfig, FmrlcConfig) = (self.scenario.ric, self.scenario.fmrlc);
@@ -546,7 +571,14 @@ impl Session {
             c.fmrlc = fmrlc;
             c.se3 = se3;
             c.pid = pid;
-            *c = c.rebuilt();
+            // Built afresh: a registered law comes back with the gains it was registered with.
+            *c = crate::control::Controller::new(
+                c.kind,
+                c.gains(),
+                c.cascade,
+                c.period_s,
+                c.model.clone(),
+            );
         }
         self.log(Input::ResetGains);
         self.message = "gains reset to the scenario's".into();

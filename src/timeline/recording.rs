@@ -359,6 +359,9 @@ fn check_input(input: &Input) -> Result<(), String> {
             name,
             value,
         } => crate::control::check_baseline_gain(*controller, name, *value)?,
+        Input::DeclaredGain { name, value, .. } if !value.is_finite() => {
+            return Err(format!("{name}: must be a finite number, got {value}"));
+        }
         Input::RicGain {
             channel,
             name,
