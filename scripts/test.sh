@@ -12,8 +12,10 @@ need_cargo
 # The web bundle's size budget: the wasm the page loads, KiB (measured: see the README; 6656
 # before the timeline, links and video, which added 306 KiB; 6784 before the Identification
 # window, the narrow layout and the guide, which added 168 KiB; 6912 before the app's one text
-# font, which took 294 KiB off: 6,748,852 bytes, 6591 KiB).
-WASM_BUDGET_KB=6656
+# font, which took 294 KiB off: 6,748,852 bytes, 6591 KiB); 6656 before the controller
+# interface, the geometric and PID controllers with their gain tables and panels, and the
+# registry of users' controllers, which took the wasm from 6,781,838 to 6,914,071 bytes.
+WASM_BUDGET_KB=6784
 
 step "toolchain: rustfmt and clippy components"
 rust_components
@@ -50,6 +52,7 @@ cargo clippy --all-targets --locked --no-default-features -- -D warnings
 step "clippy, wasm32 (the web app and the wasm core check, -D warnings)"
 cargo clippy --locked --target wasm32-unknown-unknown -- -D warnings
 cargo clippy --locked -p wasm-core --target wasm32-unknown-unknown -- -D warnings
+cargo clippy --locked -p own-controller --target wasm32-unknown-unknown -- -D warnings
 
 step "no import circles between modules (scripts/module_arrows.py)"
 python3 scripts/module_arrows.py --self-test

@@ -228,6 +228,44 @@ fn a_link_round_trips_and_replays_to_the_same_states() {
     assert_eq!(Recording::from_json(file.as_bytes()).unwrap(), rec);
 }
 
+/// The baselines travel in a link too: a switch to `se3`, its gain edited, compare mode with
+/// `pid`, the PID's gain edited; the replay reaches the same states bit for bit.
+#[test]
+fn a_link_with_the_baselines_and_their_gains_replays_to_the_same_states() {
+    let mut live = Session::new(Scenario::paper());
+    let mut t = Timeline::new(&live);
+    while live.steps() < 8_000 {
+        match live.steps() {
+            1_000 => live.switch_controller(ControllerKind::Se3),
+            2_000 => live
+                .set_baseline_gain(ControllerKind::Se3, "k_x", 20.0)
+                .unwrap(),
+            3_000 => live
+                .set_compare(&[ControllerKind::Se3, ControllerKind::Pid])
+                .unwrap(),
+            4_000 => {
+                live.focus_on(1);
+                live.set_baseline_gain(ControllerKind::Pid, "vel_k_p", 7.0)
+                    .unwrap();
+            }
+            _ => {}
+        }
+        live.step_once();
+        if live.steps().is_multiple_of(16) {
+            t.observe(&live);
+        }
+    }
+    assert!(live.vehicles.iter().all(|v| v.running()));
+    assert_eq!(live.vehicles[1].sim.controller.pid.vel_k_p, 7.0);
+    let rec = Recording::of(&live, 7_000, None);
+    let url = link::link(link::DEFAULT_BASE_URL, &rec);
+    let back = link::decode(&url).unwrap();
+    assert_eq!(back, rec);
+    let (replayed, _) = back.replay().unwrap();
+    assert_eq!(world(&replayed), world(&live));
+    assert_eq!(replayed.vehicles[0].sim.controller.se3.k_x, 20.0);
+}
+
 #[test]
 fn a_scenario_that_is_not_built_in_travels_as_its_text() {
     let mut sc = Scenario::from_toml_str(qms::scenario::PAPER_SCENARIO, None).unwrap();
