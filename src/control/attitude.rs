@@ -118,6 +118,39 @@ pub fn attitude_for_force(force_world: &Vec3, yaw_rad: f64, max_tilt_rad: f64) -
     (Mat3::from_columns(&[b1, b2, b3]), limited)
 }
 
+/// A thrust-vector law's step (the baselines'): the command, and what it says of itself: the
+/// desired roll and pitch of `desired`, whether the tilt limit acted, as channel outputs the
+/// desired acceleration (X, Y, Z, m/s^2), the moments and the joint torques.
+pub fn thrust_vector_step(
+    command: super::Command,
+    acc_m_s2: [f64; 3],
+    desired: &Mat3,
+    tilt_limited: bool,
+) -> super::ControlStep {
+    let (moments_nm, joints) = match command {
+        super::Command::ThrustMoments {
+            moments_nm,
+            joint_torques_nm,
+            ..
+        } => (moments_nm, joint_torques_nm),
+        other => ([0.0; 3], other.joint_torques_nm()),
+    };
+    let mut step = super::ControlStep::of(command);
+    step.attitude_desired_rad = roll_pitch_rad(desired);
+    step.tilt_limited = tilt_limited;
+    step.channel_u = [
+        acc_m_s2[0],
+        acc_m_s2[1],
+        acc_m_s2[2],
+        moments_nm[0],
+        moments_nm[1],
+        moments_nm[2],
+        joints[0],
+        joints[1],
+    ];
+    step
+}
+
 /// The roll and pitch (Z-Y-X) of a rotation, rad.
 pub fn roll_pitch_rad(rotation: &Mat3) -> [f64; 2] {
     let e = crate::frames::euler_zyx_from_rotation(rotation);

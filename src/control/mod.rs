@@ -171,6 +171,27 @@ pub fn check_gain(channel: usize, name: &str, value: f64, positive: bool) -> Res
     }
 }
 
+/// A gain of the geometric (`Se3`, from `se3`) or PID (`Pid`, from `pid`) controller by name;
+/// `None` for another kind or an unknown name.
+pub fn baseline_gain_of(
+    se3: &Se3Gains,
+    pid: &PidGains,
+    kind: ControllerKind,
+    name: &str,
+) -> Option<f64> {
+    match kind {
+        ControllerKind::Se3 => {
+            let mut g = *se3;
+            g.slot_mut(name).map(|v| *v)
+        }
+        ControllerKind::Pid => {
+            let mut g = *pid;
+            g.slot_mut(name).map(|v| *v)
+        }
+        _ => None,
+    }
+}
+
 /// Check a gain of the geometric (`se3`) or PID (`pid`) controller: the kind one of them, the
 /// name one of its gains', the value finite, and > 0 or >= 0 as the gain requires.
 pub fn check_baseline_gain(kind: ControllerKind, name: &str, value: f64) -> Result<(), String> {
@@ -854,11 +875,7 @@ impl Controller {
     /// A gain of the geometric (`Se3`) or PID (`Pid`) controller by name; `None` for another
     /// kind or an unknown name.
     pub fn baseline_gain(&self, kind: ControllerKind, name: &str) -> Option<f64> {
-        match kind {
-            ControllerKind::Se3 => self.se3.clone().slot_mut(name).map(|v| *v),
-            ControllerKind::Pid => self.pid.clone().slot_mut(name).map(|v| *v),
-            _ => None,
-        }
+        baseline_gain_of(&self.se3, &self.pid, kind, name)
     }
 
     /// Set a gain of the geometric or PID controller, checked ([`check_baseline_gain`]).

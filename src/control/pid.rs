@@ -14,7 +14,7 @@
 //!
 //! Integrals freeze while their actuators saturate. Gains are per unit mass and inertia.
 
-use super::attitude::{attitude_error, attitude_for_force, body_rates_rad_s, roll_pitch_rad};
+use super::attitude::{attitude_error, attitude_for_force, body_rates_rad_s, thrust_vector_step};
 use super::{
     Command, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, acceleration_of,
 };
@@ -267,24 +267,16 @@ impl ControlLaw for Pid<'_> {
         s.last_velocity_error_m_s = e_v;
         s.last_rates_rad_s = [rates.x, rates.y, rates.z];
         s.initialized = true;
-        let mut step = ControlStep::of(Command::ThrustMoments {
-            thrust_n,
-            moments_nm,
-            joint_torques_nm,
-        });
-        step.attitude_desired_rad = roll_pitch_rad(&desired);
-        step.tilt_limited = tilt_limited;
-        step.channel_u = [
-            acc[0],
-            acc[1],
-            acc[2],
-            moments_nm[0],
-            moments_nm[1],
-            moments_nm[2],
-            joint_torques_nm[0],
-            joint_torques_nm[1],
-        ];
-        step
+        thrust_vector_step(
+            Command::ThrustMoments {
+                thrust_n,
+                moments_nm,
+                joint_torques_nm,
+            },
+            acc,
+            &desired,
+            tilt_limited,
+        )
     }
 
     /// The integrals preloaded so that the first step asks for the previous commands'

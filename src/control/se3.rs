@@ -17,7 +17,7 @@
 //! another vehicle.
 
 use super::arm::computed_torque_nm;
-use super::attitude::{AttitudeLoop, attitude_for_force, roll_pitch_rad};
+use super::attitude::{AttitudeLoop, attitude_for_force, thrust_vector_step};
 use super::{
     Command, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, acceleration_of,
 };
@@ -197,24 +197,16 @@ impl ControlLaw for Se3<'_> {
             (g.arm_k_p, g.arm_k_d),
             input.payload_kg,
         );
-        let mut step = ControlStep::of(Command::ThrustMoments {
-            thrust_n,
-            moments_nm,
-            joint_torques_nm,
-        });
-        step.attitude_desired_rad = roll_pitch_rad(&desired);
-        step.tilt_limited = tilt_limited;
-        step.channel_u = [
-            acc[0],
-            acc[1],
-            acc[2],
-            moments_nm[0],
-            moments_nm[1],
-            moments_nm[2],
-            joint_torques_nm[0],
-            joint_torques_nm[1],
-        ];
-        step
+        thrust_vector_step(
+            Command::ThrustMoments {
+                thrust_n,
+                moments_nm,
+                joint_torques_nm,
+            },
+            acc,
+            &desired,
+            tilt_limited,
+        )
     }
 
     /// The integrals preloaded so that the first step asks for the previous commands'

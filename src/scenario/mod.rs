@@ -448,11 +448,7 @@ impl Scenario {
 
     /// A gain of the geometric or PID controller as the scenario sets it.
     pub fn baseline_gain(&self, kind: ControllerKind, name: &str) -> Option<f64> {
-        match kind {
-            ControllerKind::Se3 => self.se3.clone().slot_mut(name).map(|v| *v),
-            ControllerKind::Pid => self.pid.clone().slot_mut(name).map(|v| *v),
-            _ => None,
-        }
+        crate::control::baseline_gain_of(&self.se3, &self.pid, kind, name)
     }
 
     /// Plant steps in the run.
