@@ -303,44 +303,47 @@ impl Command {
     /// name, if any.
     pub fn first_bad_value(&self) -> Option<(&'static str, f64)> {
         let bad = |x: f64| !x.is_finite() || x.abs() > 1e9;
-        let joints = self.joint_torques_nm();
-        let mut values: Vec<(&'static str, f64)> = vec![
-            ("joint torque Tm1", joints[0]),
-            ("joint torque Tm2", joints[1]),
-        ];
-        match *self {
-            Command::RotorSpeeds { speeds_rad_s, .. } => {
-                for (name, v) in ["W1", "W2", "W3", "W4"].into_iter().zip(speeds_rad_s) {
-                    values.push((name, v));
-                }
-            }
+        let [t1, t2] = self.joint_torques_nm();
+        let (m1, m2, m3) = ("joint torque Tm1", "joint torque Tm2", "thrust");
+        // Six values at every level, checked in this order, with no allocation: this runs at
+        // every controller step.
+        let values: [(&'static str, f64); 6] = match *self {
+            Command::RotorSpeeds {
+                speeds_rad_s: [w1, w2, w3, w4],
+                ..
+            } => [
+                (m1, t1),
+                (m2, t2),
+                ("W1", w1),
+                ("W2", w2),
+                ("W3", w3),
+                ("W4", w4),
+            ],
             Command::ThrustMoments {
                 thrust_n,
-                moments_nm,
+                moments_nm: [a, b, c],
                 ..
-            } => {
-                values.push(("thrust", thrust_n));
-                for (name, v) in ["moment tau_a1", "moment tau_a2", "moment tau_a3"]
-                    .into_iter()
-                    .zip(moments_nm)
-                {
-                    values.push((name, v));
-                }
-            }
+            } => [
+                (m1, t1),
+                (m2, t2),
+                (m3, thrust_n),
+                ("moment tau_a1", a),
+                ("moment tau_a2", b),
+                ("moment tau_a3", c),
+            ],
             Command::ThrustAttitude {
                 thrust_n,
-                attitude_rad,
+                attitude_rad: [a, b, c],
                 ..
-            } => {
-                values.push(("thrust", thrust_n));
-                for (name, v) in ["desired roll", "desired pitch", "desired yaw"]
-                    .into_iter()
-                    .zip(attitude_rad)
-                {
-                    values.push((name, v));
-                }
-            }
-        }
+            } => [
+                (m1, t1),
+                (m2, t2),
+                (m3, thrust_n),
+                ("desired roll", a),
+                ("desired pitch", b),
+                ("desired yaw", c),
+            ],
+        };
         values.into_iter().find(|&(_, v)| bad(v))
     }
 }
