@@ -44,7 +44,7 @@ impl QmsApp {
         }
         if !self.session.comparing() {
             let mut kind = self.session.focused().kind;
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for k in ControllerKind::all() {
                     let r = ui.radio_value(&mut kind, k, label(k));
                     self.widgets
@@ -57,7 +57,7 @@ impl QmsApp {
             return;
         }
         let flying: Vec<ControllerKind> = self.session.vehicles.iter().map(|v| v.kind).collect();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             for k in ControllerKind::all() {
                 let mut on = flying.contains(&k);
                 let r = ui.checkbox(&mut on, RichText::new(label(k)).color(colour32(k)));
@@ -73,7 +73,7 @@ impl QmsApp {
                 }
             }
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("editing");
             let mut focus = self.session.focus;
             for (i, v) in self.session.vehicles.iter().enumerate() {
