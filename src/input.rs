@@ -38,6 +38,25 @@ impl fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// A problem that is not one field's (a message only).
+impl From<String> for InputError {
+    fn from(message: String) -> InputError {
+        InputError {
+            file: None,
+            line: None,
+            field: None,
+            message,
+        }
+    }
+}
+
+/// The message a user reads (the session's setters answer with one).
+impl From<InputError> for String {
+    fn from(e: InputError) -> String {
+        e.to_string()
+    }
+}
+
 impl InputError {
     /// A problem with a field (its dotted path, e.g. `arm.link1_length_m` or
     /// `waypoints[2].end_s`), before the file and the line are known.

@@ -368,15 +368,43 @@ fn a_recording_out_of_range_is_refused_with_the_entry_and_the_field() {
     if let qms::interactive::Input::RicGain { value, .. } = &mut rec.journal[i].input {
         *value = -1.0;
     }
-    let e = rec.replay().unwrap_err().to_string();
+    let err = rec.replay().unwrap_err();
+    let e = err.to_string();
     assert!(
         e.contains(&format!("journal entry {}", i + 1)) && e.contains("kp"),
         "{e}"
     );
+    // The one validation error: the field is the entry's (0-based, as in the JSON).
+    match &err {
+        RecordingError::Invalid(input) => assert_eq!(input.field_path(), format!("journal[{i}]")),
+        other => panic!("{other:?}"),
+    }
     let mut rec = Recording::of(&live, 100, None);
     rec.end_step = 10_000_000;
-    let e = rec.replay().unwrap_err().to_string();
+    let err = rec.replay().unwrap_err();
+    let e = err.to_string();
     assert!(e.contains("at most 3600 s"), "{e}");
+    match &err {
+        RecordingError::Invalid(input) => assert_eq!(input.field_path(), "end_step"),
+        other => panic!("{other:?}"),
+    }
+    // A live setting out of range names its field too.
+    let mut rec = Recording::of(&live, 100, None);
+    rec.journal.push(qms::interactive::Entry {
+        step: rec.end_step,
+        input: qms::interactive::Input::Delay { ms: 500.0 },
+    });
+    let err = rec.replay().unwrap_err();
+    match &err {
+        RecordingError::Invalid(input) => {
+            assert_eq!(
+                input.field_path(),
+                format!("journal[{}].delay_ms", rec.journal.len() - 1)
+            );
+            assert!(input.message.contains("[0, 200] ms, got 500"), "{input}");
+        }
+        other => panic!("{other:?}"),
+    }
     let mut rec = Recording::of(&live, 100, None);
     rec.journal.swap(0, 3);
     let e = rec.replay().unwrap_err().to_string();

@@ -395,184 +395,40 @@ fn finite_in(v: f64, lo: f64, hi: f64) -> bool {
 
 impl DisturbancesFile {
     /// Check everything against a run of `duration_s` and build the system stepping at
-    /// `dt_s`; the first problem otherwise.
+    /// `dt_s`; the first problem otherwise. One check per section, in the file's order.
     pub fn check(&self, duration_s: f64, dt_s: f64) -> Result<Disturbances, InputError> {
-        let err = |f: String, m: String| Err(InputError::field(f, m));
-        let mut config = WindConfig::default();
-        if let Some(w) = &self.wind {
-            if let Some(v) = w.mean_m_s.iter().find(|v| !finite_in(**v, -60.0, 60.0)) {
-                return err(
-                    "wind.mean_m_s".into(),
-                    format!("each component must be in [-60, 60] m/s, got {v}"),
-                );
-            }
-            config.mean_m_s = w.mean_m_s;
-            let level = match w.turbulence.as_deref() {
-                None | Some("none") => None,
-                Some(name) => match TurbulenceLevel::parse(name) {
-                    Some(l) => Some(l.wind20_m_s()),
-                    None => {
-                        return err(
-                            "wind.turbulence".into(),
-                            format!(
-                                "unknown level `{name}` (allowed: none, light, moderate, severe)"
-                            ),
-                        );
-                    }
-                },
-            };
-            if level.is_some() && w.wind20_m_s.is_some() {
-                return err(
-                    "wind.wind20_m_s".into(),
-                    "give either a turbulence level or wind20_m_s, not both".into(),
-                );
-            }
-            let wind20 = match w.wind20_m_s {
-                Some(v) if !finite_in(v, 0.0, 60.0) => {
-                    return err(
-                        "wind.wind20_m_s".into(),
-                        format!("must be in [0, 60] m/s, got {v}"),
-                    );
-                }
-                Some(v) => Some(v),
-                None => level,
-            };
-            let altitude = w.altitude_m.unwrap_or(3.048);
-            if !finite_in(altitude, 0.0, 304.8) {
-                return err(
-                    "wind.altitude_m".into(),
-                    format!("must be in [0, 304.8] m (the low-altitude form), got {altitude}"),
-                );
-            }
-            let [mx, my, _] = w.mean_m_s;
-            let advection = w
-                .advection_m_s
-                .unwrap_or_else(|| (mx * mx + my * my).sqrt().max(1.0));
-            if !finite_in(advection, 0.1, 100.0) {
-                return err(
-                    "wind.advection_m_s".into(),
-                    format!("must be in [0.1, 100] m/s, got {advection}"),
-                );
-            }
-            config.turbulence = wind20.map(|wind20_m_s| Turbulence {
-                wind20_m_s,
-                altitude_m: altitude,
-                advection_m_s: advection,
-                seed: w.seed,
-            });
-        }
+        let mut config = match &self.wind {
+            Some(w) => w.check()?,
+            None => WindConfig::default(),
+        };
         for (i, g) in self.gusts.iter().enumerate() {
-            g.check().map_err(|e| e.within(&format!("gusts[{i}]")))?;
-            if g.start_s > duration_s {
-                return err(
-                    format!("gusts[{i}].start_s"),
-                    format!(
-                        "must be within the run (<= {duration_s} s), got {}",
-                        g.start_s
-                    ),
-                );
-            }
+            check_gust(g, duration_s).map_err(|e| e.within(&format!("gusts[{i}]")))?;
         }
         config.gusts = self.gusts.clone();
         for (i, p) in self.pushes.iter().enumerate() {
-            if !finite_in(p.start_s, 0.0, duration_s) {
-                return err(
-                    format!("pushes[{i}].start_s"),
-                    format!("must be a time in [0, {duration_s}] s, got {}", p.start_s),
-                );
-            }
-            if !(p.duration_s.is_finite() && p.duration_s > 0.0 && p.duration_s <= 600.0) {
-                return err(
-                    format!("pushes[{i}].duration_s"),
-                    format!("must be in (0, 600] s, got {}", p.duration_s),
-                );
-            }
-            if let Some(v) = p.force_n.iter().find(|v| !finite_in(**v, -200.0, 200.0)) {
-                return err(
-                    format!("pushes[{i}].force_n"),
-                    format!("each component must be in [-200, 200] N, got {v}"),
-                );
-            }
-            if let Some(v) = p.moment_nm.iter().find(|v| !finite_in(**v, -20.0, 20.0)) {
-                return err(
-                    format!("pushes[{i}].moment_nm"),
-                    format!("each component must be in [-20, 20] N m, got {v}"),
-                );
-            }
-            if p.at == PushPoint::EndEffector && p.moment_nm != [0.0; 3] {
-                return err(
-                    format!("pushes[{i}].moment_nm"),
-                    "a push at the end effector is a force only (a moment acts on the body: \
-                     at = \"body\")"
-                        .into(),
-                );
-            }
+            check_push(p, duration_s).map_err(|e| e.within(&format!("pushes[{i}]")))?;
         }
         for (i, f) in self.faults.iter().enumerate() {
             f.check(duration_s)
                 .map_err(|e| e.within(&format!("faults[{i}]")))?;
         }
-        let delay_steps = match self.delay_ms {
-            None => 0,
-            Some(ms) => {
-                if !finite_in(ms, 0.0, 1000.0) {
-                    return err(
-                        "delay_ms".into(),
-                        format!("must be in [0, 1000] ms, got {ms}"),
-                    );
-                }
-                let steps = (ms * 1e-3 / dt_s).round();
-                if (steps * dt_s * 1e3 - ms).abs() > 1e-9 * ms.max(1.0) {
-                    return err(
-                        "delay_ms".into(),
-                        format!(
-                            "must be a whole number of plant steps ({} ms), got {ms}",
-                            dt_s * 1e3
-                        ),
-                    );
-                }
-                steps as usize
+        let delay_steps = check_delay(self.delay_ms, dt_s)?;
+        let sensors = match &self.noise {
+            None if delay_steps == 0 => None,
+            None => Some(Sensors::new(
+                NoiseLevels::NONE,
+                Biases::default(),
+                delay_steps,
+                dt_s,
+                0,
+            )),
+            Some(n) => {
+                let (levels, bias) = n.check()?;
+                Some(Sensors::new(levels, bias, delay_steps, dt_s, n.seed))
             }
         };
-        let (noise, bias, seed) = match &self.noise {
-            None => (NoiseLevels::NONE, Biases::default(), 0),
-            Some(n) => (n.levels()?, n.bias, n.seed),
-        };
-        for (name, values, limit) in [
-            ("position_m", &bias.position_m[..], 1.0),
-            ("attitude_rad", &bias.attitude_rad[..], 0.5),
-            ("joint_rad", &bias.joint_rad[..], 0.5),
-        ] {
-            if let Some(v) = values.iter().find(|v| !finite_in(**v, -limit, limit)) {
-                return err(
-                    format!("noise.bias.{name}"),
-                    format!("each component must be in [-{limit}, {limit}], got {v}"),
-                );
-            }
-        }
-        let sensors = (self.noise.is_some() || delay_steps > 0)
-            .then(|| Sensors::new(noise, bias, delay_steps, dt_s, seed));
         let uncertainty = self.uncertainty.unwrap_or_default();
-        if !finite_in(uncertainty.controller_payload_kg, 0.0, 2.0) {
-            return err(
-                "uncertainty.controller_payload_kg".into(),
-                format!(
-                    "must be in [0, 2] kg, got {}",
-                    uncertainty.controller_payload_kg
-                ),
-            );
-        }
-        for (name, v) in [
-            ("mass_scale", uncertainty.mass_scale),
-            ("inertia_scale", uncertainty.inertia_scale),
-        ] {
-            if !finite_in(v, 0.25, 4.0) {
-                return err(
-                    format!("uncertainty.{name}"),
-                    format!("must be in [0.25, 4], got {v}"),
-                );
-            }
-        }
+        uncertainty.check()?;
         Ok(Disturbances {
             wind: WindField::new(config, dt_s),
             pushes: self.pushes.clone(),
@@ -583,7 +439,192 @@ impl DisturbancesFile {
     }
 }
 
+impl WindFile {
+    /// The wind's configuration (no gusts yet), or the first field out of range.
+    fn check(&self) -> Result<WindConfig, InputError> {
+        let err = |f: &str, m: String| Err(InputError::field(format!("wind.{f}"), m));
+        if let Some(v) = self.mean_m_s.iter().find(|v| !finite_in(**v, -60.0, 60.0)) {
+            return err(
+                "mean_m_s",
+                format!("each component must be in [-60, 60] m/s, got {v}"),
+            );
+        }
+        let level = match self.turbulence.as_deref() {
+            None | Some("none") => None,
+            Some(name) => match TurbulenceLevel::parse(name) {
+                Some(l) => Some(l.wind20_m_s()),
+                None => {
+                    return err(
+                        "turbulence",
+                        format!("unknown level `{name}` (allowed: none, light, moderate, severe)"),
+                    );
+                }
+            },
+        };
+        if level.is_some() && self.wind20_m_s.is_some() {
+            return err(
+                "wind20_m_s",
+                "give either a turbulence level or wind20_m_s, not both".into(),
+            );
+        }
+        let wind20 = match self.wind20_m_s {
+            Some(v) if !finite_in(v, 0.0, 60.0) => {
+                return err("wind20_m_s", format!("must be in [0, 60] m/s, got {v}"));
+            }
+            Some(v) => Some(v),
+            None => level,
+        };
+        let altitude = self.altitude_m.unwrap_or(3.048);
+        if !finite_in(altitude, 0.0, 304.8) {
+            return err(
+                "altitude_m",
+                format!("must be in [0, 304.8] m (the low-altitude form), got {altitude}"),
+            );
+        }
+        let [mx, my, _] = self.mean_m_s;
+        let advection = self
+            .advection_m_s
+            .unwrap_or_else(|| (mx * mx + my * my).sqrt().max(1.0));
+        if !finite_in(advection, 0.1, 100.0) {
+            return err(
+                "advection_m_s",
+                format!("must be in [0.1, 100] m/s, got {advection}"),
+            );
+        }
+        Ok(WindConfig {
+            mean_m_s: self.mean_m_s,
+            turbulence: wind20.map(|wind20_m_s| Turbulence {
+                wind20_m_s,
+                altitude_m: altitude,
+                advection_m_s: advection,
+                seed: self.seed,
+            }),
+            ..WindConfig::default()
+        })
+    }
+}
+
+/// A gust's own ranges, and its start within the run (fields relative to the gust).
+fn check_gust(g: &Gust, duration_s: f64) -> Result<(), InputError> {
+    g.check()?;
+    if g.start_s > duration_s {
+        return Err(InputError::field(
+            "start_s",
+            format!(
+                "must be within the run (<= {duration_s} s), got {}",
+                g.start_s
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// A push's ranges within a run of `duration_s` (fields relative to the push).
+fn check_push(p: &Push, duration_s: f64) -> Result<(), InputError> {
+    let err = |f: &str, m: String| Err(InputError::field(f, m));
+    if !finite_in(p.start_s, 0.0, duration_s) {
+        return err(
+            "start_s",
+            format!("must be a time in [0, {duration_s}] s, got {}", p.start_s),
+        );
+    }
+    if !(p.duration_s.is_finite() && p.duration_s > 0.0 && p.duration_s <= 600.0) {
+        return err(
+            "duration_s",
+            format!("must be in (0, 600] s, got {}", p.duration_s),
+        );
+    }
+    if let Some(v) = p.force_n.iter().find(|v| !finite_in(**v, -200.0, 200.0)) {
+        return err(
+            "force_n",
+            format!("each component must be in [-200, 200] N, got {v}"),
+        );
+    }
+    if let Some(v) = p.moment_nm.iter().find(|v| !finite_in(**v, -20.0, 20.0)) {
+        return err(
+            "moment_nm",
+            format!("each component must be in [-20, 20] N m, got {v}"),
+        );
+    }
+    if p.at == PushPoint::EndEffector && p.moment_nm != [0.0; 3] {
+        return err(
+            "moment_nm",
+            "a push at the end effector is a force only (a moment acts on the body: \
+             at = \"body\")"
+                .into(),
+        );
+    }
+    Ok(())
+}
+
+/// The measurement delay as a whole number of plant steps of `dt_s` (none: 0).
+fn check_delay(delay_ms: Option<f64>, dt_s: f64) -> Result<usize, InputError> {
+    let Some(ms) = delay_ms else {
+        return Ok(0);
+    };
+    if !finite_in(ms, 0.0, 1000.0) {
+        return Err(InputError::field(
+            "delay_ms",
+            format!("must be in [0, 1000] ms, got {ms}"),
+        ));
+    }
+    let steps = (ms * 1e-3 / dt_s).round();
+    if (steps * dt_s * 1e3 - ms).abs() > 1e-9 * ms.max(1.0) {
+        return Err(InputError::field(
+            "delay_ms",
+            format!(
+                "must be a whole number of plant steps ({} ms), got {ms}",
+                dt_s * 1e3
+            ),
+        ));
+    }
+    Ok(steps as usize)
+}
+
+impl Uncertainty {
+    /// The ranges: the told payload in [0, 2] kg, each scale in [0.25, 4].
+    fn check(&self) -> Result<(), InputError> {
+        if !finite_in(self.controller_payload_kg, 0.0, 2.0) {
+            return Err(InputError::field(
+                "uncertainty.controller_payload_kg",
+                format!("must be in [0, 2] kg, got {}", self.controller_payload_kg),
+            ));
+        }
+        for (name, v) in [
+            ("mass_scale", self.mass_scale),
+            ("inertia_scale", self.inertia_scale),
+        ] {
+            if !finite_in(v, 0.25, 4.0) {
+                return Err(InputError::field(
+                    format!("uncertainty.{name}"),
+                    format!("must be in [0.25, 4], got {v}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl NoiseFile {
+    /// The levels ([`NoiseFile::levels`]) and the biases, each bias within its range.
+    fn check(&self) -> Result<(NoiseLevels, Biases), InputError> {
+        let levels = self.levels()?;
+        let bias = self.bias;
+        for (name, values, limit) in [
+            ("position_m", &bias.position_m[..], 1.0),
+            ("attitude_rad", &bias.attitude_rad[..], 0.5),
+            ("joint_rad", &bias.joint_rad[..], 0.5),
+        ] {
+            if let Some(v) = values.iter().find(|v| !finite_in(**v, -limit, limit)) {
+                return Err(InputError::field(
+                    format!("noise.bias.{name}"),
+                    format!("each component must be in [-{limit}, {limit}], got {v}"),
+                ));
+            }
+        }
+        Ok((levels, bias))
+    }
+
     /// The levels: the preset (`mocap` unless given or unless every level is given), each
     /// given level instead of the preset's, times the scale; or the problem.
     pub fn levels(&self) -> Result<NoiseLevels, InputError> {

@@ -5,6 +5,7 @@
 //! step) gives the recorded run bit for bit.
 
 use super::Timeline;
+use crate::input::InputError;
 use crate::interactive::{Entry, Input, Session, replay};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -69,7 +70,7 @@ pub struct Recording {
 pub enum RecordingError {
     /// Not JSON, or not a recording's fields.
     #[error("{0}")]
-    Format(String),
+    Format(InputError),
     /// Another version.
     #[error(
         "this recording is of format version {found}; this QMS opens version {RECORDING_VERSION} only"
@@ -80,10 +81,10 @@ pub enum RecordingError {
     },
     /// The scenario does not load.
     #[error("the recording's scenario: {0}")]
-    Scenario(String),
-    /// An input or a number out of range.
+    Scenario(InputError),
+    /// An input or a number out of range (the field: `end_step`, `journal[3]`, `view`, ...).
     #[error("{0}")]
-    Invalid(String),
+    Invalid(InputError),
 }
 
 fn builtin(name: &str) -> Option<Scenario> {
@@ -126,62 +127,75 @@ impl Recording {
     /// unknown fields); errors name the line and column. Only the format is checked here;
     /// [`Recording::replay`] checks the rest.
     pub fn from_json(bytes: &[u8]) -> Result<Recording, RecordingError> {
-        let value: serde_json::Value = serde_json::from_slice(bytes)
-            .map_err(|e| RecordingError::Format(format!("not a QMS recording (not JSON: {e})")))?;
+        let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| {
+            RecordingError::Format(format!("not a QMS recording (not JSON: {e})").into())
+        })?;
         match value.get("qms_recording").map(serde_json::Value::as_u64) {
             None => {
                 return Err(RecordingError::Format(
-                    "not a QMS recording (no `qms_recording` version field)".into(),
+                    "not a QMS recording (no `qms_recording` version field)"
+                        .to_owned()
+                        .into(),
                 ));
             }
             Some(Some(v)) if v == u64::from(RECORDING_VERSION) => {}
             Some(Some(found)) => return Err(RecordingError::Version { found }),
             Some(None) => {
-                return Err(RecordingError::Format(
-                    "`qms_recording` must be a whole number (the format's version)".into(),
-                ));
+                return Err(RecordingError::Format(InputError::field(
+                    "qms_recording",
+                    "must be a whole number (the format's version)",
+                )));
             }
         }
         serde_json::from_slice(bytes)
-            .map_err(|e| RecordingError::Format(format!("the recording's fields: {e}")))
+            .map_err(|e| RecordingError::Format(format!("the recording's fields: {e}").into()))
     }
 
     /// The scenario it runs.
     pub fn scenario(&self) -> Result<Scenario, RecordingError> {
         match &self.scenario {
             ScenarioSource::Builtin(name) => builtin(name).ok_or_else(|| {
-                RecordingError::Scenario(format!(
-                    "no built-in scenario is called `{name}` (there is `paper`)"
+                RecordingError::Scenario(InputError::field(
+                    "scenario.builtin",
+                    format!("no built-in scenario is called `{name}` (there is `paper`)"),
                 ))
             }),
-            ScenarioSource::Toml(text) => Scenario::from_toml_str(text, None)
-                .map_err(|e| RecordingError::Scenario(e.to_string())),
+            ScenarioSource::Toml(text) => {
+                Scenario::from_toml_str(text, None).map_err(RecordingError::Scenario)
+            }
         }
     }
 
     /// Everything but the replay itself: the steps in order and in range, every input's
     /// numbers finite and in the ranges the session accepts.
     pub fn check(&self, plant_dt_s: f64) -> Result<(), RecordingError> {
-        let invalid = |m: String| Err(RecordingError::Invalid(m));
+        let invalid =
+            |field: &str, m: String| Err(RecordingError::Invalid(InputError::field(field, m)));
         let longest = (MAX_RECORDING_S / plant_dt_s).round() as u64;
         if self.end_step > longest {
-            return invalid(format!(
-                "end_step {} is {:.0} s of simulated time; at most {MAX_RECORDING_S:.0} s can be opened",
-                self.end_step,
-                self.end_step as f64 * plant_dt_s
-            ));
+            return invalid(
+                "end_step",
+                format!(
+                    "{} steps is {:.0} s of simulated time; at most {MAX_RECORDING_S:.0} s can be opened",
+                    self.end_step,
+                    self.end_step as f64 * plant_dt_s
+                ),
+            );
         }
         if self.at_step > self.end_step {
-            return invalid(format!(
-                "at_step {} is after end_step {}",
-                self.at_step, self.end_step
-            ));
+            return invalid(
+                "at_step",
+                format!(
+                    "step {} is after the end (end_step {})",
+                    self.at_step, self.end_step
+                ),
+            );
         }
         if self.journal.len() > MAX_ENTRIES {
-            return invalid(format!(
-                "the journal has {} entries; at most {MAX_ENTRIES}",
-                self.journal.len()
-            ));
+            return invalid(
+                "journal",
+                format!("{} entries; at most {MAX_ENTRIES}", self.journal.len()),
+            );
         }
         let mut previous = 0;
         for (i, e) in self.journal.iter().enumerate() {
@@ -192,14 +206,18 @@ impl Recording {
                 e.input.label()
             );
             if e.step < previous || e.step > self.end_step {
-                return invalid(format!(
-                    "{at}: steps must not decrease and stay within 0..={}",
-                    self.end_step
-                ));
+                return invalid(
+                    &format!("journal[{i}].step"),
+                    format!(
+                        "{at}: steps must not decrease and stay within 0..={}",
+                        self.end_step
+                    ),
+                );
             }
             previous = e.step;
-            if let Err(m) = check_input(&e.input) {
-                return invalid(format!("{at}: {m}"));
+            if let Err(mut m) = check_input(&e.input) {
+                m.message = format!("{at}: {}", m.message);
+                return Err(RecordingError::Invalid(m.within(&format!("journal[{i}]"))));
             }
         }
         if let Some(v) = &self.view {
@@ -209,7 +227,8 @@ impl Recording {
                 .chain([&v.yaw_rad, &v.pitch_rad, &v.distance_m]);
             if all.clone().any(|x| !x.is_finite()) || v.distance_m <= 0.0 {
                 return invalid(
-                    "view: the camera's numbers must be finite, its distance positive".into(),
+                    "view",
+                    "the camera's numbers must be finite, its distance positive".into(),
                 );
             }
         }
@@ -238,17 +257,20 @@ impl Recording {
         // Inputs after every vehicle stopped still apply (a place after a crash, ...).
         replay(&mut session, &self.journal, next, self.end_step);
         if session.steps() != self.end_step {
-            return Err(RecordingError::Invalid(format!(
-                "the run stopped at step {} ({}) before the recording's end_step {}",
-                session.steps(),
-                session
-                    .focused()
-                    .state
-                    .plant
-                    .status
-                    .reason()
-                    .unwrap_or("no vehicle flies"),
-                self.end_step
+            return Err(RecordingError::Invalid(InputError::field(
+                "end_step",
+                format!(
+                    "the run stopped at step {} ({}) before the recording's end_step {}",
+                    session.steps(),
+                    session
+                        .focused()
+                        .state
+                        .plant
+                        .status
+                        .reason()
+                        .unwrap_or("no vehicle flies"),
+                    self.end_step
+                ),
             )));
         }
         Ok((session, timeline))
@@ -306,14 +328,14 @@ impl RunSamples {
         }
         let bytes = csv
             .finish()
-            .map_err(|e| RecordingError::Invalid(format!("writing the CSV: {e}")))?;
+            .map_err(|e| RecordingError::Invalid(format!("writing the CSV: {e}").into()))?;
         Ok(String::from_utf8(bytes).expect("the CSV writer writes UTF-8"))
     }
 }
 
 /// An input's numbers within what the session accepts (the session checks them again when
 /// they are applied).
-fn check_input(input: &Input) -> Result<(), String> {
+fn check_input(input: &Input) -> Result<(), InputError> {
     use crate::control::{CHANNELS, FmrlcGains, RicGains, check_gain};
     use crate::interactive::limits;
     let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
@@ -325,33 +347,47 @@ fn check_input(input: &Input) -> Result<(), String> {
             duration_s,
         } => {
             if !(finite(position_m) && finite(gripper_rpy_rad) && finite(q_goal)) {
-                return Err("the target's numbers must be finite".into());
+                return Err(InputError::field(
+                    "fly_to",
+                    "the target's numbers must be finite",
+                ));
             }
             if q_goal.iter().any(|x| x.abs() > 1e3) {
-                return Err("the goal's coordinates must be within 1000 m (rad)".into());
+                return Err(InputError::field(
+                    "fly_to.q_goal",
+                    "the goal's coordinates must be within 1000 m (rad)",
+                ));
             }
             if !(duration_s.is_finite() && (0.5..=60.0).contains(duration_s)) {
-                return Err(format!(
-                    "duration_s must be in [0.5, 60] s, got {duration_s}"
+                return Err(InputError::field(
+                    "fly_to.duration_s",
+                    format!("must be in [0.5, 60] s, got {duration_s}"),
                 ));
             }
         }
         Input::Pick { tolerance_m }
             if !(tolerance_m.is_finite() && (0.0..=10.0).contains(tolerance_m)) =>
         {
-            return Err(format!(
-                "tolerance_m must be in [0, 10] m, got {tolerance_m}"
+            return Err(InputError::field(
+                "pick.tolerance_m",
+                format!("must be in [0, 10] m, got {tolerance_m}"),
             ));
         }
         Input::PayloadMass { mass_kg } => limits::payload_mass(*mass_kg)?,
         Input::Mixer { model: Some(m) } => limits::mixer(m)?,
         Input::Compare { kinds } if kinds.is_empty() => {
-            return Err("compare: choose at least one controller".into());
+            return Err(InputError::field(
+                "compare.kinds",
+                "choose at least one controller",
+            ));
         }
         Input::Focus { vehicle } if *vehicle >= crate::control::ControllerKind::all().len() => {
-            return Err(format!(
-                "vehicle must be in 0..{} (one per controller), got {vehicle}",
-                crate::control::ControllerKind::all().len()
+            return Err(InputError::field(
+                "focus.vehicle",
+                format!(
+                    "must be in 0..{} (one per controller), got {vehicle}",
+                    crate::control::ControllerKind::all().len()
+                ),
             ));
         }
         Input::BaselineGain {
@@ -360,7 +396,10 @@ fn check_input(input: &Input) -> Result<(), String> {
             value,
         } => crate::control::check_baseline_gain(*controller, name, *value)?,
         Input::DeclaredGain { name, value, .. } if !value.is_finite() => {
-            return Err(format!("{name}: must be a finite number, got {value}"));
+            return Err(InputError::field(
+                format!("gain.{name}"),
+                format!("must be a finite number, got {value}"),
+            ));
         }
         Input::RicGain {
             channel,
@@ -371,7 +410,8 @@ fn check_input(input: &Input) -> Result<(), String> {
                 return Err(format!(
                     "RIC gain `{name}` of channel {channel}: the channel must be 0..8, the name one of {}",
                     RicGains::NAMES.join(", ")
-                ));
+                )
+                .into());
             }
             check_gain(*channel, name, *value, RicGains::must_be_positive(name))?;
         }
@@ -384,12 +424,16 @@ fn check_input(input: &Input) -> Result<(), String> {
                 return Err(format!(
                     "FMRLC gain `{name}` of channel {channel}: the channel must be 0..8, the name one of {}",
                     FmrlcGains::NAMES.join(", ")
-                ));
+                )
+                .into());
             }
             check_gain(*channel, name, *value, FmrlcGains::must_be_positive(name))?;
         }
         Input::Push { anchor_world_m, .. } if !finite(anchor_world_m) => {
-            return Err("the push's anchor must be finite".into());
+            return Err(InputError::field(
+                "push.anchor_world_m",
+                "the push's anchor must be finite",
+            ));
         }
         // The session's own ranges.
         Input::Wind { mean_m_s } => limits::wind(mean_m_s)?,
