@@ -69,6 +69,17 @@ fn scrubbing_shows_an_earlier_instant_and_resume_continues_from_it() {
     let state = a.state_json();
     assert_eq!(state["timeline"]["reviewing"], true);
     assert_eq!(state["timeline"]["shown_step"], shown);
+    // The status line says a past instant is shown, not "flying".
+    h.step();
+    let status = format!("reviewing t = {:.2} s", h.state().session.time_s());
+    assert!(
+        h.query_by_label_contains(&status).is_some(),
+        "the status line shows `{status}`"
+    );
+    assert!(
+        h.query_by_label("flying").is_none(),
+        "no \"flying\" while reviewing"
+    );
     // The panels that would change the shown instant are disabled: pick does nothing.
     let inputs = h.state().session.journal().len();
     h.get_by_label("pick (P)").click();
@@ -100,6 +111,8 @@ fn scrubbing_shows_an_earlier_instant_and_resume_continues_from_it() {
         a.session.focused().history.samples.len() > 100,
         "the plots' history was rebuilt"
     );
+    h.step();
+    assert!(h.query_by_label("flying").is_some(), "live again: flying");
 }
 
 #[test]
@@ -108,6 +121,9 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     // Look at an earlier instant, then copy the link there.
     let bar = h.state().widgets["timeline/bar"];
     click_at(&mut h, bar.lerp_inside(eframe::egui::vec2(0.6, 0.5)));
+    // A camera of the user's own, not the start-up framing.
+    h.state_mut().camera.yaw_rad += 0.5;
+    h.state_mut().camera.distance_m *= 1.3;
     h.get_by_label("copy link").click();
     h.step();
     let a = h.state();
@@ -130,6 +146,17 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     assert_eq!(world(&b.session), world(&a.session));
     assert_eq!(world(b.live()), world(a.live()));
     assert_eq!(b.camera, a.camera);
+    // Opened before the first frame (a page started from a link): the link's camera, not
+    // the start-up framing.
+    let mut opened = app();
+    opened.open_link(&url).unwrap();
+    let mut fresh = harness(opened);
+    fresh.run();
+    assert_eq!(
+        fresh.state().camera,
+        a.camera,
+        "the link's camera at start-up"
+    );
 
     // Headless: the same CSV as the app's export of the run.
     let dir = std::env::temp_dir().join(format!("qms-link-{}", std::process::id()));

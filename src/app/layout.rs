@@ -119,6 +119,7 @@ impl QmsApp {
 
     /// The status line at the bottom, handed what it reads and acts on.
     fn status_bar(&mut self, ui: &mut egui::Ui) {
+        let live_time_s = self.review.as_ref().map(|r| r.live.time_s());
         egui::Panel::bottom("status").show(ui, |ui| {
             status::status_line(
                 ui,
@@ -126,6 +127,7 @@ impl QmsApp {
                 &mut self.session,
                 &mut self.widgets,
                 &mut self.guide_open,
+                live_time_s,
             )
         });
     }

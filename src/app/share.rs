@@ -70,6 +70,8 @@ impl QmsApp {
             self.camera.pitch_rad = v.pitch_rad;
             self.camera.distance_m = v.distance_m;
             self.follow = v.follow;
+            // The recorded camera, not the start-up framing of the first frame.
+            self.frame_pending = false;
         }
         self.session.message = format!(
             "opened a recorded run of {:.2} s at t = {:.2} s",

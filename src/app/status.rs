@@ -41,6 +41,7 @@ pub(super) fn status_line(
     session: &mut Session,
     widgets: &mut Widgets,
     guide_open: &mut bool,
+    live_time_s: Option<f64>,
 ) {
     ui.horizontal_wrapped(|ui| {
         let help = ui
@@ -109,9 +110,22 @@ pub(super) fn status_line(
             SimStatus::Diverged { time_s, reason } => Some(("DIVERGED", *time_s, reason.clone())),
         };
         match stopped {
-            None => {
-                ui.label(RichText::new("flying").color(Color32::from_rgb(20, 140, 60)));
-            }
+            None => match live_time_s {
+                // A past instant is shown: say so, with where the live run is.
+                Some(live_s) => {
+                    ui.label(
+                        RichText::new(format!(
+                            "reviewing t = {:.2} s (the live run is at {live_s:.2} s)",
+                            session.time_s()
+                        ))
+                        .color(Color32::from_rgb(40, 90, 200))
+                        .strong(),
+                    );
+                }
+                None => {
+                    ui.label(RichText::new("flying").color(Color32::from_rgb(20, 140, 60)));
+                }
+            },
             Some((what, time_s, reason)) => {
                 ui.label(
                     RichText::new(format!("{what} at {time_s:.2} s: {reason}"))
