@@ -634,6 +634,7 @@ fn the_robustness_window_runs_a_sweep_plots_it_and_loads_a_run() {
         p.range = [0.0, 0.4, 0.2];
         p.duration_s = 12.0;
     }
+    h.run();
     h.get_by_label("run sweep").click();
     h.run();
     assert!(h.state().robustness.live.is_none());
@@ -641,6 +642,12 @@ fn the_robustness_window_runs_a_sweep_plots_it_and_loads_a_run() {
     assert!(msg.contains("within the run"), "{msg}");
     assert!(h.query_by_label_contains("within the run").is_some());
     h.state_mut().robustness.duration_s = 0.0;
+    h.run();
+    assert!(
+        h.query_by_label_contains("0: the scenario's length")
+            .is_some(),
+        "a length of 0 says what it means"
+    );
     h.get_by_label("run sweep").click();
     h.step();
     assert!(h.state().robustness.live.is_some());

@@ -185,6 +185,7 @@ impl QmsApp {
 
     fn robustness_ui(&mut self, ui: &mut egui::Ui) {
         let running = self.robustness.running();
+        let scenario_s = self.session.scenario.file.duration_s;
         let p = &mut self.robustness;
         ui.add_enabled_ui(!running, |ui| {
             ui.horizontal_wrapped(|ui| {
@@ -229,6 +230,9 @@ impl QmsApp {
                 ui.add(egui::DragValue::new(&mut p.duration_s).range(0.0..=600.0))
                     .labelled_by(label.id)
                     .on_hover_text("each run's length, s (0: the scenario's)");
+                if p.duration_s == 0.0 {
+                    ui.label(format!("0: the scenario's length, {scenario_s} s"));
+                }
             });
         });
         ui.horizontal_wrapped(|ui| {
