@@ -39,6 +39,37 @@ fn no_files_json_prints_metrics_for_every_controller() {
 }
 
 #[test]
+fn a_run_that_stops_early_says_who_what_when_and_why_in_words() {
+    // Rotor 1 lost at 0.5 s: the vehicle falls and the gripper hits the ground.
+    let (ok, _, stderr) = qms(&[
+        "run",
+        &paper(),
+        "--controller",
+        "ric",
+        "--fault",
+        "1:0@0.5",
+        "--no-files",
+    ]);
+    assert!(ok, "a stopped run is a result, not an error: {stderr}");
+    let line = stderr
+        .lines()
+        .find(|l| l.starts_with("qms: RIC crashed at "))
+        .unwrap_or_else(|| panic!("no crash line in: {stderr}"));
+    // "qms: RIC crashed at 0.913 s: the gripper touched the ground ...": three decimals, no
+    // debug dump.
+    let time = line["qms: RIC crashed at ".len()..]
+        .split(' ')
+        .next()
+        .unwrap();
+    assert_eq!(time.split('.').nth(1).map(str::len), Some(3), "{line}");
+    assert!(line.contains("s: the "), "{line}");
+    assert!(
+        !line.contains("Crashed {") && !line.contains("time_s"),
+        "{line}"
+    );
+}
+
+#[test]
 fn a_run_writes_csv_figures_and_metrics() {
     let dir = std::env::temp_dir().join(format!("qms-run-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -245,6 +276,14 @@ fn qms_link_prints_a_link_that_qms_run_link_replays_and_bad_links_are_refused() 
         paper_rows == link_rows,
         "the link's run is not the paper run"
     );
+    // `--json` changes no run: the same replay, said as one JSON object.
+    let (ok, out, err) = qms(&["run", "--link", link, "--no-files", "--json"]);
+    assert!(ok, "{err}");
+    let said: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    assert_eq!(said["at_step"], 15_000, "{said}");
+    assert_eq!(said["rows"], 750, "{said}");
+    assert_eq!(said["controller"], "ric", "{said}");
+    assert_eq!(said["status"]["status"], "running", "{said}");
     // Refused, each with what is wrong, and nothing written.
     let (ok, _, err) = qms(&["run", "--link", &link[..link.len() - 9], "--no-files"]);
     assert!(!ok && err.contains("damaged"), "{err}");

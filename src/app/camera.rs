@@ -63,6 +63,9 @@ impl Ray {
     }
 }
 
+/// How low the eye may go: orbiting and zooming keep it this far above the ground, m.
+pub const MIN_EYE_HEIGHT_M: f64 = 0.05;
+
 impl OrbitCamera {
     /// The unit direction the camera looks along, world.
     pub fn forward(&self) -> Vector3<f64> {
@@ -135,6 +138,17 @@ impl OrbitCamera {
     pub fn orbit(&mut self, dx: f64, dy: f64) {
         self.yaw_rad -= dx * 0.008;
         self.pitch_rad = (self.pitch_rad + dy * 0.008).clamp(-1.45, 1.45);
+        self.keep_above_ground();
+    }
+
+    /// The eye no lower than [`MIN_EYE_HEIGHT_M`] above the ground: the pitch raised as far as
+    /// needed (a view from below the target stays possible while the eye is above Z = 0).
+    fn keep_above_ground(&mut self) {
+        let lowest = ((MIN_EYE_HEIGHT_M - self.target[2]) / self.distance_m).clamp(-1.0, 1.0);
+        let min_pitch = lowest.asin().max(-1.45);
+        if self.pitch_rad < min_pitch {
+            self.pitch_rad = min_pitch.min(1.45);
+        }
     }
 
     /// Pan the target in the view plane by pointer motion (pixels) in a viewport `height`.
@@ -190,6 +204,7 @@ impl OrbitCamera {
     pub fn zoom(&mut self, factor: f64) {
         if factor.is_finite() && factor > 0.0 {
             self.distance_m = (self.distance_m / factor).clamp(0.3, 60.0);
+            self.keep_above_ground();
         }
     }
 }
@@ -223,6 +238,32 @@ mod tests {
         // Nothing finite to frame: the camera stays.
         let cam = OrbitCamera::default();
         assert_eq!(cam.framing(&[[f64::NAN; 3]], 1.0), cam);
+    }
+
+    #[test]
+    fn orbiting_and_zooming_never_take_the_eye_below_the_ground() {
+        let mut cam = OrbitCamera::default();
+        // Drag far down: the pitch would reach -1.45 rad, the eye under the floor.
+        for _ in 0..100 {
+            cam.orbit(3.0, -40.0);
+            assert!(
+                cam.eye().z >= MIN_EYE_HEIGHT_M - 1e-9,
+                "{cam:?}: eye {}",
+                cam.eye()
+            );
+        }
+        assert!(
+            cam.pitch_rad < 0.0,
+            "a view from below the target stays possible"
+        );
+        // Zooming out from there keeps it above too.
+        for _ in 0..40 {
+            cam.zoom(0.8);
+            assert!(cam.eye().z >= MIN_EYE_HEIGHT_M - 1e-9, "{cam:?}");
+        }
+        // Up is not limited by the ground.
+        cam.orbit(0.0, 1e4);
+        assert_eq!(cam.pitch_rad, 1.45);
     }
 
     #[test]

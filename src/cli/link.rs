@@ -21,8 +21,8 @@ pub fn load(link_text: Option<&str>, file: Option<&Path>) -> Result<Recording, S
 }
 
 /// Replay `recording` to its instant and write `DIR/link.csv` and the figures (unless
-/// `no_files`); print what was done.
-pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), String> {
+/// `no_files`); print what was done, as text or (`json`) as one JSON object.
+pub fn run(recording: &Recording, out: &Path, no_files: bool, json: bool) -> Result<(), String> {
     // The whole recording replays (its end checked), then the run to its instant.
     recording.replay().map_err(|e| e.to_string())?;
     let run = recording.run_samples().map_err(|e| e.to_string())?;
@@ -30,34 +30,52 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
     let session = &run.session;
     let rows = csv.lines().count().saturating_sub(1);
     let dt = session.focused().sim.plant_dt_s;
-    println!(
-        "replayed {} input(s) of a {:.2} s run on {}; shown instant t = {:.2} s",
-        recording.journal.len(),
-        recording.end_step as f64 * dt,
-        match &recording.scenario {
-            ScenarioSource::Builtin(name) => format!("the built-in `{name}` scenario"),
-            ScenarioSource::Toml(_) => "the scenario in the recording".into(),
-        },
-        recording.at_step as f64 * dt
-    );
+    let scenario = match &recording.scenario {
+        ScenarioSource::Builtin(name) => format!("the built-in `{name}` scenario"),
+        ScenarioSource::Toml(_) => "the scenario in the recording".into(),
+    };
+    let mut said = serde_json::json!({
+        "inputs": recording.journal.len(),
+        "end_step": recording.end_step,
+        "at_step": recording.at_step,
+        "plant_dt_s": dt,
+        "scenario": scenario,
+        "controller": session.focused().kind.name(),
+        "status": session.focused().state.plant.status,
+        "rows": rows,
+    });
+    if !json {
+        println!(
+            "replayed {} input(s) of a {:.2} s run on {scenario}; shown instant t = {:.2} s",
+            recording.journal.len(),
+            recording.end_step as f64 * dt,
+            recording.at_step as f64 * dt
+        );
+    }
     if no_files {
+        if json {
+            println!("{said}");
+        }
         return Ok(());
     }
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("link.csv");
     crate::output::write_atomically(&path, csv.as_bytes())
         .map_err(|e| format!("{}: {e}", path.display()))?;
-    println!(
-        "wrote {} ({rows} rows, t = 0 to the shown instant)",
-        path.display()
-    );
+    said["csv"] = path.display().to_string().into();
+    if !json {
+        println!(
+            "wrote {} ({rows} rows, t = 0 to the shown instant)",
+            path.display()
+        );
+    }
     if run.samples.len() >= 2 {
         let name = format!(
             "{} (a recorded run, to t = {:.2} s)",
             session.scenario.file.name,
             recording.at_step as f64 * dt
         );
-        let said = crate::figures::write_sample_figures(
+        let figures = crate::figures::write_sample_figures(
             out,
             &name,
             session.focused().kind,
@@ -65,6 +83,13 @@ pub fn run(recording: &Recording, out: &Path, no_files: bool) -> Result<(), Stri
             &run.events,
             run.air,
         )?;
+        if json {
+            said["figures"] = figures.into();
+        } else {
+            println!("{figures}");
+        }
+    }
+    if json {
         println!("{said}");
     }
     Ok(())

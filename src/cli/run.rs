@@ -5,6 +5,7 @@
 use super::disturbance_flags::DisturbanceFlags;
 use super::link;
 use crate::control::ControllerKind;
+use crate::plant::SimStatus;
 use crate::scenario::{Scenario, ScenarioFile};
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
@@ -31,7 +32,8 @@ pub(super) struct RunArgs {
     /// Write nothing; print only the metrics summary.
     #[arg(long)]
     no_files: bool,
-    /// Print the metrics as JSON.
+    /// Print the metrics as JSON (with `--link` or `--recording`: what the replay did, as one
+    /// JSON object)
     #[arg(long)]
     json: bool,
     /// Give the controller's mixer the coefficients identified in FILE (`qms identify
@@ -64,7 +66,6 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         for (flag, given) in [
             ("--controller", args.controller.is_some()),
             ("--mixer-from", args.mixer_from.is_some()),
-            ("--json", args.json),
         ] {
             if given {
                 refused.insert(0, flag);
@@ -76,7 +77,7 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
             ));
         }
         let recording = link::load(args.link.as_deref(), args.recording.as_deref())?;
-        return link::run(&recording, &args.out, args.no_files);
+        return link::run(&recording, &args.out, args.no_files, args.json);
     }
     let scenario_path = args
         .scenario
@@ -175,13 +176,15 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         print!("{markdown}");
     }
     for r in &outcomes {
-        if !r.status.is_running() {
-            eprintln!(
-                "qms: the {} run stopped early: {:?}",
-                r.kind.name(),
-                r.status
-            );
-        }
+        let (what, time_s, reason) = match &r.status {
+            SimStatus::Running => continue,
+            SimStatus::Crashed { time_s, reason } => ("crashed", time_s, reason),
+            SimStatus::Diverged { time_s, reason } => ("diverged", time_s, reason),
+        };
+        eprintln!(
+            "qms: {} {what} at {time_s:.3} s: {reason}",
+            r.kind.name().to_uppercase()
+        );
     }
     Ok(())
 }
