@@ -63,7 +63,12 @@ impl QmsApp {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
                 let label = ui.label(*name);
                 let field = ui
-                    .add(egui::DragValue::new(&mut pos[k]).speed(0.01).suffix(" m"))
+                    .add(
+                        egui::DragValue::new(&mut pos[k])
+                            .speed(0.01)
+                            .suffix(" m")
+                            .custom_formatter(super::format::widget_text),
+                    )
                     .labelled_by(label.id);
                 self.widgets.insert(format!("target/{name}"), field.rect);
                 changed |= field.changed();
@@ -79,7 +84,11 @@ impl QmsApp {
                 -std::f64::consts::FRAC_PI_2..=std::f64::consts::FRAC_PI_2
             };
             changed |= ui
-                .add(egui::Slider::new(&mut rpy[k], range).text(format!("{name} (rad)")))
+                .add(
+                    egui::Slider::new(&mut rpy[k], range)
+                        .text(format!("{name} (rad)"))
+                        .custom_formatter(super::format::widget_text),
+                )
                 .changed();
         }
         if changed {

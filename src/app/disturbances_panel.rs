@@ -131,12 +131,13 @@ impl DisturbancesPanelState {
         let f = session.applied_force_n();
         let air = session.focused().sim.air(&session.focused().state);
         let w = air.wind_m_s;
+        let fixed = super::format::fixed;
         ui.label(format!(
-            "air at the vehicle {:.1}, {:.1}, {:.1} m/s; push {:.1} N",
-            w[0],
-            w[1],
-            w[2],
-            math::hypot(math::hypot(f[0], f[1]), f[2])
+            "air at the vehicle {}, {}, {} m/s; push {} N",
+            fixed(w[0], 1),
+            fixed(w[1], 1),
+            fixed(w[2], 1),
+            fixed(math::hypot(math::hypot(f[0], f[1]), f[2]), 1)
         ));
         ui.label("Ctrl + drag the vehicle or its gripper in the view to push it.");
         if let Some(e) = problem {

@@ -17,6 +17,7 @@ mod decimate;
 mod disturbances_panel;
 mod files;
 pub mod fonts;
+mod format;
 mod guide;
 mod hook;
 pub mod identification_panel;

@@ -150,7 +150,7 @@ impl QmsApp {
             out += &format!("| {} |", row.name);
             for c in columns {
                 out += &match (row.read)(c) {
-                    Some(v) => format!(" {v:.*} |", row.digits),
+                    Some(v) => format!(" {} |", super::format::fixed(v, row.digits)),
                     None => " - |".into(),
                 };
             }
@@ -205,7 +205,7 @@ impl QmsApp {
                     for v in &values {
                         match v {
                             Some(v) => {
-                                let text = RichText::new(format!("{v:.*}", row.digits));
+                                let text = RichText::new(super::format::fixed(*v, row.digits));
                                 let is_best = columns.len() > 1 && Some(*v) == best;
                                 ui.label(if is_best {
                                     // Readable on the dark and the light theme.
