@@ -32,7 +32,7 @@ mod tests {
         // Anything that shows a digit keeps its sign.
         assert_eq!(fixed(-0.006, 2), "-0.01");
         assert_eq!(fixed(-12.5, 1), "-12.5");
-        assert_eq!(fixed(2.71828, 3), "2.718");
+        assert_eq!(fixed(1.23456, 3), "1.235");
         assert_eq!(fixed(f64::NAN, 2), "NaN");
         assert_eq!(fixed(f64::NEG_INFINITY, 2), "-inf");
         // The widgets' text: egui's, unsigned at zero.
