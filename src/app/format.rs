@@ -9,7 +9,9 @@ pub fn fixed(v: f64, digits: usize) -> String {
 /// A drag value's or a slider's text ([`eframe::egui::emath::format_with_decimals_in_range`], egui's
 /// own) without the sign of a value that shows as zero.
 pub fn widget_text(v: f64, decimals: std::ops::RangeInclusive<usize>) -> String {
-    unsigned_zero(eframe::egui::emath::format_with_decimals_in_range(v, decimals))
+    unsigned_zero(eframe::egui::emath::format_with_decimals_in_range(
+        v, decimals,
+    ))
 }
 
 fn unsigned_zero(s: String) -> String {

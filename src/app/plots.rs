@@ -280,34 +280,65 @@ impl QmsApp {
             .scale
             .of(lines.iter().map(|l| l.points.as_slice()), size.into());
         let tolerance = decimate::tolerance(ui.pixels_per_point());
-        let response = Plot::new("live plots")
-            .legend(Legend::default())
-            .x_axis_label("time (s)")
-            .show(ui, |p| {
-                for l in lines {
-                    let points = simplify(&l.points, scale, tolerance);
-                    let mut line = Line::new(l.name, PlotPoints::from(points));
-                    if l.dashed {
-                        line = line.style(LineStyle::dashed_loose());
-                    }
-                    if let Some(c) = l.colour {
-                        line = line.color(c);
-                    }
-                    p.line(line);
-                }
-                for t in &events {
-                    p.vline(VLine::new("payload event", *t));
-                }
-                if let Some(t) = shown_s {
-                    p.vline(
-                        VLine::new("shown instant", t)
-                            .color(Color32::from_rgb(230, 140, 20))
-                            .width(2.0),
-                    );
-                }
+        // Room above the data for the legend (top right, where the newest data would be).
+        let (lo, hi) = lines
+            .iter()
+            .flat_map(|l| l.points.iter().map(|p| p[1]))
+            .filter(|y| y.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+                (lo.min(y), hi.max(y))
             });
+        let entries =
+            lines.len() + usize::from(!events.is_empty()) + usize::from(shown_s.is_some());
+        let top = legend_headroom(lo, hi, entries, f64::from(size.y));
+        let mut plot = Plot::new("live plots")
+            .legend(Legend::default().position(egui_plot::Corner::RightTop))
+            .x_axis_label("time (s)");
+        if let Some(top) = top {
+            plot = plot.include_y(top);
+        }
+        let response = plot.show(ui, |p| {
+            for l in lines {
+                let points = simplify(&l.points, scale, tolerance);
+                let mut line = Line::new(l.name, PlotPoints::from(points));
+                if l.dashed {
+                    line = line.style(LineStyle::dashed_loose());
+                }
+                if let Some(c) = l.colour {
+                    line = line.color(c);
+                }
+                p.line(line);
+            }
+            for t in &events {
+                p.vline(VLine::new("payload event", *t));
+            }
+            if let Some(t) = shown_s {
+                p.vline(
+                    VLine::new("shown instant", t)
+                        .color(Color32::from_rgb(230, 140, 20))
+                        .width(2.0),
+                );
+            }
+        });
         self.plots.scale.remember(&response.transform);
     }
+}
+
+/// Height of a legend entry and the legend's margins, points (egui's default text style).
+const LEGEND_ENTRY_PT: f64 = 18.0;
+const LEGEND_MARGIN_PT: f64 = 16.0;
+
+/// The top of the y range that leaves a band above data spanning `[lo, hi]` tall enough for a
+/// legend of `entries` lines in a plot `height_pt` tall (the data keep at least 40% of the
+/// height); `None` without finite data.
+fn legend_headroom(lo: f64, hi: f64, entries: usize, height_pt: f64) -> Option<f64> {
+    if !(lo.is_finite() && hi.is_finite()) || entries == 0 || !(height_pt > 0.0) {
+        return None;
+    }
+    let band = ((entries as f64 * LEGEND_ENTRY_PT + LEGEND_MARGIN_PT) / height_pt).min(0.6);
+    // A flat line still gets a range (egui_plot widens it by the same rule).
+    let span = if hi > lo { hi - lo } else { lo.abs().max(1.0) };
+    Some(hi + span * band / (1.0 - band))
 }
 
 /// A line of the live plots, before it is simplified.
@@ -363,6 +394,26 @@ const DESIRED_THINNING: usize = 4;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_legend_gets_a_band_above_the_data_that_fits_it() {
+        // Data in [-1, 2], three entries, a 300 pt plot: the band above 2 is tall enough.
+        let top = legend_headroom(-1.0, 2.0, 3, 300.0).unwrap();
+        let band_pt = (top - 2.0) / (top + 1.0) * 300.0;
+        assert!(
+            band_pt >= 3.0 * LEGEND_ENTRY_PT + LEGEND_MARGIN_PT - 1e-9,
+            "{band_pt}"
+        );
+        // Many entries in a short plot: the data keep 40% of the height.
+        let top = legend_headroom(0.0, 1.0, 40, 200.0).unwrap();
+        assert!(((1.0 - 0.0) / (top - 0.0) - 0.4).abs() < 1e-12, "{top}");
+        // A flat line and no data.
+        assert!(legend_headroom(5.0, 5.0, 1, 300.0).unwrap() > 5.0);
+        assert_eq!(
+            legend_headroom(f64::INFINITY, f64::NEG_INFINITY, 1, 300.0),
+            None
+        );
+    }
 
     #[test]
     fn the_menus_groups_hold_every_variable_once_in_order() {

@@ -319,10 +319,16 @@ impl QmsApp {
                             Line::new(name.to_uppercase(), PlotPoints::from(pts.clone()))
                                 .color(colour),
                         );
+                        // Curves that agree (three at 100%) stay apart: each controller its
+                        // own hollow marker, one size smaller than the previous one's, so
+                        // coinciding points nest instead of hiding each other.
+                        let (shape, radius) = marker(c);
                         plot_ui.points(
                             Points::new(name.to_uppercase(), PlotPoints::from(pts))
                                 .color(colour)
-                                .radius(4.0),
+                                .shape(shape)
+                                .filled(false)
+                                .radius(radius),
                         );
                     }
                     plot_ui.pointer_coordinate()
@@ -408,5 +414,33 @@ impl QmsApp {
             }
             Err(e) => self.session.message = format!("`{}`: {}", e.field_path(), e.message),
         }
+    }
+}
+
+/// The marker of the `c`-th controller of a sweep's plots: a shape and a radius (points),
+/// each controller's different from every other's, the first the largest.
+fn marker(c: usize) -> (egui_plot::MarkerShape, f32) {
+    use egui_plot::MarkerShape::{Circle, Diamond, Down, Square, Up};
+    const SHAPES: [egui_plot::MarkerShape; 5] = [Circle, Square, Diamond, Up, Down];
+    let radius = (8.0 - 1.2 * c as f32).max(2.5);
+    (SHAPES[c % SHAPES.len()], radius)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::marker;
+
+    #[test]
+    fn each_controller_has_its_own_nested_marker() {
+        let n = crate::control::ControllerKind::ALL.len();
+        let markers: Vec<_> = (0..n).map(marker).collect();
+        for i in 0..n {
+            for j in i + 1..n {
+                assert!(markers[i].0 != markers[j].0, "{i} and {j} share a shape");
+                // Nested: a later one fits inside an earlier one.
+                assert!(markers[j].1 < markers[i].1, "{markers:?}");
+            }
+        }
+        assert!(markers.iter().all(|m| m.1 >= 2.5), "{markers:?}");
     }
 }
