@@ -754,3 +754,41 @@ fn the_plots_variables_menu_adds_and_removes_lines() {
     h.run();
     assert_eq!(plotted(&h), serde_json::json!([]));
 }
+
+#[test]
+fn the_live_plots_cannot_be_panned_before_the_start() {
+    use eframe::egui::{Event, Modifiers, PointerButton, vec2};
+    let mut h = harness(app());
+    h.state_mut().session.playing = true;
+    for _ in 0..25 {
+        h.step();
+    }
+    let plot = h.state().widgets["plots/plot"];
+    let start = plot.center();
+    h.event(Event::PointerMoved(start));
+    h.event(Event::PointerButton {
+        pos: start,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    // Drag the data far to the right: the time axis would start well before t = 0.
+    for k in 1..=10 {
+        h.event(Event::PointerMoved(start + vec2(40.0 * k as f32, 0.0)));
+        h.step();
+    }
+    h.event(Event::PointerButton {
+        pos: start + vec2(400.0, 0.0),
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    h.step();
+    let range = h.state().state_json()["layout"]["plot_time_range_s"].clone();
+    let lo = range[0].as_f64().expect("a time range");
+    let hi = range[1].as_f64().unwrap();
+    assert!(lo >= 0.0, "the time axis starts at {lo} s");
+    assert!(hi > lo, "{range}");
+}

@@ -215,6 +215,7 @@ impl QmsApp {
                 "distance_m": self.camera.distance_m,
                 "follow": self.follow,
             },
+            "plot_time_range_s": self.plots.time_range_s,
         })
     }
 

@@ -17,6 +17,8 @@ pub(super) struct PlotsState {
     pub(super) scale: super::decimate::PlotScale,
     /// A frozen copy of the histories while paused.
     pub(super) frozen: Option<Vec<(ControllerKind, Vec<crate::run::Sample>)>>,
+    /// The time axis's range drawn last frame, s.
+    pub(super) time_range_s: Option<[f64; 2]>,
 }
 
 impl Default for PlotsState {
@@ -28,6 +30,7 @@ impl Default for PlotsState {
         Self {
             vars,
             paused: false,
+            time_range_s: None,
             scale: Default::default(),
             frozen: None,
         }
@@ -298,6 +301,11 @@ impl QmsApp {
             plot = plot.include_y(top);
         }
         let response = plot.show(ui, |p| {
+            // Panned or zoomed by hand: never before t = 0 (the width kept).
+            let b = p.plot_bounds();
+            if !p.auto_bounds().x && b.min()[0] < 0.0 {
+                p.set_plot_bounds_x(0.0..=b.width());
+            }
             for l in lines {
                 let points = simplify(&l.points, scale, tolerance);
                 let mut line = Line::new(l.name, PlotPoints::from(points));
@@ -321,6 +329,10 @@ impl QmsApp {
             }
         });
         self.plots.scale.remember(&response.transform);
+        let b = response.transform.bounds();
+        self.plots.time_range_s = Some([b.min()[0], b.max()[0]]);
+        self.widgets
+            .insert("plots/plot".into(), response.response.rect);
     }
 }
 
