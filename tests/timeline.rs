@@ -349,6 +349,17 @@ fn every_kind_of_damaged_link_gets_its_own_error() {
         z.write_all(br#"{"hello": "world"}"#).unwrap();
         base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(z.finish().unwrap())
     };
+    // A deflate bomb: 17 MB of spaces in a short link, refused at the limit, in megabytes.
+    let bomb = {
+        use base64::Engine as _;
+        use std::io::Write as _;
+        let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::best());
+        z.write_all(&vec![b' '; 17 << 20]).unwrap();
+        base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(z.finish().unwrap())
+    };
+    let e = link::decode(&format!("#run={bomb}")).unwrap_err();
+    assert_eq!(e, LinkError::TooBig);
+    assert!(e.to_string().contains("more than 16 MB"), "{e}");
     let e = link::decode(&format!("#run={foreign}")).unwrap_err();
     assert!(
         e.to_string().contains("no `qms_recording` version field"),
@@ -415,6 +426,27 @@ fn a_recording_out_of_range_is_refused_with_the_entry_and_the_field() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("no built-in scenario is called `moon`"), "{e}");
+    // Steps that are not counts: said in the user's terms, not the parser's.
+    for (json, said) in [
+        (
+            r#"{"qms_recording": 1, "scenario": {"builtin": "paper"}, "end_step": -5, "at_step": 0, "journal": []}"#,
+            "the end step is negative (-5)",
+        ),
+        (
+            r#"{"qms_recording": 1, "scenario": {"builtin": "paper"}, "end_step": 10, "at_step": 2.5, "journal": []}"#,
+            "the shown step must be a whole number of steps, got 2.5",
+        ),
+        (
+            r#"{"qms_recording": 1, "scenario": {"builtin": "paper"}, "end_step": 10, "at_step": 0, "journal": [{"step": -1, "input": "pick"}]}"#,
+            "journal entry 1's step is negative (-1)",
+        ),
+    ] {
+        let e = Recording::from_json(json.as_bytes()).unwrap_err();
+        assert!(matches!(e, RecordingError::Format(_)), "{e:?}");
+        let e = e.to_string();
+        assert!(e.contains(said), "{e}");
+        assert!(!e.contains("expected u64"), "{e}");
+    }
 }
 
 #[test]

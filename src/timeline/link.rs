@@ -44,7 +44,10 @@ pub enum LinkError {
     #[error("the link is damaged or cut short: its data does not unpack ({0})")]
     Inflate(String),
     /// Inflates to too much.
-    #[error("the link unpacks to more than {MAX_INFLATED_BYTES} bytes; it is not a QMS link")]
+    #[error(
+        "the link unpacks to more than {} MB; it is not a QMS link",
+        MAX_INFLATED_BYTES >> 20
+    )]
     TooBig,
     /// The recording inside is refused.
     #[error("the link's recording: {0}")]

@@ -147,6 +147,7 @@ impl Recording {
                 )));
             }
         }
+        check_steps(&value)?;
         serde_json::from_slice(bytes)
             .map_err(|e| RecordingError::Format(format!("the recording's fields: {e}").into()))
     }
@@ -331,6 +332,39 @@ impl RunSamples {
             .map_err(|e| RecordingError::Invalid(format!("writing the CSV: {e}").into()))?;
         Ok(String::from_utf8(bytes).expect("the CSV writer writes UTF-8"))
     }
+}
+
+/// The step counts (`end_step`, `at_step`, each journal entry's `step`) whole numbers from 0
+/// on, said in the user's terms ("the end step is negative") rather than the parser's.
+fn check_steps(value: &serde_json::Value) -> Result<(), RecordingError> {
+    let check = |field: String, what: &str, v: &serde_json::Value| {
+        if v.is_u64() {
+            return Ok(());
+        }
+        let message = match v.as_f64() {
+            Some(x) if x < 0.0 => format!("{what} is negative ({v}); steps count from 0"),
+            Some(_) => format!("{what} must be a whole number of steps, got {v}"),
+            None => format!("{what} must be a number of steps, got {v}"),
+        };
+        Err(RecordingError::Format(InputError::field(field, message)))
+    };
+    for (field, what) in [("end_step", "the end step"), ("at_step", "the shown step")] {
+        if let Some(v) = value.get(field) {
+            check(field.to_owned(), what, v)?;
+        }
+    }
+    if let Some(entries) = value.get("journal").and_then(serde_json::Value::as_array) {
+        for (i, e) in entries.iter().enumerate() {
+            if let Some(v) = e.get("step") {
+                check(
+                    format!("journal[{i}].step"),
+                    &format!("journal entry {}'s step", i + 1),
+                    v,
+                )?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// An input's numbers within what the session accepts (the session checks them again when
