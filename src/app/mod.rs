@@ -278,7 +278,7 @@ impl QmsApp {
         self.frames += 1;
         self.pixels_per_point = ui.ctx().pixels_per_point();
         self.widgets.clear();
-        let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, 0.1);
+        let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, status::MAX_FRAME_ADVANCE_S);
         let t0 = self.session.focused().state.plant.time_s;
         let steps = if self.reviewing() {
             0
@@ -286,11 +286,9 @@ impl QmsApp {
             self.session.advance(dt)
         };
         self.timeline_frame(dt);
-        if dt > 0.0 {
-            let rtf = (self.session.focused().state.plant.time_s - t0) / dt;
-            self.frame_stats.real_time_factor = 0.9 * self.frame_stats.real_time_factor + 0.1 * rtf;
-            self.frame_stats.interval_s = 0.95 * self.frame_stats.interval_s + 0.05 * dt;
-        }
+        // Measured on the wall clock: what was presented and what it flew.
+        let added_s = (self.session.focused().state.plant.time_s - t0).max(0.0);
+        self.frame_stats.record(clock_ns() * 1e-9, added_s);
         let sim_dt = steps as f64 * self.session.focused().sim.plant_dt_s;
         for (p, w) in self
             .visuals

@@ -6,7 +6,24 @@
 
 use super::*;
 
-/// What the frames cost and how fast the simulation runs, for the status line and the hook.
+/// The most simulated time one frame adds, s: a slower frame plays its flight in slow motion.
+pub const MAX_FRAME_ADVANCE_S: f64 = 0.1;
+
+/// How far back the frame rate and the speed are measured, s of wall time.
+const WINDOW_S: f64 = 2.0;
+
+/// One presented frame, as [`FrameStats`] keeps it.
+#[derive(Clone, Copy, Debug)]
+struct FrameSample {
+    /// Wall-clock time it was drawn, s.
+    wall_s: f64,
+    /// Simulated time it added, s.
+    sim_s: f64,
+}
+
+/// What the frames cost and how fast the simulation runs, for the status line and the hook:
+/// measured on the wall clock over the last [`WINDOW_S`] seconds (frames presented, simulated
+/// time added), not from the frame interval egui is told (which is clamped).
 #[derive(Debug)]
 pub struct FrameStats {
     /// CPU time of the last frame, s (from eframe).
@@ -15,10 +32,12 @@ pub struct FrameStats {
     pub cpu_sum_s: f64,
     /// ...and how many.
     pub cpu_frames: u64,
-    /// Simulated over wall-clock time, smoothed.
+    /// Simulated over wall-clock time over the window (0 while paused).
     pub real_time_factor: f64,
-    /// Frame interval, smoothed, s.
+    /// Wall time between presented frames over the window, s.
     pub interval_s: f64,
+    /// The frames of the window, oldest first.
+    window: std::collections::VecDeque<FrameSample>,
 }
 
 impl Default for FrameStats {
@@ -29,7 +48,71 @@ impl Default for FrameStats {
             cpu_frames: 0,
             real_time_factor: 0.0,
             interval_s: 1.0 / 60.0,
+            window: std::collections::VecDeque::new(),
         }
+    }
+}
+
+impl FrameStats {
+    /// A frame presented at `wall_s` (wall clock, s) that added `sim_s` of simulated time.
+    pub fn record(&mut self, wall_s: f64, sim_s: f64) {
+        if !wall_s.is_finite() {
+            return;
+        }
+        // A gap longer than the window (an idle page, a tab in the background) starts over.
+        if self
+            .window
+            .back()
+            .is_some_and(|b| wall_s - b.wall_s > WINDOW_S || wall_s < b.wall_s)
+        {
+            self.window.clear();
+        }
+        self.window.push_back(FrameSample { wall_s, sim_s });
+        while self
+            .window
+            .front()
+            .is_some_and(|f| wall_s - f.wall_s > WINDOW_S)
+        {
+            self.window.pop_front();
+        }
+        if let (Some(first), Some(last)) = (self.window.front(), self.window.back()) {
+            let span = last.wall_s - first.wall_s;
+            let frames = self.window.len() - 1;
+            if span > 0.0 && frames > 0 {
+                self.interval_s = span / frames as f64;
+                // The simulated time of the frames after the first, over the wall time they
+                // took.
+                let sim: f64 = self.window.iter().skip(1).map(|f| f.sim_s).sum();
+                self.real_time_factor = sim / span;
+            }
+        }
+    }
+
+    /// Frames presented per second of wall time.
+    pub fn fps(&self) -> f64 {
+        1.0 / self.interval_s.max(1e-6)
+    }
+
+    /// The speed as the status line says it: `None` while paused; otherwise the text, and
+    /// whether it is slow motion.
+    pub fn speed_text(&self, playing: bool) -> Option<(String, bool)> {
+        if !playing {
+            return None;
+        }
+        let rtf = self.real_time_factor;
+        if rtf >= 0.95 || self.window.len() < 2 {
+            return Some((format!("real time (x{rtf:.2})"), false));
+        }
+        let frame_ms = self.interval_s * 1e3;
+        let why = if self.interval_s > MAX_FRAME_ADVANCE_S {
+            format!(
+                "a frame takes {frame_ms:.0} ms and adds at most {:.0} ms of flight",
+                MAX_FRAME_ADVANCE_S * 1e3
+            )
+        } else {
+            format!("the steps of a frame take longer than its {frame_ms:.0} ms")
+        };
+        Some((format!("slow motion x{rtf:.2}: {why}"), true))
     }
 }
 
@@ -73,16 +156,27 @@ pub(super) fn status_line(
         let st = &session.focused().state.plant;
         ui.label(format!("t = {:.2} s", st.time_s));
         ui.separator();
-        ui.label(format!("real-time factor {:.2}", stats.real_time_factor));
+        match stats.speed_text(session.playing) {
+            None => {
+                ui.label("paused");
+            }
+            Some((text, false)) => {
+                ui.label(text);
+            }
+            Some((text, true)) => {
+                ui.label(RichText::new(text).color(Color32::from_rgb(200, 120, 0)))
+                    .on_hover_text("the page cannot draw fast enough to keep real time: the flight plays slower, the physics unchanged");
+            }
+        }
         ui.separator();
-        let fps = 1.0 / stats.interval_s.max(1e-6);
+        let fps = stats.fps();
         if stats.cpu_s > 0.0 {
             ui.label(format!(
-                "{fps:.0} fps, {:.2} ms CPU per frame",
+                "{fps:.1} fps, {:.2} ms CPU per frame",
                 stats.cpu_s * 1000.0
             ));
         } else {
-            ui.label(format!("{fps:.0} fps"));
+            ui.label(format!("{fps:.1} fps"));
         }
         ui.separator();
         ui.label(format!(
@@ -173,4 +267,49 @@ pub(super) fn status_line(
             ui.label(&session.message);
         }
     });
+}
+
+#[cfg(test)]
+mod frame_stats_tests {
+    use super::FrameStats;
+
+    #[test]
+    fn a_slow_page_reports_its_real_frame_rate_and_slow_motion() {
+        // 2.5 frames a second, each adding the most a frame may (0.1 s): 0.25 of real time.
+        let mut s = FrameStats::default();
+        for k in 0..10 {
+            s.record(100.0 + 0.4 * k as f64, 0.1);
+        }
+        assert!((s.fps() - 2.5).abs() < 1e-9, "{}", s.fps());
+        assert!(
+            (s.real_time_factor - 0.25).abs() < 1e-9,
+            "{}",
+            s.real_time_factor
+        );
+        let (text, slow) = s.speed_text(true).unwrap();
+        assert!(slow, "{text}");
+        assert!(text.starts_with("slow motion x0.25"), "{text}");
+        assert!(
+            text.contains("a frame takes 400 ms and adds at most 100 ms"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn a_fast_page_keeps_real_time_and_a_paused_one_says_paused() {
+        let mut s = FrameStats::default();
+        for k in 0..120 {
+            s.record(5.0 + k as f64 / 60.0, 1.0 / 60.0);
+        }
+        assert!((s.fps() - 60.0).abs() < 1e-6, "{}", s.fps());
+        let (text, slow) = s.speed_text(true).unwrap();
+        assert!(!slow && text.starts_with("real time"), "{text}");
+        assert_eq!(s.speed_text(false), None);
+        // Paused: frames come rarely and add nothing; an idle gap starts the window over,
+        // so the rate is that of the frames drawn since, not a stale one.
+        s.record(20.0, 0.0);
+        s.record(20.5, 0.0);
+        assert!((s.fps() - 2.0).abs() < 1e-9, "{}", s.fps());
+        assert_eq!(s.real_time_factor, 0.0);
+    }
 }
