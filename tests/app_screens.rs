@@ -412,3 +412,20 @@ fn the_robustness_window_fits_a_phone() {
         l.cancel();
     }
 }
+
+#[test]
+fn the_views_hint_line_is_whole_inside_the_view_in_compare_mode() {
+    for (w, hgt) in [(1280.0, 800.0), (1024.0, 700.0)] {
+        let mut h = sized(w, hgt);
+        h.run();
+        let kinds = qms::control::ControllerKind::all();
+        h.state_mut().session.set_compare(&kinds).unwrap();
+        h.run();
+        let view = h.state().view_rect.unwrap();
+        let hint = h.state().widgets["view/hint"];
+        assert!(
+            view.contains_rect(hint),
+            "{w} x {hgt}: the hint {hint:?} is cut off by the view {view:?}"
+        );
+    }
+}

@@ -189,12 +189,19 @@ impl QmsApp {
         } else {
             "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause   ?: help"
         };
-        painter.text(
-            rect.left_bottom() + egui::vec2(8.0, -8.0),
-            egui::Align2::LEFT_BOTTOM,
-            hint,
+        // Wrapped to the view's width (a narrow view, compare mode's legend beside it): the
+        // whole hint, on as many lines as it needs, above the bottom edge.
+        let galley = painter.layout(
+            hint.to_owned(),
             egui::FontId::proportional(11.0),
             Color32::DARK_GRAY,
+            (rect.width() - 16.0).max(40.0),
         );
+        let at = rect.left_bottom() + egui::vec2(8.0, -8.0 - galley.size().y);
+        self.widgets.insert(
+            "view/hint".into(),
+            egui::Rect::from_min_size(at, galley.size()),
+        );
+        painter.galley(at, galley, Color32::DARK_GRAY);
     }
 }
