@@ -570,6 +570,89 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
     assert_eq!(h.state().session.focused().kind, ControllerKind::Ric);
 }
 
+/// Compare mode draws the vehicles in lanes side by side by default (the physics the same);
+/// "overlaid" draws them where they fly. The target dragged in the focused lane lands under
+/// the pointer there.
+#[test]
+fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_lane() {
+    use eframe::egui::{Event, Modifiers, PointerButton, vec2};
+    let mut h = harness(app());
+    h.run();
+    h.get_by_label("compare").click();
+    h.run();
+    let n = h.state().session.vehicles.len();
+    assert_eq!(n, ControllerKind::ALL.len());
+    // All in the same state: in lanes they are drawn apart, in a row.
+    let screens: Vec<_> = h
+        .state()
+        .vehicle_screens
+        .iter()
+        .map(|p| p.unwrap())
+        .collect();
+    for i in 1..n {
+        let d = screens[i].distance(screens[i - 1]);
+        assert!(d > 15.0, "lanes {} and {i} are {d} points apart", i - 1);
+    }
+    let worlds: Vec<_> = h
+        .state()
+        .session
+        .vehicles
+        .iter()
+        .map(|v| v.state.plant.q)
+        .collect();
+    assert!(
+        worlds.iter().all(|q| *q == worlds[0]),
+        "the physics untouched"
+    );
+    // Drag the target from its marker (in the focused lane) 60 points right.
+    let from = h.state().target_screen.unwrap();
+    let before = h.state().session.target.position_m;
+    h.event(Event::PointerMoved(from));
+    h.event(Event::PointerButton {
+        pos: from,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    let to = from + vec2(60.0, 0.0);
+    for k in 1..=6 {
+        h.event(Event::PointerMoved(from + vec2(10.0 * k as f32, 0.0)));
+        h.step();
+    }
+    h.event(Event::PointerButton {
+        pos: to,
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    h.step();
+    let after = h.state().session.target.position_m;
+    assert!(
+        qms::math::hypot(after[0] - before[0], after[1] - before[1]) > 0.05,
+        "the target moved: {before:?} -> {after:?}"
+    );
+    let marker = h.state().target_screen.unwrap();
+    assert!(
+        marker.distance(to) < 3.0,
+        "the marker is drawn under the pointer ({marker:?}, pointer {to:?})"
+    );
+    // Overlaid: every vehicle drawn where it flies (the same place).
+    h.get_by_label("overlaid").click();
+    h.run();
+    let screens: Vec<_> = h
+        .state()
+        .vehicle_screens
+        .iter()
+        .map(|p| p.unwrap())
+        .collect();
+    assert!(
+        screens.iter().all(|p| p.distance(screens[0]) < 1e-3),
+        "{screens:?}"
+    );
+}
+
 /// In compare mode a vehicle that crashes is shown with why while the others fly on, and one
 /// reset brings every vehicle back.
 #[test]

@@ -33,6 +33,11 @@ impl QmsApp {
             .on_hover_text("fly several controllers side by side, each its own vehicle, in the same world (same disturbances, target, pick and place)");
         self.widgets.insert("compare/on".into(), r.rect);
         if r.changed() {
+            if comparing {
+                // Lanes sideways on the screen as it is now, every lane framed.
+                self.visuals.lane_axis = super::scene::lane_axis_of(&self.camera);
+                self.frame_pending = true;
+            }
             let kinds: Vec<ControllerKind> = if comparing {
                 ControllerKind::all()
             } else {
@@ -91,6 +96,17 @@ impl QmsApp {
         })
         .response
         .on_hover_text("the gains below and the inspector edit this vehicle's controller; click a vehicle in the view to choose it");
+        ui.horizontal_wrapped(|ui| {
+            ui.label("draw");
+            let lanes = ui
+                .radio_value(&mut self.visuals.lanes, true, "in lanes")
+                .on_hover_text("each vehicle's world drawn beside the others, 1.2 m apart sideways (the physics and the target are the same in every lane)");
+            self.widgets.insert("compare/lanes".into(), lanes.rect);
+            let overlaid = ui
+                .radio_value(&mut self.visuals.lanes, false, "overlaid")
+                .on_hover_text("every vehicle where it flies, on top of each other");
+            self.widgets.insert("compare/overlaid".into(), overlaid.rect);
+        });
     }
 
     /// The view's legend in compare mode: each controller's colour, the focused one marked,

@@ -53,9 +53,10 @@ impl QmsApp {
             if let Some((at, _)) = hit {
                 let st = &self.session.focused().state.plant;
                 let (p, _) = spring::point_motion(&self.session.focused().sim.plant, st, at);
+                let l = self.lane_m(self.session.focus);
                 self.push_grab = Some(Grab {
                     at,
-                    plane_point: Vector3::new(p.x, p.y, p.z),
+                    plane_point: Vector3::new(p.x + l[0], p.y + l[1], p.z + l[2]),
                 });
             }
         }
@@ -75,7 +76,10 @@ impl QmsApp {
                 .ray(to_local(pos), size)
                 .hit_plane(&grab.plane_point, &self.camera.forward())
         {
-            self.session.hold_push(grab.at, [hit.x, hit.y, hit.z]);
+            // The cursor in the focused lane; the anchor in the world the vehicle flies in.
+            let l = self.lane_m(self.session.focus);
+            self.session
+                .hold_push(grab.at, [hit.x - l[0], hit.y - l[1], hit.z - l[2]]);
         }
         true
     }
@@ -87,9 +91,11 @@ impl QmsApp {
         rect: egui::Rect,
         size: [f64; 2],
     ) {
+        // Drawn in the focused vehicle's lane (compare mode).
+        let l = self.lane_m(self.session.focus);
         let on_screen = |p: [f64; 3]| {
             self.camera
-                .project(p, size)
+                .project([p[0] + l[0], p[1] + l[1], p[2] + l[2]], size)
                 .map(|s| rect.min + egui::vec2(s[0] as f32, s[1] as f32))
         };
         let q = self.session.focused().state.plant.q;

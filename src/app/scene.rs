@@ -61,11 +61,61 @@ pub struct SceneFrame {
     pub lines: Vec<LineVertex>,
 }
 
-/// Per-frame visual state that is not simulation state: rotor blade angles.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// Per-frame visual state that is not simulation state: rotor blade angles, compare mode's
+/// lanes.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Visuals {
     /// Blade angle of each rotor, rad (advanced by the rotor speeds).
     pub rotor_phase_rad: [f64; 4],
+    /// Compare mode draws each vehicle's world in a lane of its own, side by side (the
+    /// physics untouched: the same world, the same target relative to each lane); off: the
+    /// vehicles overlaid where they fly.
+    pub lanes: bool,
+    /// The lanes' direction, a horizontal unit vector in {E}: the camera's right when compare
+    /// mode was turned on (sideways on the screen; it stays put while the camera orbits).
+    pub lane_axis: [f64; 2],
+}
+
+impl Default for Visuals {
+    fn default() -> Self {
+        Self {
+            rotor_phase_rad: [0.0; 4],
+            lanes: true,
+            lane_axis: lane_axis_of(&OrbitCamera::default()),
+        }
+    }
+}
+
+/// The distance between compare mode's lanes, m.
+pub const LANE_SPACING_M: f64 = 1.0;
+
+/// The camera's right, horizontal and of unit length (world X when it looks straight down).
+pub fn lane_axis_of(camera: &OrbitCamera) -> [f64; 2] {
+    let (sy, cy) = crate::math::sin_cos(camera.yaw_rad);
+    let (x, y) = (sy, -cy);
+    let n = crate::math::hypot(x, y);
+    if n > 1e-9 { [x / n, y / n] } else { [1.0, 0.0] }
+}
+
+/// Where vehicle `i` of `session` is drawn relative to where it flies: its lane's offset along
+/// the lanes' axis, the lanes centred on the world (zero outside compare mode or with lanes
+/// off).
+pub fn lane_offset_m(session: &Session, visuals: &Visuals, i: usize) -> Vec3 {
+    let n = session.vehicles.len();
+    if !(visuals.lanes && session.comparing()) || n < 2 {
+        return Vec3::zeros();
+    }
+    let k = (i as f64 - (n - 1) as f64 / 2.0) * LANE_SPACING_M;
+    Vec3::new(k * visuals.lane_axis[0], k * visuals.lane_axis[1], 0.0)
+}
+
+/// `q` with its body moved by a lane's offset (the whole vehicle drawn there).
+fn in_lane(q: &Q, offset: &Vec3) -> Q {
+    let mut q = *q;
+    q[0] += offset.x;
+    q[1] += offset.y;
+    q[2] += offset.z;
+    q
 }
 
 fn model_matrix(r: &Mat3, p: &Vec3, scale: [f64; 3]) -> [[f32; 4]; 4] {
@@ -377,7 +427,9 @@ pub fn build_scene(
             Look::OWN
         };
         let st = &v.state.plant;
-        draw_vehicle(&mut frame, v, &st.q, &st.rotor_speeds_rad_s, visuals, look);
+        let lane = lane_offset_m(session, visuals, i);
+        let q = in_lane(&st.q, &lane);
+        draw_vehicle(&mut frame, v, &q, &st.rotor_speeds_rad_s, visuals, look);
         // Its payload.
         let mb = &v.sim.plant.multibody;
         let pm = v.payload.current_position(mb, st);
@@ -386,7 +438,7 @@ pub fn build_scene(
             pm + e.rotation.column(0) * 0.03
         } else {
             pm
-        };
+        } + lane;
         frame.sphere(&pm, 0.03, look.apply(colors::PAYLOAD, 0.0));
         // Its fading trail.
         let trail_colour = if comparing {
@@ -398,11 +450,22 @@ pub fn build_scene(
         for (k, w) in v.trail.iter().zip(v.trail.iter().skip(1)).enumerate() {
             let mut c = trail_colour;
             c[3] = (k + 1) as f32 / n.max(1) as f32;
-            frame.line(&Vec3::from(*w.0), &Vec3::from(*w.1), c);
+            frame.line(&(Vec3::from(*w.0) + lane), &(Vec3::from(*w.1) + lane), c);
+        }
+        // In lanes, each lane's copy of the target (the focused one's drawn below).
+        if i != session.focus && lane != Vec3::zeros() {
+            let mut c = if session.target.solution.is_some() {
+                colors::TARGET_OK
+            } else {
+                colors::TARGET_BAD
+            };
+            c[3] = 0.45;
+            frame.sphere(&(Vec3::from(session.target.position_m) + lane), 0.025, c);
         }
     }
-    // Target marker, the gripper's target orientation, the IK ghost.
-    let t = Vec3::from(session.target.position_m);
+    // Target marker, the gripper's target orientation, the IK ghost (in the focused lane).
+    let focus_lane = lane_offset_m(session, visuals, session.focus);
+    let t = Vec3::from(session.target.position_m) + focus_lane;
     let ok = session.target.solution.is_some();
     frame.sphere(
         &t,
@@ -419,7 +482,7 @@ pub fn build_scene(
     frame.line(&t, &(t + rt.column(2) * 0.12), [0.1, 0.2, 0.9, 1.0]);
     frame.line(&t, &Vec3::new(t.x, t.y, 0.0), [0.3, 0.3, 0.3, 0.5]);
     if let Some(sol) = &session.target.solution {
-        draw_ghost(&mut frame, session, &sol.full_q());
+        draw_ghost(&mut frame, session, &in_lane(&sol.full_q(), &focus_lane));
     }
     frame
 }

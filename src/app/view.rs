@@ -7,11 +7,21 @@
 use super::*;
 
 impl QmsApp {
+    /// Where vehicle `i` is drawn relative to where it flies (compare mode's lanes), m.
+    pub(super) fn lane_m(&self, i: usize) -> [f64; 3] {
+        let o = scene::lane_offset_m(&self.session, &self.visuals, i);
+        [o.x, o.y, o.z]
+    }
+
     /// What "frame the vehicle" keeps in view: every vehicle's body and gripper, the target,
     /// the payloads.
     fn framed_points(&self) -> Vec<[f64; 3]> {
-        let mut points = vec![self.session.target.position_m];
-        for v in &self.session.vehicles {
+        let mut points = vec![];
+        for (i, v) in self.session.vehicles.iter().enumerate() {
+            let lane = self.lane_m(i);
+            let at = |p: [f64; 3]| [p[0] + lane[0], p[1] + lane[1], p[2] + lane[2]];
+            let first = points.len();
+            points.push(self.session.target.position_m);
             let q = v.state.plant.q;
             points.push([q[0], q[1], q[2]]);
             points.push(v.sim.ee_actual(&v.state).position);
@@ -23,6 +33,9 @@ impl QmsApp {
             for goal in v.sim.plan.segments.iter().map(|s| s.to) {
                 points.push([goal[0], goal[1], goal[2]]);
                 points.push([goal[0], goal[1], goal[2] - reach]);
+            }
+            for p in &mut points[first..] {
+                *p = at(*p);
             }
         }
         points
@@ -50,28 +63,35 @@ impl QmsApp {
             .ee_actual(&self.session.focused().state)
             .position;
         if self.follow {
-            // Between the body and the gripper: the arm stays in the view.
+            // Between the body and the gripper: the arm stays in the view (in its lane).
+            let l = self.lane_m(self.session.focus);
             self.camera.target = [
-                0.5 * (q[0] + ee[0]),
-                0.5 * (q[1] + ee[1]),
-                0.5 * (q[2] + ee[2]),
+                0.5 * (q[0] + ee[0]) + l[0],
+                0.5 * (q[1] + ee[1]) + l[1],
+                0.5 * (q[2] + ee[2]) + l[2],
             ];
         }
         let to_local = |p: egui::Pos2| [f64::from(p.x - rect.min.x), f64::from(p.y - rect.min.y)];
         let on_screen = |p: [f64; 2]| rect.min + egui::vec2(p[0] as f32, p[1] as f32);
+        // Drawn in the focused vehicle's lane (compare mode), flown where it is.
+        let lane = self.lane_m(self.session.focus);
+        let drawn = |p: [f64; 3]| [p[0] + lane[0], p[1] + lane[1], p[2] + lane[2]];
         self.target_screen = self
             .camera
-            .project(self.session.target.position_m, size)
+            .project(drawn(self.session.target.position_m), size)
             .map(on_screen);
-        self.body_screen = self.camera.project([q[0], q[1], q[2]], size).map(on_screen);
-        self.ee_screen = self.camera.project(ee, size).map(on_screen);
-        self.vehicle_screens = self
-            .session
-            .vehicles
-            .iter()
-            .map(|v| {
-                let q = v.state.plant.q;
-                self.camera.project([q[0], q[1], q[2]], size).map(on_screen)
+        self.body_screen = self
+            .camera
+            .project(drawn([q[0], q[1], q[2]]), size)
+            .map(on_screen);
+        self.ee_screen = self.camera.project(drawn(ee), size).map(on_screen);
+        self.vehicle_screens = (0..self.session.vehicles.len())
+            .map(|i| {
+                let q = self.session.vehicles[i].state.plant.q;
+                let l = self.lane_m(i);
+                self.camera
+                    .project([q[0] + l[0], q[1] + l[1], q[2] + l[2]], size)
+                    .map(on_screen)
             })
             .collect();
         self.focus_by_click(&response);
@@ -109,10 +129,11 @@ impl QmsApp {
                 && let Some(hit) = self
                     .camera
                     .ray(to_local(pos), size)
-                    .hit_horizontal_plane(p[2])
+                    .hit_horizontal_plane(p[2] + lane[2])
             {
-                p[0] = hit.x;
-                p[1] = hit.y;
+                // Back from the focused lane to the world the vehicles fly in.
+                p[0] = hit.x - lane[0];
+                p[1] = hit.y - lane[1];
             }
             let rpy = self.session.target.gripper_rpy_rad;
             self.session.preview_target(p, rpy);
