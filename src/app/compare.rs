@@ -100,7 +100,7 @@ impl QmsApp {
             ui.label("draw");
             let lanes = ui
                 .radio_value(&mut self.visuals.lanes, true, "in lanes")
-                .on_hover_text("each vehicle's world drawn beside the others, 1.2 m apart sideways (the physics and the target are the same in every lane)");
+                .on_hover_text("each vehicle's world drawn beside the others, 0.8 m apart sideways (the physics and the target are the same in every lane)");
             self.widgets.insert("compare/lanes".into(), lanes.rect);
             let overlaid = ui
                 .radio_value(&mut self.visuals.lanes, false, "overlaid")

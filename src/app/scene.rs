@@ -87,7 +87,7 @@ impl Default for Visuals {
 }
 
 /// The distance between compare mode's lanes, m.
-pub const LANE_SPACING_M: f64 = 1.0;
+pub const LANE_SPACING_M: f64 = 0.8;
 
 /// The camera's right, horizontal and of unit length (world X when it looks straight down).
 pub fn lane_axis_of(camera: &OrbitCamera) -> [f64; 2] {

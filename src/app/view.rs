@@ -28,11 +28,14 @@ impl QmsApp {
             let p = v.payload.position_world_m;
             points.push([p.x, p.y, p.z]);
             // Where the plan flies the body, and the arm's reach below it there (the paper
-            // scenario places the payload 1.8 m from where it starts).
-            let reach = v.sim.plant.reach_m();
-            for goal in v.sim.plan.segments.iter().map(|s| s.to) {
-                points.push([goal[0], goal[1], goal[2]]);
-                points.push([goal[0], goal[1], goal[2] - reach]);
+            // scenario places the payload 1.8 m from where it starts): the focused vehicle's
+            // (in lanes every lane flies the same plan).
+            if i == self.session.focus {
+                let reach = v.sim.plant.reach_m();
+                for goal in v.sim.plan.segments.iter().map(|s| s.to) {
+                    points.push([goal[0], goal[1], goal[2]]);
+                    points.push([goal[0], goal[1], goal[2] - reach]);
+                }
             }
             for p in &mut points[first..] {
                 *p = at(*p);
