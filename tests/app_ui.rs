@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::ui::{app, click_at, harness};
+use common::ui::{app, click_at, drag, harness};
 
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -575,7 +575,7 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
 /// the pointer there.
 #[test]
 fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_lane() {
-    use eframe::egui::{Event, Modifiers, PointerButton, vec2};
+    use eframe::egui::vec2;
     let mut h = harness(app());
     h.run();
     h.get_by_label("compare").click();
@@ -607,26 +607,8 @@ fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_la
     // Drag the target from its marker (in the focused lane) 60 points right.
     let from = h.state().target_screen.unwrap();
     let before = h.state().session.target.position_m;
-    h.event(Event::PointerMoved(from));
-    h.event(Event::PointerButton {
-        pos: from,
-        button: PointerButton::Primary,
-        pressed: true,
-        modifiers: Modifiers::NONE,
-    });
-    h.step();
     let to = from + vec2(60.0, 0.0);
-    for k in 1..=6 {
-        h.event(Event::PointerMoved(from + vec2(10.0 * k as f32, 0.0)));
-        h.step();
-    }
-    h.event(Event::PointerButton {
-        pos: to,
-        button: PointerButton::Primary,
-        pressed: false,
-        modifiers: Modifiers::NONE,
-    });
-    h.step();
+    drag(&mut h, from, to - from, 6);
     h.step();
     let after = h.state().session.target.position_m;
     assert!(
@@ -840,34 +822,14 @@ fn the_plots_variables_menu_adds_and_removes_lines() {
 
 #[test]
 fn the_live_plots_cannot_be_panned_before_the_start() {
-    use eframe::egui::{Event, Modifiers, PointerButton, vec2};
     let mut h = harness(app());
     h.state_mut().session.playing = true;
     for _ in 0..25 {
         h.step();
     }
     let plot = h.state().widgets["plots/plot"];
-    let start = plot.center();
-    h.event(Event::PointerMoved(start));
-    h.event(Event::PointerButton {
-        pos: start,
-        button: PointerButton::Primary,
-        pressed: true,
-        modifiers: Modifiers::NONE,
-    });
-    h.step();
     // Drag the data far to the right: the time axis would start well before t = 0.
-    for k in 1..=10 {
-        h.event(Event::PointerMoved(start + vec2(40.0 * k as f32, 0.0)));
-        h.step();
-    }
-    h.event(Event::PointerButton {
-        pos: start + vec2(400.0, 0.0),
-        button: PointerButton::Primary,
-        pressed: false,
-        modifiers: Modifiers::NONE,
-    });
-    h.step();
+    drag(&mut h, plot.center(), eframe::egui::vec2(400.0, 0.0), 10);
     h.step();
     let range = h.state().state_json()["layout"]["plot_time_range_s"].clone();
     let lo = range[0].as_f64().expect("a time range");

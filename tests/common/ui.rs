@@ -28,6 +28,36 @@ pub fn app() -> QmsApp {
     QmsApp::with_session(session, false)
 }
 
+/// A primary-button drag from `from` by `by` in `moves` equal pointer moves, a frame each,
+/// then the release and a frame after it.
+pub fn drag(
+    h: &mut Harness<'static, QmsApp>,
+    from: eframe::egui::Pos2,
+    by: eframe::egui::Vec2,
+    moves: usize,
+) {
+    use eframe::egui::{Event, Modifiers, PointerButton};
+    h.event(Event::PointerMoved(from));
+    h.event(Event::PointerButton {
+        pos: from,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    for k in 1..=moves {
+        h.event(Event::PointerMoved(from + by * (k as f32 / moves as f32)));
+        h.step();
+    }
+    h.event(Event::PointerButton {
+        pos: from + by,
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+}
+
 /// A click (press and release) at a screen position.
 pub fn click_at(h: &mut Harness<'static, QmsApp>, at: eframe::egui::Pos2) {
     use eframe::egui::{Event, Modifiers, PointerButton};
