@@ -45,6 +45,7 @@ cargo fmt --all -- --check
 step "clippy, default features (-D warnings)"
 cargo clippy --all-targets --locked -- -D warnings
 cargo clippy --all-targets --locked -p own-controller -- -D warnings
+cargo clippy --locked -p qms-python -- -D warnings
 
 step "clippy, core only (--no-default-features, -D warnings)"
 cargo clippy --all-targets --locked --no-default-features -- -D warnings
@@ -69,6 +70,12 @@ echo "none"
 
 step "tests, default features"
 cargo test --locked
+
+step "Python package: pip install ./python (maturin, abi3), then its tests (pytest)"
+# The README's install line, with the test extra; the tests compare with the `qms` the Rust
+# tests just built.
+python3 -m pip install --quiet --disable-pip-version-check "./python[test]"
+QMS_BIN="$PWD/target/debug/qms" python3 -m pytest -q python/tests
 
 step "your own controller: examples/own_controller builds and flies the paper scenario"
 cargo test --locked -p own-controller

@@ -50,6 +50,7 @@ pub mod integrator;
 pub mod interactive;
 pub mod jsonl;
 pub mod kinematics;
+pub mod learning;
 pub mod math;
 pub mod output;
 pub mod params;

@@ -44,6 +44,12 @@ pub enum Stream {
         /// Axis number in the sweep.
         axis: u16,
     },
+    /// A learning environment's episode draws (`learning`): the target, the payload and the
+    /// randomized disturbances, one index per kind of draw.
+    Episode {
+        /// What is drawn.
+        draw: u8,
+    },
 }
 
 impl Stream {
@@ -55,6 +61,7 @@ impl Stream {
             Stream::Turbulence { axis } => (3, u64::from(axis)),
             Stream::SensorNoise { quantity } => (4, u64::from(quantity)),
             Stream::MonteCarlo { axis } => (5, u64::from(axis)),
+            Stream::Episode { draw } => (6, u64::from(draw)),
         };
         (purpose << 32) | index
     }

@@ -36,7 +36,7 @@ pub use fuzzy::{
     initial_rule_base,
 };
 pub use pid::{Pid, PidGains, PidState};
-pub use registry::{CustomController, register};
+pub use registry::{CustomController, register, register_or_replace};
 pub use ric::{Ric, RicChannelState, RicConfig, RicGains, RicState, TABLE2};
 pub use se3::{Se3, Se3Gains, Se3State};
 
@@ -406,6 +406,17 @@ pub trait ControlLaw: std::fmt::Debug + Send + Sync {
 
     /// One step: the command for the next period, from what the controller may know.
     fn step(&self, state: &mut ControllerState, input: &ControlInput<'_>) -> ControlStep;
+
+    /// One step that may fail: a law that calls into another language (a Python controller
+    /// that raised, or returned a wrong shape) says why, and the run ends as diverged with
+    /// that message, named. The default never fails: [`ControlLaw::step`].
+    fn try_step(
+        &self,
+        state: &mut ControllerState,
+        input: &ControlInput<'_>,
+    ) -> Result<ControlStep, String> {
+        Ok(self.step(state, input))
+    }
 
     /// Prepare a fresh `state` to take over from another controller without a jump: its first
     /// step at `input` should give about the commands `previous` (the other law's last
@@ -946,6 +957,15 @@ impl Controller {
     /// One step of the law that flies.
     pub fn step(&self, state: &mut ControllerState, input: &ControlInput<'_>) -> ControlStep {
         self.with_law(|law| law.step(state, input))
+    }
+
+    /// [`ControlLaw::try_step`] of the law that flies.
+    pub fn try_step(
+        &self,
+        state: &mut ControllerState,
+        input: &ControlInput<'_>,
+    ) -> Result<ControlStep, String> {
+        self.with_law(|law| law.try_step(state, input))
     }
 
     /// [`ControlLaw::take_over`] of the law that flies.

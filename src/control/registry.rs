@@ -68,6 +68,30 @@ pub fn register(controller: CustomController) -> Result<ControllerKind, String> 
     Ok(ControllerKind::Custom(index))
 }
 
+/// Register a controller, or replace the law and period registered under its name (its
+/// kind, and so its colour and place in every list, kept): how a notebook that runs a cell
+/// again, or the Python package flying a new controller object under the same name,
+/// registers. Runs already built keep the law they were built with. Refused as
+/// [`register`] refuses, but for the name being taken by a registered controller.
+pub fn register_or_replace(controller: CustomController) -> Result<ControllerKind, String> {
+    {
+        let mut registry = REGISTRY.write().unwrap_or_else(|e| e.into_inner());
+        let name = controller.law.name();
+        if let Some(i) = registry.iter().position(|r| r.name == name) {
+            if !(controller.period_s.is_finite() && controller.period_s > 0.0) {
+                return Err(format!(
+                    "controller `{name}`: period_s must be a positive number of seconds, got {}",
+                    controller.period_s
+                ));
+            }
+            registry[i].law = controller.law;
+            registry[i].period_s = controller.period_s;
+            return Ok(ControllerKind::Custom(i as u8));
+        }
+    }
+    register(controller)
+}
+
 /// The registered controllers, in the order they were registered.
 pub fn registered() -> Vec<ControllerKind> {
     let registry = REGISTRY.read().unwrap_or_else(|e| e.into_inner());

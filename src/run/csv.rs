@@ -30,6 +30,15 @@ pub const AIR_COLUMNS: [&str; 18] = [
     "theta2_measured_rad",
 ];
 
+/// The CSV column names of a run, with the [`AIR_COLUMNS`] when `air`.
+pub fn columns(air: bool) -> Vec<String> {
+    let mut cols = csv_columns();
+    if air {
+        cols.extend(AIR_COLUMNS.iter().map(|c| (*c).to_owned()));
+    }
+    cols
+}
+
 /// The CSV column names of a run without disturbances.
 pub fn csv_columns() -> Vec<String> {
     let mut cols: Vec<String> = vec!["time_s".into()];
@@ -71,6 +80,58 @@ pub fn csv_header() -> String {
     csv_columns().join(",")
 }
 
+/// One value of a row: a number, or a flag (written 0 or 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    /// A number.
+    Number(f64),
+    /// A flag.
+    Flag(bool),
+}
+
+/// Hand each value of a sample's row to `f`, in the order of [`csv_columns`] (and then of
+/// [`AIR_COLUMNS`] when `air`): the CSV's rows and the Python package's columns.
+pub fn for_each_cell<E>(
+    s: &Sample,
+    air: bool,
+    mut f: impl FnMut(Cell) -> Result<(), E>,
+) -> Result<(), E> {
+    let mut number = |x: f64| f(Cell::Number(x));
+    number(s.time_s)?;
+    for c in 0..8 {
+        number(s.q_desired[c])?;
+        number(s.q[c])?;
+    }
+    for c in 0..6 {
+        number(s.ee_desired[c])?;
+        number(s.ee[c])?;
+    }
+    for v in s.rotor_speeds_rad_s {
+        number(v)?;
+    }
+    number(s.thrust_n)?;
+    for v in s.moments_nm.into_iter().chain(s.joint_torques_nm) {
+        number(v)?;
+    }
+    number(s.payload_kg)?;
+    for b in s.saturated {
+        f(Cell::Flag(b))?;
+    }
+    let mut number = |x: f64| f(Cell::Number(x));
+    for v in s.compensation {
+        number(v)?;
+    }
+    if air {
+        for v in s.wind_m_s.into_iter().chain(s.push_force_n) {
+            number(v)?;
+        }
+        for v in s.rotor_effectiveness.into_iter().chain(s.q_measured) {
+            number(v)?;
+        }
+    }
+    Ok(())
+}
+
 /// Writes each sample as a CSV row as it comes. The first write error is kept (and the rest of
 /// the run written nowhere); [`CsvRecorder::finish`] returns it.
 #[derive(Debug)]
@@ -95,11 +156,7 @@ impl<W: Write> CsvRecorder<W> {
     /// A recorder that also writes the [`AIR_COLUMNS`] when `air` (a run with disturbances).
     pub fn with_air_columns(sink: W, air: bool) -> Self {
         let mut out = csvio::Writer::new(sink);
-        let mut cols = csv_columns();
-        if air {
-            cols.extend(AIR_COLUMNS.iter().map(|c| (*c).to_owned()));
-        }
-        let error = out.row(cols).err();
+        let error = out.row(columns(air)).err();
         Self {
             out,
             error,
@@ -115,37 +172,10 @@ impl<W: Write> CsvRecorder<W> {
 
     fn write_row(&mut self, s: &Sample) -> std::io::Result<()> {
         let w = &mut self.out;
-        w.number(s.time_s)?;
-        for c in 0..8 {
-            w.number(s.q_desired[c])?;
-            w.number(s.q[c])?;
-        }
-        for c in 0..6 {
-            w.number(s.ee_desired[c])?;
-            w.number(s.ee[c])?;
-        }
-        for v in s.rotor_speeds_rad_s {
-            w.number(v)?;
-        }
-        w.number(s.thrust_n)?;
-        for v in s.moments_nm.into_iter().chain(s.joint_torques_nm) {
-            w.number(v)?;
-        }
-        w.number(s.payload_kg)?;
-        for b in s.saturated {
-            w.integer(i64::from(b))?;
-        }
-        for v in s.compensation {
-            w.number(v)?;
-        }
-        if self.air {
-            for v in s.wind_m_s.into_iter().chain(s.push_force_n) {
-                w.number(v)?;
-            }
-            for v in s.rotor_effectiveness.into_iter().chain(s.q_measured) {
-                w.number(v)?;
-            }
-        }
+        for_each_cell(s, self.air, |cell| match cell {
+            Cell::Number(x) => w.number(x),
+            Cell::Flag(b) => w.integer(i64::from(b)),
+        })?;
         w.end_row()
     }
 

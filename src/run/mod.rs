@@ -11,7 +11,7 @@ pub mod metrics;
 pub mod trace;
 
 pub use compute::ComputeStats;
-pub use csv::{CsvRecorder, csv_header, samples_to_csv, to_csv};
+pub use csv::{Cell, CsvRecorder, columns, csv_header, for_each_cell, samples_to_csv, to_csv};
 pub use metrics::{
     ChannelMetrics, MetricsAccumulator, RunMetrics, metrics, metrics_markdown, run_with_metrics,
 };

@@ -257,6 +257,28 @@ impl ScenarioFile {
         parse_toml(text, file)
     }
 
+    /// The scenario cut at `duration_s`: that length, and only the moves, gusts and pushes
+    /// that end, the payload events and faults that happen by then (a place whose pick was
+    /// cut goes with it).
+    pub fn cut_at(&mut self, duration_s: f64) {
+        self.duration_s = duration_s;
+        self.waypoints.retain(|w| w.end_s <= duration_s);
+        self.events.retain(|e| e.time_s <= duration_s);
+        if self.events.first().is_some_and(|e| e.action == "place") {
+            self.events.clear();
+        }
+        if let Some(d) = &mut self.disturbances {
+            d.gusts.retain(|g| g.start_s + g.duration_s <= duration_s);
+            d.pushes.retain(|p| p.start_s + p.duration_s <= duration_s);
+            d.faults.retain(|f| f.start_s <= duration_s);
+        }
+    }
+
+    /// The file as TOML text ([`ScenarioFile::parse`] reads it back).
+    pub fn to_toml(&self) -> Result<String, String> {
+        toml::to_string(self).map_err(|e| format!("the scenario cannot be written as TOML: {e}"))
+    }
+
     /// The `[disturbances]` section, created empty when the file has none.
     pub fn disturbances_mut(&mut self) -> &mut DisturbancesFile {
         self.disturbances

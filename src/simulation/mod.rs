@@ -195,20 +195,27 @@ impl Simulation {
             // sweep goes on, the app shows why). Natively: wasm32 aborts on a panic.
             let state = &mut s.controller;
             let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                self.controller.step(state, &input)
+                self.controller.try_step(state, &input)
             }));
-            match caught {
-                Ok(step) => step,
-                Err(payload) => {
-                    let message = payload
+            let failure = match caught {
+                Ok(Ok(step)) => Ok(step),
+                Ok(Err(message)) => Err(("failed", message)),
+                Err(payload) => Err((
+                    "panicked",
+                    payload
                         .downcast_ref::<&str>()
                         .map(|m| (*m).to_owned())
                         .or_else(|| payload.downcast_ref::<String>().cloned())
-                        .unwrap_or_else(|| "(no message)".to_owned());
+                        .unwrap_or_else(|| "(no message)".to_owned()),
+                )),
+            };
+            match failure {
+                Ok(step) => step,
+                Err((how, message)) => {
                     let name = self.controller.with_law(|law| law.name().to_owned());
                     s.plant.status = SimStatus::Diverged {
                         time_s: s.plant.time_s,
-                        reason: format!("the controller `{name}` panicked: {message}"),
+                        reason: format!("the controller `{name}` {how}: {message}"),
                     };
                     s.output = ControlOutput::default();
                     s.mixer_output = MixerOutput::default();

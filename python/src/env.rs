@@ -1,0 +1,300 @@
+//! The learning environments (`qms::learning`) for the Python package's Gymnasium classes:
+//! one environment, and a batch stepped in Rust on every core into numpy arrays the caller
+//! allocated once, with the GIL released.
+
+use crate::convert::value_error;
+use crate::scenario::Scenario;
+use numpy::{
+    PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray1, PyReadwriteArray2,
+    PyUntypedArrayMethods,
+};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use qms::learning::{self, ActionLevel, EnvConfig, OBSERVATION_SIZE, Randomization, Task};
+
+const RANDOMIZATION_KEYS: [&str; 9] = [
+    "wind_max_m_s",
+    "turbulence",
+    "noise_scale_max",
+    "delay_ms_max",
+    "fault_probability",
+    "fault_min_effectiveness",
+    "mass_scale",
+    "inertia_scale",
+    "payload_kg",
+];
+
+fn range(key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 2]> {
+    v.extract::<(f64, f64)>()
+        .map(|(a, b)| [a, b])
+        .map_err(|_| value_error(format!("randomization.{key}: expected (low, high)")))
+}
+
+fn number(key: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    v.extract::<f64>()
+        .map_err(|_| value_error(format!("randomization.{key}: expected a number")))
+}
+
+/// The environment's settings from the options, checked.
+fn config(
+    task: &str,
+    action: &str,
+    episode_s: Option<f64>,
+    randomization: Option<&Bound<'_, PyDict>>,
+) -> PyResult<EnvConfig> {
+    let mut c = EnvConfig::new(Task::parse(task).map_err(value_error)?);
+    c.action = ActionLevel::parse(action).map_err(value_error)?;
+    c.episode_s = episode_s;
+    let mut r = Randomization::default();
+    if let Some(d) = randomization {
+        for (k, v) in d.iter() {
+            let key: String = k.extract()?;
+            match key.as_str() {
+                "wind_max_m_s" => r.wind_max_m_s = number(&key, &v)?,
+                "turbulence" => {
+                    r.turbulence = v.extract().map_err(|_| {
+                        value_error("randomization.turbulence: expected True or False")
+                    })?
+                }
+                "noise_scale_max" => r.noise_scale_max = number(&key, &v)?,
+                "delay_ms_max" => r.delay_ms_max = number(&key, &v)?,
+                "fault_probability" => r.fault_probability = number(&key, &v)?,
+                "fault_min_effectiveness" => r.fault_min_effectiveness = number(&key, &v)?,
+                "mass_scale" => r.mass_scale = range(&key, &v)?,
+                "inertia_scale" => r.inertia_scale = range(&key, &v)?,
+                "payload_kg" => r.payload_kg = range(&key, &v)?,
+                other => {
+                    return Err(value_error(format!(
+                        "randomization: unknown option `{other}` (allowed: {})",
+                        RANDOMIZATION_KEYS.join(", ")
+                    )));
+                }
+            }
+        }
+    }
+    c.randomization = r;
+    c.check().map_err(|e| {
+        value_error(format!("randomization.{e}").replace("randomization.episode_s", "episode_s"))
+    })?;
+    Ok(c)
+}
+
+/// The observation and action sizes, the observation's names and the randomization options.
+#[pyfunction]
+pub fn spaces() -> (usize, usize, Vec<&'static str>, Vec<&'static str>) {
+    (
+        OBSERVATION_SIZE,
+        learning::ACTION_SIZE,
+        learning::OBSERVATION_NAMES.to_vec(),
+        RANDOMIZATION_KEYS.to_vec(),
+    )
+}
+
+/// The plant's time, q, dq and payload.
+type PlantNow<'py> = (
+    f64,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    f64,
+);
+
+/// One environment.
+#[pyclass(module = "qms._qms")]
+#[derive(Debug)]
+pub struct Env {
+    inner: learning::Env,
+}
+
+#[pymethods]
+impl Env {
+    #[new]
+    #[pyo3(signature = (task, action="thrust_attitude", episode_s=None, randomization=None, scenario=None))]
+    fn new(
+        task: &str,
+        action: &str,
+        episode_s: Option<f64>,
+        randomization: Option<&Bound<'_, PyDict>>,
+        scenario: Option<&Scenario>,
+    ) -> PyResult<Self> {
+        let c = config(task, action, episode_s, randomization)?;
+        learning::Env::new(c, scenario.map(|s| &s.inner))
+            .map(|inner| Self { inner })
+            .map_err(value_error)
+    }
+
+    /// Start an episode (the seed fixes it; None: the episode after the last), writing its
+    /// first observation into `obs` (OBSERVATION_SIZE,).
+    #[pyo3(signature = (seed, obs))]
+    fn reset(&mut self, seed: Option<u64>, mut obs: PyReadwriteArray1<'_, f64>) -> PyResult<()> {
+        self.inner.reset(seed).map_err(value_error)?;
+        let o: &mut [f64; OBSERVATION_SIZE] = obs
+            .as_slice_mut()?
+            .try_into()
+            .map_err(|_| value_error("obs: expected OBSERVATION_SIZE values"))?;
+        self.inner.observe(o).map_err(value_error)
+    }
+
+    /// One step: the observation written into `obs`; (reward, terminated, truncated, ee_error_m,
+    /// reason).
+    fn step(
+        &mut self,
+        action: PyReadonlyArray1<'_, f64>,
+        mut obs: PyReadwriteArray1<'_, f64>,
+    ) -> PyResult<(f64, bool, bool, f64, Option<String>)> {
+        let a = action.as_slice()?;
+        let t = self.inner.step(a).map_err(value_error)?;
+        let o: &mut [f64; OBSERVATION_SIZE] = obs
+            .as_slice_mut()?
+            .try_into()
+            .map_err(|_| value_error("obs: expected OBSERVATION_SIZE values"))?;
+        self.inner.observe(o).map_err(value_error)?;
+        Ok((t.reward, t.terminated, t.truncated, t.ee_error_m, t.reason))
+    }
+
+    /// The episode's seed.
+    #[getter]
+    fn seed(&self) -> u64 {
+        self.inner.seed()
+    }
+
+    /// The episode's scenario (its target, payload and drawn disturbances).
+    fn scenario(&self) -> Option<Scenario> {
+        self.inner.scenario().map(|s| Scenario { inner: s.clone() })
+    }
+
+    /// The plant's true state now: (time_s, q (8,), dq (8,), payload_kg).
+    fn state<'py>(&self, py: Python<'py>) -> Option<PlantNow<'py>> {
+        self.inner.simulation().map(|(_, s)| {
+            (
+                s.plant.time_s,
+                PyArray1::from_slice(py, &s.plant.q),
+                PyArray1::from_slice(py, &s.plant.dq),
+                s.plant.payload_kg,
+            )
+        })
+    }
+}
+
+/// A batch of environments stepped in Rust, in parallel, with the GIL released.
+#[pyclass(module = "qms._qms")]
+#[derive(Debug)]
+pub struct VecEnv {
+    inner: learning::VecEnv,
+}
+
+fn shape_check(name: &str, shape: &[usize], want: [usize; 2]) -> PyResult<()> {
+    if shape != want {
+        return Err(value_error(format!(
+            "{name}: expected shape ({}, {}), got {shape:?}",
+            want[0], want[1]
+        )));
+    }
+    Ok(())
+}
+
+#[pymethods]
+impl VecEnv {
+    #[new]
+    #[pyo3(signature = (num_envs, task, action="thrust_attitude", episode_s=None, randomization=None, scenario=None))]
+    fn new(
+        num_envs: usize,
+        task: &str,
+        action: &str,
+        episode_s: Option<f64>,
+        randomization: Option<&Bound<'_, PyDict>>,
+        scenario: Option<&Scenario>,
+    ) -> PyResult<Self> {
+        let c = config(task, action, episode_s, randomization)?;
+        learning::VecEnv::new(c, scenario.map(|s| &s.inner), num_envs)
+            .map(|inner| Self { inner })
+            .map_err(value_error)
+    }
+
+    /// Reset every environment (`seeds`: one each, or None) into `obs` (N, OBSERVATION_SIZE).
+    #[pyo3(signature = (seeds, obs))]
+    fn reset(
+        &mut self,
+        py: Python<'_>,
+        seeds: Option<Vec<u64>>,
+        mut obs: PyReadwriteArray2<'_, f64>,
+    ) -> PyResult<()> {
+        shape_check("obs", obs.shape(), [self.inner.len(), OBSERVATION_SIZE])?;
+        let o = obs.as_slice_mut()?;
+        let inner = &mut self.inner;
+        py.detach(|| inner.reset(seeds.as_deref(), o))
+            .map_err(value_error)
+    }
+
+    /// Step every environment with its row of `actions` (N, 6), writing into the arrays given:
+    /// observations (N, OBSERVATION_SIZE), rewards, terminated, truncated (N,), the final
+    /// observations of episodes that ended (N, OBSERVATION_SIZE) and which ended (N,).
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        actions: PyReadonlyArray2<'_, f64>,
+        mut obs: PyReadwriteArray2<'_, f64>,
+        mut rewards: PyReadwriteArray1<'_, f64>,
+        mut terminated: PyReadwriteArray1<'_, bool>,
+        mut truncated: PyReadwriteArray1<'_, bool>,
+        mut final_obs: PyReadwriteArray2<'_, f64>,
+        mut has_final: PyReadwriteArray1<'_, bool>,
+    ) -> PyResult<()> {
+        let n = self.inner.len();
+        shape_check("actions", actions.shape(), [n, learning::ACTION_SIZE])?;
+        shape_check("obs", obs.shape(), [n, OBSERVATION_SIZE])?;
+        shape_check("final_obs", final_obs.shape(), [n, OBSERVATION_SIZE])?;
+        for (name, len) in [
+            ("rewards", rewards.len()),
+            ("terminated", terminated.len()),
+            ("truncated", truncated.len()),
+            ("has_final", has_final.len()),
+        ] {
+            if len != n {
+                return Err(value_error(format!(
+                    "{name}: expected {n} values, got {len}"
+                )));
+            }
+        }
+        let a = actions.as_slice()?;
+        let o = obs.as_slice_mut()?;
+        let inner = &mut self.inner;
+        py.detach(|| inner.step(a, o)).map_err(value_error)?;
+        let (r, te, tr, f, h) = (
+            rewards.as_slice_mut()?,
+            terminated.as_slice_mut()?,
+            truncated.as_slice_mut()?,
+            final_obs.as_slice_mut()?,
+            has_final.as_slice_mut()?,
+        );
+        for (i, t) in self.inner.transitions.iter().enumerate() {
+            r[i] = t.reward;
+            te[i] = t.terminated;
+            tr[i] = t.truncated;
+            h[i] = self.inner.has_final[i];
+        }
+        f.copy_from_slice(&self.inner.final_observations);
+        Ok(())
+    }
+
+    /// Why environment `i`'s last episode terminated, if it did in the last step.
+    fn reason(&self, i: usize) -> Option<String> {
+        self.inner.transitions.get(i).and_then(|t| t.reason.clone())
+    }
+
+    /// Each environment's end-effector error after the last step, m.
+    fn ee_errors<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(
+            py,
+            self.inner
+                .transitions
+                .iter()
+                .map(|t| t.ee_error_m)
+                .collect(),
+        )
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.len()
+    }
+}
