@@ -198,3 +198,34 @@ def register(gym) -> None:
             vector_entry_point=f"qms.envs:{vector}",
             disable_env_checker=False,
         )
+
+
+class PolicyController:
+    """A policy trained on these environments flown as a Python controller in ``qms.run`` and
+    ``qms.sweep``: each controller step builds the observation the environment would give and
+    turns the policy's action into the command the environment would fly.
+
+    ``policy``: a callable from an observation (34,) to an action (6,), e.g.
+    ``lambda o: model.predict(o, deterministic=True)[0]`` for a Stable-Baselines3 model.
+    ``episode_s``: the episode length the policy was trained with (its time-fraction input).
+    """
+
+    period_s = 0.01
+
+    def __init__(self, policy, action: str = "thrust_attitude", episode_s: float = 5.0,
+                 scenario=None, name: str = "policy"):
+        self.policy = policy
+        self.name = name
+        self.episode_s = float(episode_s)
+        self._agent = _qms.Agent(action, scenario)
+
+    def update(self, t, obs):
+        sp = obs["setpoint"]
+        q6 = np.concatenate([sp["x"], [sp["yaw"]], sp["joints"]])
+        q6_rate = np.concatenate([sp["x_dot"], [sp["yaw_dot"]], sp["joints_dot"]])
+        o = self._agent.observation(
+            obs["q"].tolist(), obs["dq"].tolist(), q6.tolist(), q6_rate.tolist(),
+            obs["payload_kg"] > 0.0, min(t / self.episode_s, 1.0),
+        )
+        action = np.asarray(self.policy(o), dtype=np.float64).reshape(-1)
+        return self._agent.command(action.tolist())

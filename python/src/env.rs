@@ -298,3 +298,99 @@ impl VecEnv {
         self.inner.len()
     }
 }
+
+/// The agent's observation and action outside an environment: a trained policy flown as a
+/// controller sees and commands exactly what it learned with.
+#[pyclass(module = "qms._qms", frozen)]
+#[derive(Debug)]
+pub struct Agent {
+    inner: learning::AgentInterface,
+}
+
+fn six(name: &str, v: &[f64]) -> PyResult<[f64; 6]> {
+    v.try_into()
+        .map_err(|_| value_error(format!("{name}: expected 6 numbers, got {}", v.len())))
+}
+
+fn eight(name: &str, v: &[f64]) -> PyResult<[f64; 8]> {
+    v.try_into()
+        .map_err(|_| value_error(format!("{name}: expected 8 numbers, got {}", v.len())))
+}
+
+#[pymethods]
+impl Agent {
+    #[new]
+    #[pyo3(signature = (action="thrust_attitude", scenario=None))]
+    fn new(action: &str, scenario: Option<&Scenario>) -> PyResult<Self> {
+        let level = ActionLevel::parse(action).map_err(value_error)?;
+        let s = scenario.map_or_else(qms::scenario::Scenario::paper, |s| s.inner.clone());
+        let sim = s.simulation(qms::control::ControllerKind::Ric, None);
+        let arm = &s.file.params.arm;
+        Ok(Self {
+            inner: learning::AgentInterface::of(
+                &sim,
+                level,
+                [arm.joint1_max_torque_n_m, arm.joint2_max_torque_n_m],
+            ),
+        })
+    }
+
+    /// The observation of measured `q`, `dq` (8 each) against the plan's six commanded
+    /// coordinates `q6` and their rates `q6_rate` (X, Y, Z, psi, theta1, theta2).
+    #[allow(clippy::too_many_arguments)]
+    fn observation<'py>(
+        &self,
+        py: Python<'py>,
+        q: Vec<f64>,
+        dq: Vec<f64>,
+        q6: Vec<f64>,
+        q6_rate: Vec<f64>,
+        payload_held: bool,
+        time_fraction: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, dq) = (eight("q", &q)?, eight("dq", &dq)?);
+        let (p, v) = (six("q6", &q6)?, six("q6_rate", &q6_rate)?);
+        let mut setpoint = qms::control::Setpoint::rest(p);
+        for k in 0..6 {
+            setpoint.q6[k].vel = v[k];
+        }
+        let mut out = [0.0; OBSERVATION_SIZE];
+        self.inner
+            .observe(&q, &dq, &setpoint, payload_held, time_fraction, &mut out);
+        Ok(PyArray1::from_slice(py, &out))
+    }
+
+    /// The command (a Python controller's dict) of an action (6 values, clipped to [-1, 1]).
+    fn command<'py>(&self, py: Python<'py>, action: Vec<f64>) -> PyResult<Bound<'py, PyDict>> {
+        let a = learning::Env::check_action(&action).map_err(value_error)?;
+        let d = PyDict::new(py);
+        match self.inner.command(&a) {
+            qms::control::Command::RotorSpeeds {
+                speeds_rad_s,
+                joint_torques_nm,
+            } => {
+                d.set_item("rotor_speeds_rad_s", speeds_rad_s.to_vec())?;
+                d.set_item("joint_torques_nm", joint_torques_nm.to_vec())?;
+            }
+            qms::control::Command::ThrustMoments {
+                thrust_n,
+                moments_nm,
+                joint_torques_nm,
+            } => {
+                d.set_item("thrust_n", thrust_n)?;
+                d.set_item("moments_nm", moments_nm.to_vec())?;
+                d.set_item("joint_torques_nm", joint_torques_nm.to_vec())?;
+            }
+            qms::control::Command::ThrustAttitude {
+                thrust_n,
+                attitude_rad,
+                joint_torques_nm,
+            } => {
+                d.set_item("thrust_n", thrust_n)?;
+                d.set_item("attitude_rad", attitude_rad.to_vec())?;
+                d.set_item("joint_torques_nm", joint_torques_nm.to_vec())?;
+            }
+        }
+        Ok(d)
+    }
+}

@@ -17,6 +17,7 @@ fn _qms(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scenario::Scenario>()?;
     m.add_class::<env::Env>()?;
     m.add_class::<env::VecEnv>()?;
+    m.add_class::<env::Agent>()?;
     m.add_function(wrap_pyfunction!(runs::run, m)?)?;
     m.add_function(wrap_pyfunction!(runs::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(runs::controllers, m)?)?;

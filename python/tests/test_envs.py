@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import qms  # noqa: F401 (registers the environments)
+import qms
+import qms.envs
 
 
 @pytest.mark.parametrize("env_id", ["qms/Reach-v0", "qms/PickPlace-v0"])
@@ -97,3 +98,30 @@ def test_falling_terminates_with_the_crash_reward_and_a_reason():
     assert terminated and not truncated
     assert reward == qms._qms.CRASH_REWARD
     assert "ground" in info["reason"]
+
+
+def pd_policy(o):
+    """A PD on the observation vector (the thrust-and-attitude level)."""
+    ex, ey, ez = o[20], o[21], o[22]
+    vx, vy, vz = o[8] - o[26], o[9] - o[27], o[10] - o[28]
+    ux, uy = 0.3 * ex - 0.3 * vx, 0.3 * ey - 0.3 * vy
+    weight = 1.197 * 9.81
+    return np.array([
+        (6.0 * ez - 4.0 * vz) / weight, -uy / 0.5, ux / 0.5, (o[5] + o[23]) / np.pi,
+        (2.0 * o[24] - 0.3 * (o[14] - o[30])) / 0.63, (1.0 * o[25] - 0.1 * (o[15] - o[31])) / 0.40,
+    ])
+
+
+def test_a_policy_flies_the_same_bits_in_the_env_and_as_a_controller():
+    env = gymnasium.make("qms/Reach-v0").unwrapped
+    obs, _ = env.reset(seed=4)
+    for _ in range(300):
+        obs, _, terminated, truncated, info = env.step(pd_policy(obs))
+        assert not terminated
+    t, q, _, _ = env.plant_state()
+    assert info["ee_error_m"] < 0.05
+    run = qms.run(env.scenario(), controller=qms.envs.PolicyController(pd_policy, episode_s=5.0))
+    assert run.status == "completed", run.reason
+    k = int(np.argmin(np.abs(run["time_s"] - t)))
+    for i, name in enumerate(["x_m", "y_m", "z_m", "phi_rad", "theta_rad", "psi_rad"]):
+        assert run[name][k] == q[i], name

@@ -2,12 +2,11 @@
 //! command, ten plant steps through the closed loop, the observation and the reward.
 
 use super::agent::{AGENT_PERIOD_S, AgentState, agent_kind};
-use super::config::{ActionLevel, EnvConfig, MOMENT_SCALE_NM, Task};
+use super::config::{EnvConfig, Task};
+use super::interface::AgentInterface;
 use super::{ACTION_SIZE, CRASH_REWARD, OBSERVATION_SIZE};
-use crate::control::Command;
 use crate::disturbance::RotorFault;
 use crate::frames::wrap_angle;
-use crate::kinematics::idx;
 use crate::random::{Rng, Stream};
 use crate::scenario::{Scenario, ScenarioFile, Waypoint};
 use crate::simulation::{EventRecord, Sample, SimState, Simulation};
@@ -42,6 +41,7 @@ pub struct Transition {
 /// The world of one episode.
 #[derive(Clone, Debug)]
 struct World {
+    interface: AgentInterface,
     sim: Simulation,
     state: SimState,
     scenario: Scenario,
@@ -115,7 +115,14 @@ impl Env {
         sim.log_every = u64::MAX;
         let state = sim.initial();
         let episode_s = self.episode_length_s(&scenario);
+        let arm = &scenario.file.params.arm;
+        let interface = AgentInterface::of(
+            &sim,
+            self.config.action,
+            [arm.joint1_max_torque_n_m, arm.joint2_max_torque_n_m],
+        );
         self.world = Some(World {
+            interface,
             sim,
             state,
             max_steps: (episode_s / AGENT_PERIOD_S).round().max(1.0) as u64,
@@ -250,66 +257,21 @@ impl Env {
     pub fn observe(&self, out: &mut [f64; OBSERVATION_SIZE]) -> Result<(), String> {
         let w = self.world()?;
         let (q, dq) = w.sim.measured(&w.state);
-        let t = w.state.plant.time_s;
-        let setpoint = w.sim.plan.sample(t);
-        let geometry = &w.sim.plant.multibody.geometry;
-        let ee = geometry.forward(&q);
-        let ee_d = geometry.forward(&setpoint.full_q(0.0, 0.0));
-        out[..8].copy_from_slice(&q);
-        out[8..16].copy_from_slice(&dq);
-        for k in 0..3 {
-            out[16 + k] = ee_d.position[k] - ee.position[k];
-        }
-        out[19] = wrap_angle(ee_d.gripper_rpy[2] - ee.gripper_rpy[2]);
-        let commanded = [idx::X, idx::Y, idx::Z, idx::PSI, idx::THETA1, idx::THETA2];
-        for (k, &i) in commanded.iter().enumerate() {
-            let e = setpoint.q6[k].pos - q[i];
-            out[20 + k] = if i == idx::PSI { wrap_angle(e) } else { e };
-            out[26 + k] = setpoint.q6[k].vel;
-        }
-        out[32] = if w.state.plant.payload_kg > 0.0 {
-            1.0
-        } else {
-            0.0
-        };
-        out[33] = w.steps as f64 / w.max_steps as f64;
+        let setpoint = w.sim.plan.sample(w.state.plant.time_s);
+        w.interface.observe(
+            &q,
+            &dq,
+            &setpoint,
+            w.state.plant.payload_kg > 0.0,
+            w.steps as f64 / w.max_steps as f64,
+            out,
+        );
         Ok(())
     }
 
-    /// The command an action asks for (each value clipped to [-1, 1]).
-    fn command(&self, w: &World, action: &[f64; ACTION_SIZE]) -> Command {
-        let a = action.map(|x| x.clamp(-1.0, 1.0));
-        let sim = &w.sim;
-        let params = &w.scenario.file.params;
-        let joint_torques_nm = [
-            a[4] * params.arm.joint1_max_torque_n_m,
-            a[5] * params.arm.joint2_max_torque_n_m,
-        ];
-        let cascade = &sim.controller.cascade;
-        let thrust_n = cascade.nominal_mass_kg * cascade.gravity_m_s2 * (1.0 + a[0]);
-        match self.config.action {
-            ActionLevel::RotorSpeeds => {
-                let top = sim.plant.rotors.max_speed_rad_s;
-                Command::RotorSpeeds {
-                    speeds_rad_s: [0, 1, 2, 3].map(|i| 0.5 * (a[i] + 1.0) * top),
-                    joint_torques_nm,
-                }
-            }
-            ActionLevel::ThrustMoments => Command::ThrustMoments {
-                thrust_n,
-                moments_nm: [1, 2, 3].map(|i| a[i] * MOMENT_SCALE_NM[i - 1]),
-                joint_torques_nm,
-            },
-            ActionLevel::ThrustAttitude => Command::ThrustAttitude {
-                thrust_n,
-                attitude_rad: [
-                    a[1] * cascade.max_tilt_rad,
-                    a[2] * cascade.max_tilt_rad,
-                    a[3] * std::f64::consts::PI,
-                ],
-                joint_torques_nm,
-            },
-        }
+    /// The observation and action of the episode in progress.
+    pub fn interface(&self) -> Option<&AgentInterface> {
+        self.world.as_ref().map(|w| &w.interface)
     }
 
     /// Check an action: six finite numbers (they are clipped to [-1, 1] afterwards).
@@ -335,7 +297,7 @@ impl Env {
         if w.over {
             return Err("the episode is over (terminated or truncated): call reset".to_owned());
         }
-        let command = self.command(w, &a);
+        let command = w.interface.command(&a);
         let Some(w) = self.world.as_mut() else {
             unreachable!("checked above")
         };

@@ -19,11 +19,13 @@
 mod agent;
 mod config;
 mod env;
+mod interface;
 mod vector;
 
 pub use agent::{AGENT_NAME, AGENT_PERIOD_S, AgentLaw, AgentState, agent_kind};
 pub use config::{ActionLevel, EnvConfig, Randomization, Task};
-pub use env::{Env, Transition};
+pub use env::{Env, Transition, next_seed};
+pub use interface::AgentInterface;
 pub use vector::VecEnv;
 
 /// The number of action values: the level's four (rotor speeds; thrust and three moments;
