@@ -60,9 +60,29 @@ def controller_cost(seconds_of_flight=20.0):
     return (with_python - base) / pd.calls, pd.calls
 
 
+def rotorpy_rate(n, seconds):
+    """RotorPy's own batched environment (its default: one RK4 step of 10 ms per environment
+    step, a Crazyflie, motor-speed commands, on the CPU)."""
+    import torch
+    from rotorpy.learning.quadrotor_environments import make_default_vec_env
+    from rotorpy.vehicles.crazyflie_params import quad_params
+
+    torch.set_num_threads(os.cpu_count())
+    env = make_default_vec_env(n, quad_params, "cmd_motor_speeds", torch.device("cpu"))
+    env.reset()
+    actions = np.zeros((n, 4), dtype=np.float32)
+    steps, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        env.step(actions)
+        steps += 1
+    return steps * n / (time.perf_counter() - start)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--seconds", type=float, default=3.0)
+    parser.add_argument("--rotorpy", action="store_true",
+                        help="also time RotorPy's batched environment (pip install rotorpy)")
     args = parser.parse_args()
     print(f"cores: {os.cpu_count()}")
     print("| N | env steps/s | in Rust alone | Python overhead |")
@@ -70,6 +90,13 @@ def main():
     for n in [1, 16, 256, 1024]:
         rate, rust, overhead = vector_rate(n, args.seconds)
         print(f"| {n} | {rate:,.0f} | {rust:,.0f} | {100 * overhead:.1f}% |")
+    if args.rotorpy:
+        print("RotorPy (one 10 ms RK4 step per environment step; QMS takes ten of 1 ms):")
+        print("| N | env steps/s | plant steps/s |")
+        print("|---|---|---|")
+        for n in [1, 16, 256, 1024]:
+            rate = rotorpy_rate(n, args.seconds)
+            print(f"| {n} | {rate:,.0f} | {rate:,.0f} |")
     cost, calls = controller_cost()
     print(f"Python controller: {cost * 1e6:.1f} us per call over {calls} calls "
           "(a 20 s paper run with HoverPD against the same run with pid)")
