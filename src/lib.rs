@@ -57,6 +57,8 @@ pub mod params;
 pub mod payload;
 pub mod plant;
 pub mod random;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod rotors;
 pub mod run;
 pub mod scenario;

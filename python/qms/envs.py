@@ -30,12 +30,9 @@ _OBS_SPACE = spaces.Box(-np.inf, np.inf, shape=(OBSERVATION_SIZE,), dtype=np.flo
 _ACT_SPACE = spaces.Box(-1.0, 1.0, shape=(ACTION_SIZE,), dtype=np.float32)
 
 
-def _check_render_mode(render_mode: Optional[str]) -> None:
-    if render_mode is not None:
-        raise ValueError(
-            f"render_mode={render_mode!r}: the QMS environments draw no frames yet "
-            "(allowed: None); fly the episode's scenario in the app to watch it"
-        )
+def _check_render_mode(render_mode: Optional[str], allowed) -> None:
+    if render_mode is not None and render_mode not in allowed:
+        raise ValueError(f"render_mode={render_mode!r}: allowed: None, {', '.join(allowed)}")
 
 
 def _action(action) -> np.ndarray:
@@ -50,14 +47,15 @@ def _action(action) -> np.ndarray:
 class QmsEnv(gymnasium.Env):
     """One QMS environment (see the module's documentation)."""
 
-    metadata = {"render_modes": [], "render_fps": 100}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
     task = "reach"
 
     def __init__(self, action: str = "thrust_attitude", episode_s: Optional[float] = None,
                  randomization: Optional[Dict[str, Any]] = None, scenario=None,
-                 render_mode: Optional[str] = None):
-        _check_render_mode(render_mode)
+                 render_mode: Optional[str] = None, render_size=(480, 360)):
+        _check_render_mode(render_mode, self.metadata["render_modes"])
         self.render_mode = render_mode
+        self.render_size = (int(render_size[0]), int(render_size[1]))
         self._env = _qms.Env(self.task, action, episode_s, randomization, scenario)
         self.observation_space = _OBS_SPACE
         self.action_space = _ACT_SPACE
@@ -81,6 +79,13 @@ class QmsEnv(gymnasium.Env):
         if reason is not None:
             info["reason"] = reason
         return self._obs.copy(), reward, terminated, truncated, info
+
+    def render(self):
+        """With ``render_mode="rgb_array"``: the episode now as the app draws it, offscreen
+        ((height, width, 3) uint8; ``render_size`` = (width, height)); software rendering works."""
+        if self.render_mode != "rgb_array":
+            return None
+        return self._env.render(*self.render_size)
 
     def scenario(self):
         """The episode's scenario (its target, payload and drawn disturbances): fly it with
@@ -116,7 +121,7 @@ class QmsVectorEnv(VectorEnv):
                  episode_s: Optional[float] = None,
                  randomization: Optional[Dict[str, Any]] = None, scenario=None,
                  render_mode: Optional[str] = None):
-        _check_render_mode(render_mode)
+        _check_render_mode(render_mode, self.metadata["render_modes"])
         self.render_mode = render_mode
         self.num_envs = int(num_envs)
         self._env = _qms.VecEnv(self.num_envs, self.task, action, episode_s, randomization, scenario)

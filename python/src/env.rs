@@ -5,8 +5,8 @@
 use crate::convert::value_error;
 use crate::scenario::Scenario;
 use numpy::{
-    PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray1, PyReadwriteArray2,
-    PyUntypedArrayMethods,
+    PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray1,
+    PyReadwriteArray2, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -103,6 +103,8 @@ type PlantNow<'py> = (
 #[derive(Debug)]
 pub struct Env {
     inner: learning::Env,
+    #[cfg(feature = "render")]
+    renderer: Option<qms::render::episode::EpisodeRenderer>,
 }
 
 #[pymethods]
@@ -118,8 +120,29 @@ impl Env {
     ) -> PyResult<Self> {
         let c = config(task, action, episode_s, randomization)?;
         learning::Env::new(c, scenario.map(|s| &s.inner))
-            .map(|inner| Self { inner })
+            .map(|inner| Self {
+                inner,
+                #[cfg(feature = "render")]
+                renderer: None,
+            })
             .map_err(value_error)
+    }
+
+    /// A frame of the episode now, drawn offscreen by the app's renderer: (height, width, 3)
+    /// RGB bytes. The first call finds a graphics adapter (software ones work).
+    #[pyo3(signature = (width=480, height=360))]
+    fn render<'py>(
+        &mut self,
+        py: Python<'py>,
+        width: u32,
+        height: u32,
+    ) -> PyResult<Bound<'py, numpy::PyArray3<u8>>> {
+        if !(16..=4096).contains(&width) || !(16..=4096).contains(&height) {
+            return Err(value_error(format!(
+                "render: width and height must be in [16, 4096] pixels, got {width} x {height}"
+            )));
+        }
+        self.frame(py, width, height)
     }
 
     /// Start an episode (the seed fixes it; None: the episode after the last), writing its
@@ -172,6 +195,46 @@ impl Env {
                 s.plant.payload_kg,
             )
         })
+    }
+}
+
+#[cfg(feature = "render")]
+impl Env {
+    fn frame<'py>(
+        &mut self,
+        py: Python<'py>,
+        width: u32,
+        height: u32,
+    ) -> PyResult<Bound<'py, numpy::PyArray3<u8>>> {
+        let (Some((sim, state)), Some(scenario)) = (self.inner.simulation(), self.inner.scenario())
+        else {
+            return Err(value_error(
+                "render: the environment has not been reset: call reset first",
+            ));
+        };
+        if self.renderer.is_none() {
+            self.renderer = Some(
+                py.detach(qms::render::episode::EpisodeRenderer::new)
+                    .map_err(value_error)?,
+            );
+        }
+        let renderer = self.renderer.as_ref().expect("made above");
+        let rgb = py.detach(|| renderer.frame(scenario, sim, state, width, height));
+        numpy::PyArray1::from_vec(py, rgb).reshape([height as usize, width as usize, 3])
+    }
+}
+
+#[cfg(not(feature = "render"))]
+impl Env {
+    fn frame<'py>(
+        &mut self,
+        _py: Python<'py>,
+        _width: u32,
+        _height: u32,
+    ) -> PyResult<Bound<'py, numpy::PyArray3<u8>>> {
+        Err(value_error(
+            "render: this build of qms has no renderer (built without the `render` feature)",
+        ))
     }
 }
 

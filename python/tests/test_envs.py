@@ -16,6 +16,20 @@ def test_check_env_passes(env_id):
     check_env(env.unwrapped, skip_render_check=True)
 
 
+def test_rgb_array_frames_are_the_apps_renderer_drawn_offscreen():
+    env = gymnasium.make("qms/Reach-v0", render_mode="rgb_array", render_size=(160, 120))
+    check_env(env.unwrapped)
+    env.reset(seed=2)
+    frame = env.render()
+    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
+    # The vehicle at the centre of the view: dark body pixels there on the white background.
+    centre = frame[50:70, 70:90].reshape(-1, 3)
+    assert centre.min() < 100, centre.min()
+    assert (frame.reshape(-1, 3).min(axis=1) > 200).mean() > 0.3  # mostly background
+    with pytest.raises(ValueError, match="render_mode='human'"):
+        qms.envs.ReachEnv(render_mode="human")
+
+
 def episode(env, seed, steps=60):
     obs, _ = env.reset(seed=seed)
     out = [obs]

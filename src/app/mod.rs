@@ -7,7 +7,6 @@
 
 #[cfg(target_arch = "wasm32")]
 mod browser;
-pub mod camera;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod capture;
 mod compare;
@@ -26,8 +25,8 @@ pub mod picture;
 mod plots;
 pub mod push;
 pub mod render;
+pub use crate::render::{camera, scene};
 pub mod robustness;
-pub mod scene;
 mod scoreboard;
 pub mod settings;
 mod share;
