@@ -427,33 +427,29 @@ impl Agent {
     fn command<'py>(&self, py: Python<'py>, action: Vec<f64>) -> PyResult<Bound<'py, PyDict>> {
         let a = learning::Env::check_action(&action).map_err(value_error)?;
         let d = PyDict::new(py);
-        match self.inner.command(&a) {
-            qms::control::Command::RotorSpeeds {
-                speeds_rad_s,
-                joint_torques_nm,
-            } => {
+        let command = self.inner.command(&a);
+        match command {
+            qms::control::Command::RotorSpeeds { speeds_rad_s, .. } => {
                 d.set_item("rotor_speeds_rad_s", speeds_rad_s.to_vec())?;
-                d.set_item("joint_torques_nm", joint_torques_nm.to_vec())?;
             }
             qms::control::Command::ThrustMoments {
                 thrust_n,
                 moments_nm,
-                joint_torques_nm,
+                ..
             } => {
                 d.set_item("thrust_n", thrust_n)?;
                 d.set_item("moments_nm", moments_nm.to_vec())?;
-                d.set_item("joint_torques_nm", joint_torques_nm.to_vec())?;
             }
             qms::control::Command::ThrustAttitude {
                 thrust_n,
                 attitude_rad,
-                joint_torques_nm,
+                ..
             } => {
                 d.set_item("thrust_n", thrust_n)?;
                 d.set_item("attitude_rad", attitude_rad.to_vec())?;
-                d.set_item("joint_torques_nm", joint_torques_nm.to_vec())?;
             }
         }
+        d.set_item("joint_torques_nm", command.joint_torques_nm().to_vec())?;
         Ok(d)
     }
 }

@@ -21,6 +21,18 @@ pub struct VecEnv {
     pub has_final: Vec<bool>,
 }
 
+/// `obs` has a row for each of `n` environments.
+fn check_observations(n: usize, obs: &[f64]) -> Result<(), String> {
+    if obs.len() != n * OBSERVATION_SIZE {
+        return Err(format!(
+            "observations: expected {} values, got {}",
+            n * OBSERVATION_SIZE,
+            obs.len()
+        ));
+    }
+    Ok(())
+}
+
 /// One environment's step into its rows of the buffers.
 fn step_one(
     env: &mut Env,
@@ -84,13 +96,7 @@ impl VecEnv {
                 s.len()
             ));
         }
-        if obs.len() != n * OBSERVATION_SIZE {
-            return Err(format!(
-                "observations: expected {} values, got {}",
-                n * OBSERVATION_SIZE,
-                obs.len()
-            ));
-        }
+        check_observations(n, obs)?;
         for (i, (env, row)) in self
             .envs
             .iter_mut()
@@ -117,13 +123,7 @@ impl VecEnv {
                 actions.len()
             ));
         }
-        if obs.len() != n * OBSERVATION_SIZE {
-            return Err(format!(
-                "observations: expected {} values, got {}",
-                n * OBSERVATION_SIZE,
-                obs.len()
-            ));
-        }
+        check_observations(n, obs)?;
         for (i, a) in actions.chunks(ACTION_SIZE).enumerate() {
             Env::check_action(a).map_err(|e| format!("environment {i}: {e}"))?;
         }
