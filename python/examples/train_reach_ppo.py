@@ -25,7 +25,7 @@ def pd_policy(o):
     vx, vy, vz = o[8] - o[26], o[9] - o[27], o[10] - o[28]
     ux, uy = 0.3 * ex - 0.3 * vx, 0.3 * ey - 0.3 * vy
     return np.array([
-        (6.0 * ez - 4.0 * vz) / (1.197 * 9.81), -uy / 0.5, ux / 0.5, (o[5] + o[23]) / np.pi,
+        (6.0 * ez - 4.0 * vz) / (1.197 * 9.81), -uy / 0.5, ux / 0.5, o[23] / 0.05,
         (2.0 * o[24] - 0.3 * (o[14] - o[30])) / 0.63, (1.0 * o[25] - 0.1 * (o[15] - o[31])) / 0.40,
     ])
 
@@ -52,7 +52,7 @@ def main():
     venv = VecNormalize(venv, norm_obs=True, norm_reward=True, gamma=0.99)
     model = PPO("MlpPolicy", venv, n_steps=256, batch_size=1024, n_epochs=5, gamma=0.99,
                 learning_rate=3e-4, seed=args.seed, device="cpu", verbose=0,
-                policy_kwargs={"log_std_init": -1.5, "net_arch": [128, 128]})
+                policy_kwargs={"log_std_init": -2.3, "net_arch": [128, 128]})
     curve = []
 
     from stable_baselines3.common.callbacks import BaseCallback

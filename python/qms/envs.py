@@ -233,4 +233,4 @@ class PolicyController:
             obs["payload_kg"] > 0.0, min(t / self.episode_s, 1.0),
         )
         action = np.asarray(self.policy(o), dtype=np.float64).reshape(-1)
-        return self._agent.command(action.tolist())
+        return self._agent.command(action.tolist(), float(obs["q"][5]))

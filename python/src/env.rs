@@ -423,11 +423,17 @@ impl Agent {
         Ok(PyArray1::from_slice(py, &out))
     }
 
-    /// The command (a Python controller's dict) of an action (6 values, clipped to [-1, 1]).
-    fn command<'py>(&self, py: Python<'py>, action: Vec<f64>) -> PyResult<Bound<'py, PyDict>> {
+    /// The command (a Python controller's dict) of an action (6 values, clipped to [-1, 1])
+    /// at the measured heading `yaw_rad`.
+    fn command<'py>(
+        &self,
+        py: Python<'py>,
+        action: Vec<f64>,
+        yaw_rad: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let a = learning::Env::check_action(&action).map_err(value_error)?;
         let d = PyDict::new(py);
-        let command = self.inner.command(&a);
+        let command = self.inner.command(&a, yaw_rad);
         match command {
             qms::control::Command::RotorSpeeds { speeds_rad_s, .. } => {
                 d.set_item("rotor_speeds_rad_s", speeds_rad_s.to_vec())?;

@@ -121,7 +121,7 @@ def pd_policy(o):
     ux, uy = 0.3 * ex - 0.3 * vx, 0.3 * ey - 0.3 * vy
     weight = 1.197 * 9.81
     return np.array([
-        (6.0 * ez - 4.0 * vz) / weight, -uy / 0.5, ux / 0.5, (o[5] + o[23]) / np.pi,
+        (6.0 * ez - 4.0 * vz) / weight, -uy / 0.5, ux / 0.5, o[23] / 0.05,
         (2.0 * o[24] - 0.3 * (o[14] - o[30])) / 0.63, (1.0 * o[25] - 0.1 * (o[15] - o[31])) / 0.40,
     ])
 

@@ -40,7 +40,8 @@ pub enum ActionLevel {
     /// `a1..a3` times [`MOMENT_SCALE_NM`], through the mixer.
     ThrustMoments,
     /// Collective thrust as above, and roll and pitch `a1, a2` times the cascade's tilt limit,
-    /// yaw `a3` times pi, through the built-in attitude loop and the mixer.
+    /// yaw the measured heading plus `a3` times 0.05 rad, through the built-in attitude loop
+    /// and the mixer.
     ThrustAttitude,
 }
 

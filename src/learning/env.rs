@@ -297,7 +297,8 @@ impl Env {
         if w.over {
             return Err("the episode is over (terminated or truncated): call reset".to_owned());
         }
-        let command = w.interface.command(&a);
+        let yaw_rad = w.sim.measured(&w.state).0[crate::kinematics::idx::PSI];
+        let command = w.interface.command(&a, yaw_rad);
         let Some(w) = self.world.as_mut() else {
             unreachable!("checked above")
         };

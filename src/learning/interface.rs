@@ -12,6 +12,15 @@ use crate::simulation::Simulation;
 /// The coordinates the plan commands, in the setpoint's order.
 const COMMANDED: [usize; 6] = [idx::X, idx::Y, idx::Z, idx::PSI, idx::THETA1, idx::THETA2];
 
+/// The heading change an action of 1 asks for at [`ActionLevel::ThrustAttitude`], rad: the
+/// desired yaw is the measured one plus this times the action, so that no action holds the
+/// heading. Small, because the attitude loop's yaw is stiff (`k_r` 400 s^-2 on every axis) and
+/// the mixer clamps each rotor: measured on Reach with exploration noise of 0.1 on this one
+/// action, a step of 0.5 rad (random yaw errors of 0.05 rad) flew the vehicle 33 m up in 5 s,
+/// 0.2 rad 4.3 m, 0.05 rad kept it at 1.00 m. (An absolute yaw of `a3` times pi flew it away
+/// at once.)
+pub const YAW_STEP_RAD: f64 = 0.05;
+
 /// What the observation and the action's scaling need of a vehicle.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AgentInterface {
@@ -63,8 +72,9 @@ impl AgentInterface {
         out[33] = time_fraction;
     }
 
-    /// The command an action asks for (each value clipped to [-1, 1]; see [`ActionLevel`]).
-    pub fn command(&self, action: &[f64; ACTION_SIZE]) -> Command {
+    /// The command an action asks for (each value clipped to [-1, 1]; see [`ActionLevel`]),
+    /// `yaw_rad` the measured heading (the attitude level's yaw is relative to it).
+    pub fn command(&self, action: &[f64; ACTION_SIZE], yaw_rad: f64) -> Command {
         let a = action.map(|x| x.clamp(-1.0, 1.0));
         let joint_torques_nm = [
             a[4] * self.joint_max_torque_nm[0],
@@ -87,7 +97,7 @@ impl AgentInterface {
                 attitude_rad: [
                     a[1] * c.max_tilt_rad,
                     a[2] * c.max_tilt_rad,
-                    a[3] * std::f64::consts::PI,
+                    yaw_rad + a[3] * YAW_STEP_RAD,
                 ],
                 joint_torques_nm,
             },
