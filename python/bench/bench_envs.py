@@ -62,7 +62,8 @@ def controller_cost(seconds_of_flight=20.0):
 
 def rotorpy_rate(n, seconds):
     """RotorPy's own batched environment (its default: one RK4 step of 10 ms per environment
-    step, a Crazyflie, motor-speed commands, on the CPU)."""
+    step, a Crazyflie, motor-speed commands, on the CPU). `pip install rotorpy torchdiffeq
+    roma` (rotorpy 3.0.0 imports the last two without declaring them)."""
     import torch
     from rotorpy.learning.quadrotor_environments import make_default_vec_env
     from rotorpy.vehicles.crazyflie_params import quad_params

@@ -2,7 +2,7 @@
 learning curve, then fly the trained policy in `qms.run` as a Python controller.
 
     pip install "./python[sb3]" matplotlib
-    python3 python/examples/train_reach_ppo.py --steps 1000000 --out reach-ppo
+    python3 python/examples/train_reach_ppo.py --steps 2000000 --out reach-ppo
 
 Writes OUT/learning_curve.png, OUT/policy.zip, OUT/normalization.pkl and OUT/result.json (the training time, the
 return reached, and the flown policy's end-effector errors next to a hand-tuned PD's).
@@ -39,7 +39,7 @@ def main():
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     p = argparse.ArgumentParser()
-    p.add_argument("--steps", type=int, default=3_000_000)
+    p.add_argument("--steps", type=int, default=2_000_000)
     p.add_argument("--envs", type=int, default=16)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default="reach-ppo")
