@@ -186,6 +186,19 @@ async function runBackend(backend, port) {
     check.measured.first_frame_s = firstFrameS;
     check.that(firstFrameS < FIRST_FRAME_BOUND_S, `first frame after ${firstFrameS.toFixed(1)} s (bound ${FIRST_FRAME_BOUND_S} s)`);
     check.that(EXPECTED_RENDERER[backend].test(s.renderer || ""), `renderer is ${s.renderer}`);
+    // While the wasm downloaded, the loading line said how much had arrived (the wasm's own
+    // size at the end, as the browser measured it), then that it starts.
+    const loading = await page.evaluate(() => {
+      const l = window.qmsLoading || null;
+      const wasm = performance.getEntriesByType("resource").find((e) => e.name.endsWith("_bg.wasm"));
+      return l && { ...l, wasm_bytes: wasm ? wasm.decodedBodySize : -1 };
+    });
+    check.that(
+      loading !== null && loading.events > 0 && loading.received === loading.wasm_bytes &&
+        loading.texts.some((t) => /^Loading QMS… [\d.]+ MB received$/.test(t)) &&
+        loading.texts[loading.texts.length - 1] === "Starting QMS…",
+      `the download's progress shown: ${loading ? `${loading.events} updates, ${loading.received} bytes received of the wasm's ${loading.wasm_bytes}, "${loading.texts.slice(-2).join('", then "')}"` : "none"}`,
+    );
     s = await waitState("1 s of simulated time", (s) => s.time_s > 1.0, 30);
     const f0 = s.frames;
     const w0 = Date.now();
