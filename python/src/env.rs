@@ -73,9 +73,10 @@ fn config(
         }
     }
     c.randomization = r;
-    c.check().map_err(|e| {
-        value_error(format!("randomization.{e}").replace("randomization.episode_s", "episode_s"))
-    })?;
+    c.randomization
+        .check()
+        .map_err(|e| value_error(format!("randomization.{e}")))?;
+    c.check().map_err(value_error)?;
     Ok(c)
 }
 

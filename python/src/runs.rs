@@ -151,17 +151,16 @@ pub fn sweep(
     let loaded = qms::sweep::spec::load(&path).map_err(|e| value_error(e.to_string()))?;
     let sweep = &loaded.sweep;
     let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let (rows, csv, summary) = py
+    let (csv, summary) = py
         .detach(|| {
             let indices = sweep.run_indices(None);
             let stop = std::sync::atomic::AtomicBool::new(false);
             let result = qms::sweep::batch::run_batch(sweep, &indices, jobs, &stop, &|_| {})?;
             let csv = qms::sweep::rows::runs_csv(sweep, &result.rows);
             let summary = qms::sweep::Summary::of(sweep, &result.rows).to_json();
-            Ok::<_, String>((result.rows.len(), csv, summary))
+            Ok::<_, String>((csv, summary))
         })
         .map_err(value_error)?;
-    let _ = rows;
     Ok((csv, summary))
 }
 

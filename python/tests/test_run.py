@@ -26,8 +26,8 @@ def test_run_metrics_equal_the_command_lines_metrics_json(qms_bin, root, tmp_pat
     run = qms.run(qms.Scenario.load(str(path)), controller="ric")
     assert without_wall_clock([run.metrics]) == without_wall_clock(expected)
     assert run.status == "completed" and run.reason is None
-    # Every CSV column, by name, a sample per 10 ms and the final state.
-    assert len(run["time_s"]) == 2001 + 1 or len(run["time_s"]) == 2001
+    # Every CSV column, by name: a sample per 10 ms over 20 s, the final state included.
+    assert len(run["time_s"]) == 2001
     assert run["time_s"][0] == 0.0
     assert "wind_x_m_s" in run and "x_measured_m" in run
     with pytest.raises(KeyError, match="no column `nope`"):

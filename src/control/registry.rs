@@ -27,6 +27,17 @@ static REGISTRY: RwLock<Vec<Registered>> = RwLock::new(Vec::new());
 /// The most controllers that can be registered.
 pub const MAX_CUSTOM: usize = 64;
 
+/// A sample period is a positive finite number of seconds.
+fn check_period(name: &str, period_s: f64) -> Result<(), String> {
+    if period_s.is_finite() && period_s > 0.0 {
+        Ok(())
+    } else {
+        Err(format!(
+            "controller `{name}`: period_s must be a positive number of seconds, got {period_s}"
+        ))
+    }
+}
+
 /// Register a controller; its kind. Refused with a message naming the problem: a name that is
 /// empty, not lower case letters, digits, `_` or `-`, a built-in's or already registered; a
 /// period that is not a positive finite number; more than [`MAX_CUSTOM`].
@@ -44,12 +55,7 @@ pub fn register(controller: CustomController) -> Result<ControllerKind, String> 
     if name == "all" || ControllerKind::ALL.iter().any(|k| k.name() == name) {
         return Err(format!("controller name `{name}` is taken by a built-in"));
     }
-    if !(controller.period_s.is_finite() && controller.period_s > 0.0) {
-        return Err(format!(
-            "controller `{name}`: period_s must be a positive number of seconds, got {}",
-            controller.period_s
-        ));
-    }
+    check_period(&name, controller.period_s)?;
     let mut registry = REGISTRY.write().unwrap_or_else(|e| e.into_inner());
     if registry.iter().any(|r| r.name == name) {
         return Err(format!("controller `{name}` is already registered"));
@@ -78,12 +84,7 @@ pub fn register_or_replace(controller: CustomController) -> Result<ControllerKin
         let mut registry = REGISTRY.write().unwrap_or_else(|e| e.into_inner());
         let name = controller.law.name();
         if let Some(i) = registry.iter().position(|r| r.name == name) {
-            if !(controller.period_s.is_finite() && controller.period_s > 0.0) {
-                return Err(format!(
-                    "controller `{name}`: period_s must be a positive number of seconds, got {}",
-                    controller.period_s
-                ));
-            }
+            check_period(name, controller.period_s)?;
             registry[i].law = controller.law;
             registry[i].period_s = controller.period_s;
             return Ok(ControllerKind::Custom(i as u8));
