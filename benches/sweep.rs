@@ -1,6 +1,6 @@
 //! Criterion benchmarks of a sweep's unit of work: the 100 s paper scenario with the online
 //! metrics a sweep row needs (no samples kept: what `qms sweep` does per run), and one run of
-//! the example study (`assets/sweeps/payload-wind.toml`: RIC, 0.15 kg, a 4 m/s turbulent wind),
+//! the example study (`assets/sweeps/payload-wind.toml`: 0.15 kg, a 4 m/s turbulent wind),
 //! from its run number to its row.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -26,12 +26,15 @@ fn benches(c: &mut Criterion) {
         .expect("the example study")
         .sweep;
     // Run numbers: controllers fastest, then 5 seeds, then 9 winds, then 9 payloads.
-    let index =
-        |payload: u64, wind: u64, controller: u64| ((payload * 9 + wind) * 5) * 3 + controller;
+    let controllers = sweep.controllers.len() as u64;
+    let index = |payload: u64, wind: u64, controller: u64| {
+        ((payload * 9 + wind) * 5) * controllers + controller
+    };
     let mut group = c.benchmark_group("example_study_run");
     group.sample_size(10);
-    for (name, k) in [("ric", 0), ("fmrlc", 1), ("dflc", 2)] {
-        let i = index(3, 4, k);
+    for (k, kind) in sweep.controllers.iter().enumerate() {
+        let name = kind.name();
+        let i = index(3, 4, k as u64);
         assert_eq!(sweep.run_spec(i).values, vec![0.15, 4.0]);
         group.bench_function(format!("{name}_0.15kg_wind4"), |b| {
             b.iter(|| qms::sweep::execute(black_box(&sweep), i, false))
