@@ -58,6 +58,22 @@ impl Motion {
         }
     }
 
+    /// `k` times this motion.
+    #[inline(always)]
+    pub fn scaled(&self, k: f64) -> Motion {
+        Motion {
+            ang: self.ang * k,
+            lin: self.lin * k,
+        }
+    }
+
+    /// This motion plus a linear one.
+    #[inline(always)]
+    pub fn plus_linear(mut self, lin: &Vec3) -> Motion {
+        self.lin += lin;
+        self
+    }
+
     /// `self + Motion::about_z(rate)` (a joint's rate added to its parent's motion), without
     /// the additions of zero.
     #[inline(always)]

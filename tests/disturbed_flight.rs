@@ -179,35 +179,68 @@ fn bad_disturbances_name_their_line_and_field() {
     assert!(e.contains("rain"), "{e}");
 }
 
-/// Without disturbances the paper scenario flies exactly as before: its recorded `q`, every
-/// second, against the stored reference (`tests/data/paper_q_1s.csv`: the paper's three
-/// controllers written before the disturbances were added, `se3` and `pid` when they came),
-/// within 1e-9.
-#[test]
-fn the_undisturbed_paper_scenario_keeps_its_reference_trajectory() {
-    let reference = include_str!("data/paper_q_1s.csv");
+/// The undisturbed paper scenario's `q` every second for every controller, as
+/// `tests/data/paper_q_1s.csv` stores it.
+fn paper_q_every_second() -> Vec<(ControllerKind, f64, [f64; 8])> {
     let sc = Scenario::paper();
-    let mut rows = reference.lines().skip(1);
+    let mut rows = Vec::new();
     for kind in ControllerKind::ALL {
         let rec = run(&sc.simulation(kind, None), false);
-        let mut worst = 0.0f64;
         for s in rec.samples.iter().filter(|s| {
             let k = (s.time_s * 100.0).round() as i64;
             k % 100 == 0
         }) {
-            let row = rows.next().expect("a reference row");
-            let cells: Vec<&str> = row.split(',').collect();
-            assert_eq!(cells[0], kind.name());
-            let t: f64 = cells[1].parse().unwrap();
-            assert!((t - s.time_s).abs() < 1e-9);
-            for c in 0..8 {
-                let want: f64 = cells[2 + c].parse().unwrap();
-                worst = worst.max((want - s.q[c]).abs());
-            }
+            rows.push((kind, s.time_s, s.q));
         }
-        assert!(worst <= 1e-9, "{kind:?}: moved by {worst}");
+    }
+    rows
+}
+
+/// Without disturbances the paper scenario flies as recorded: its `q`, every second, against
+/// the stored reference (`tests/data/paper_q_1s.csv`), within 1e-9. A change to the numerics
+/// re-records it in the same commit (`cargo test --test disturbed_flight --
+/// --ignored record_the_paper_reference`) and says how far each controller moved
+/// (`scripts/moved.sh`).
+#[test]
+fn the_undisturbed_paper_scenario_keeps_its_reference_trajectory() {
+    let reference = include_str!("data/paper_q_1s.csv");
+    let mut rows = reference.lines().skip(1);
+    let mut worst = std::collections::BTreeMap::new();
+    for (kind, time_s, q) in paper_q_every_second() {
+        let row = rows.next().expect("a reference row");
+        let cells: Vec<&str> = row.split(',').collect();
+        assert_eq!(cells[0], kind.name());
+        let t: f64 = cells[1].parse().unwrap();
+        assert!((t - time_s).abs() < 1e-9);
+        let moved = worst.entry(kind.name()).or_insert(0.0f64);
+        for c in 0..8 {
+            let want: f64 = cells[2 + c].parse().unwrap();
+            *moved = moved.max((want - q[c]).abs());
+        }
     }
     assert!(rows.next().is_none());
+    assert!(
+        worst.values().all(|&m| m <= 1e-9),
+        "moved from the reference (largest |q - q_ref| of each controller): {worst:?}"
+    );
+}
+
+/// Writes `tests/data/paper_q_1s.csv` from this build (run on purpose, with `--ignored`).
+#[test]
+#[ignore = "re-records the stored reference"]
+fn record_the_paper_reference() {
+    let mut out = String::from(
+        "controller,time_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,theta1_rad,theta2_rad\n",
+    );
+    for (kind, time_s, q) in paper_q_every_second() {
+        out += &format!("{},{time_s}", kind.name());
+        for x in q {
+            out += &format!(",{x}");
+        }
+        out.push('\n');
+    }
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/paper_q_1s.csv");
+    std::fs::write(&path, out).expect("tests/data/paper_q_1s.csv written");
 }
 
 #[test]

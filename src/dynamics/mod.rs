@@ -9,20 +9,27 @@
 //!   `u = S(q) dq`, `S = blockdiag(R^T, Jv, I_2)`.
 //! - `M_u(q) du/dt + C_u(q, u) = tau_u` with `M_u` from the composite-rigid-body algorithm and
 //!   `C_u` (Coriolis, centrifugal and gravity) from the recursive Newton-Euler algorithm with
-//!   gravity entered as a fictitious base acceleration; solved for `du/dt` through the Schur
+//!   gravity entered as a fictitious base acceleration, both with every quantity in the body's
+//!   coordinates ([`tree`]; [`links`] has the same recursions link frame by link frame, for the
+//!   bodies' poses and as the tests' reference); solved for `du/dt` through the Schur
 //!   complement of the 2 x 2 joint block (`M_u` is positive definite).
 //! - Back to `q`: `ddX = R (dv_B + omega_B x v_B)` and
 //!   `d2(eta2) = Jv^-1 (domega_B - dJv d(eta2))`.
 //!
 //! The generalized mass matrix in `q` is `M(q) = S^T M_u S`.
 
+mod links;
+mod tree;
+
+pub use links::Frame0InBody;
+
 use crate::frames::{EULER_SINGULARITY_COS, EulerTrig, Mat3, Vec3, rot_x};
 use crate::kinematics::{ArmGeometry, Q, idx};
-use crate::math;
 use crate::params::Params;
-use crate::spatial::{AxisPermutation, Force, Inertia, Motion, RevoluteZ, Xform};
+use crate::spatial::{Force, Inertia, Motion};
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::FRAC_PI_2;
+use tree::Rod;
 
 /// An 8x8 matrix (mass matrices).
 pub type Mat8 = SMatrix<f64, 8, 8>;
@@ -113,6 +120,10 @@ pub struct Multibody {
     link1_inertia: Inertia,
     /// Link 2 (without payload) in its joint frame.
     link2_inertia: Inertia,
+    /// Link 1 by its moments along its axis from joint 1.
+    link1_rod: Rod,
+    /// Link 2 (without payload) by its moments along its axis from joint 2.
+    link2_rod: Rod,
     /// Joint 1 in body coordinates.
     tree1_origin: Vec3,
     /// `R_link1_from_frame1^T = Rx(pi/2)^T`, as `rot_x` rounds it (`cos(pi/2)` = 6.1e-17:
@@ -141,14 +152,102 @@ struct Crba {
     d22: f64,
 }
 
-/// `A^-1 (f, n)` for a rigid-body inertia A = (m, h = m c, ibar) about the body origin, given
-/// `I_c^-1` (rotational inertia about the centre of mass): `domega = I_c^-1 (n - c x f)`,
-/// `a = (f + h x domega) / m`. Returns (linear, angular).
-#[inline]
-fn rbi_solve(ic0: &Inertia, ic_inv: &Mat3, com: &Vec3, lin: &Vec3, ang: &Vec3) -> (Vec3, Vec3) {
-    let domega = ic_inv * (ang - com.cross(lin));
-    let a = (lin + ic0.h.cross(&domega)) / ic0.m;
-    (a, domega)
+/// A symmetric 3x3 matrix by its six distinct entries.
+#[derive(Clone, Copy, Debug)]
+struct Sym3 {
+    xx: f64,
+    yy: f64,
+    zz: f64,
+    xy: f64,
+    xz: f64,
+    yz: f64,
+}
+
+impl Sym3 {
+    /// The inverse by cofactors; `None` unless positive definite (Sylvester's criterion: the
+    /// leading minors `xx`, `xx yy - xy^2` and the determinant all > 0; false for NaN).
+    #[inline(always)]
+    fn inverse_positive_definite(&self) -> Option<Sym3> {
+        let Sym3 {
+            xx,
+            yy,
+            zz,
+            xy,
+            xz,
+            yz,
+        } = *self;
+        let c_xx = yy * zz - yz * yz;
+        let c_xy = xz * yz - xy * zz;
+        let c_xz = xy * yz - xz * yy;
+        let c_zz = xx * yy - xy * xy;
+        let det = xx * c_xx + xy * c_xy + xz * c_xz;
+        if !(xx > 0.0 && c_zz > 0.0 && det > 0.0 && det.is_finite()) {
+            return None;
+        }
+        let k = 1.0 / det;
+        Some(Sym3 {
+            xx: c_xx * k,
+            yy: (xx * zz - xz * xz) * k,
+            zz: c_zz * k,
+            xy: c_xy * k,
+            xz: c_xz * k,
+            yz: (xy * xz - xx * yz) * k,
+        })
+    }
+
+    #[inline(always)]
+    fn mul(&self, v: &Vec3) -> Vec3 {
+        Vec3::new(
+            self.xx * v.x + self.xy * v.y + self.xz * v.z,
+            self.xy * v.x + self.yy * v.y + self.yz * v.z,
+            self.xz * v.x + self.yz * v.y + self.zz * v.z,
+        )
+    }
+}
+
+/// `A^-1 (f, n)` for the rigid-body inertia `A = (m, h = m c, ibar)` of the whole system
+/// about the body origin, by its centre of mass `c`, `1/m` and `I_c^-1` (the rotational
+/// inertia about the centre of mass): `domega = I_c^-1 (n - c x f)`, `a = f/m + c x domega`.
+/// Returns (linear, angular).
+#[derive(Clone, Copy, Debug)]
+struct RigidSolve {
+    com: Vec3,
+    inv_m: f64,
+    ic_inv: Sym3,
+}
+
+impl RigidSolve {
+    #[inline(always)]
+    fn new(a: &Inertia) -> Option<Self> {
+        if !(a.m > 0.0) {
+            return None;
+        }
+        let inv_m = 1.0 / a.m;
+        let c = a.h * inv_m;
+        // I_c = ibar + m [c]x[c]x = ibar - (h . c) 1 + h c^T (symmetric: h = m c).
+        let hc = a.h.dot(&c);
+        let i = &a.ibar;
+        let i_c = Sym3 {
+            xx: i[(0, 0)] - hc + a.h.x * c.x,
+            yy: i[(1, 1)] - hc + a.h.y * c.y,
+            zz: i[(2, 2)] - hc + a.h.z * c.z,
+            xy: i[(0, 1)] + a.h.x * c.y,
+            xz: i[(0, 2)] + a.h.x * c.z,
+            yz: i[(1, 2)] + a.h.y * c.z,
+        };
+        Some(Self {
+            com: c,
+            inv_m,
+            ic_inv: i_c.inverse_positive_definite()?,
+        })
+    }
+
+    #[inline(always)]
+    fn solve(&self, lin: &Vec3, ang: &Vec3) -> (Vec3, Vec3) {
+        let domega = self.ic_inv.mul(&(ang - self.com.cross(lin)));
+        let a = lin * self.inv_m + self.com.cross(&domega);
+        (a, domega)
+    }
 }
 
 impl Crba {
@@ -156,20 +255,12 @@ impl Crba {
     /// positive definite. `r` and `x` in `u` order (lin, ang, joint 1, joint 2).
     #[inline]
     fn solve(&self, r: &[f64; 8]) -> Option<[f64; 8]> {
-        let ic0 = &self.ic0;
-        if !(ic0.m > 0.0) {
-            return None;
-        }
-        let com = ic0.h / ic0.m;
-        // I_c = ibar + m [c]x[c]x = ibar - m (|c|^2 1 - c c^T).
-        let i_c =
-            ic0.ibar - (Mat3::identity() * com.norm_squared() - com * com.transpose()) * ic0.m;
-        let ic_inv = i_c.try_inverse()?;
+        let a = RigidSolve::new(&self.ic0)?;
         let r_lin = Vec3::new(r[0], r[1], r[2]);
         let r_ang = Vec3::new(r[3], r[4], r[5]);
-        let (x0_lin, x0_ang) = rbi_solve(ic0, &ic_inv, &com, &r_lin, &r_ang);
-        let (y1_lin, y1_ang) = rbi_solve(ic0, &ic_inv, &com, &self.b1.lin, &self.b1.ang);
-        let (y2_lin, y2_ang) = rbi_solve(ic0, &ic_inv, &com, &self.b2.lin, &self.b2.ang);
+        let (x0_lin, x0_ang) = a.solve(&r_lin, &r_ang);
+        let (y1_lin, y1_ang) = a.solve(&self.b1.lin, &self.b1.ang);
+        let (y2_lin, y2_ang) = a.solve(&self.b2.lin, &self.b2.ang);
         let b_dot = |b: &Force, lin: &Vec3, ang: &Vec3| b.lin.dot(lin) + b.ang.dot(ang);
         // S = D - B^T A^-1 B.
         let s11 = self.d11 - b_dot(&self.b1, &y1_lin, &y1_ang);
@@ -182,8 +273,9 @@ impl Crba {
         // y = S^-1 (r_joints - B^T A^-1 r).
         let g1 = r[6] - b_dot(&self.b1, &x0_lin, &x0_ang);
         let g2 = r[7] - b_dot(&self.b2, &x0_lin, &x0_ang);
-        let j1 = (s22 * g1 - s12 * g2) / det;
-        let j2 = (s11 * g2 - s12 * g1) / det;
+        let inv_det = 1.0 / det;
+        let j1 = (s22 * g1 - s12 * g2) * inv_det;
+        let j2 = (s11 * g2 - s12 * g1) * inv_det;
         // x = A^-1 r - (A^-1 B) y.
         let lin = x0_lin - y1_lin * j1 - y2_lin * j2;
         let ang = x0_ang - y1_ang * j1 - y2_ang * j2;
@@ -222,36 +314,6 @@ impl Crba {
     }
 }
 
-/// Joint 1's fixed rotation `T1 = R_body_from_0^T`
-/// ([`crate::kinematics::body_from_frame0_rotation`]): `T1 v = (-v_y, -v_z, v_x)`.
-#[derive(Clone, Copy, Debug)]
-pub struct Frame0InBody;
-
-impl AxisPermutation for Frame0InBody {
-    #[inline(always)]
-    fn apply(v: &Vec3) -> Vec3 {
-        Vec3::new(-v.y, -v.z, v.x)
-    }
-    #[inline(always)]
-    fn apply_transpose(w: &Vec3) -> Vec3 {
-        Vec3::new(w.z, -w.x, -w.y)
-    }
-}
-
-/// `Rz(theta)^T * t`, touching only the two rows the rotation mixes (joint 2, whose fixed
-/// rotation is not an exact permutation).
-#[inline]
-fn rot_z_transpose_mul(theta_rad: f64, t: &Mat3) -> Mat3 {
-    let (s, c) = math::sin_cos(theta_rad);
-    let mut out = *t;
-    for j in 0..3 {
-        let (a, b) = (t[(0, j)], t[(1, j)]);
-        out[(0, j)] = c * a + s * b;
-        out[(1, j)] = -s * a + c * b;
-    }
-    out
-}
-
 fn rod_along(m: f64, axis: Vec3, length: f64) -> Inertia {
     // Uniform slender rod from the origin along `axis`: centre at half length, inertia
     // m L^2 / 12 about the two axes perpendicular to it through the centre, zero along it.
@@ -259,17 +321,6 @@ fn rod_along(m: f64, axis: Vec3, length: f64) -> Inertia {
     let i_perp = m * length * length / 12.0;
     let i_c = (Mat3::identity() - axis * axis.transpose()) * i_perp;
     Inertia::from_com(m, &com, &i_c)
-}
-
-/// Everything the recursions compute once per state.
-struct Kin {
-    r: Mat3,
-    x1: RevoluteZ<Frame0InBody>,
-    x2: Xform,
-    v0: Motion,
-    v1: Motion,
-    v2: Motion,
-    i2: Inertia,
 }
 
 impl Multibody {
@@ -292,6 +343,8 @@ impl Multibody {
             base_inertia: quad + link0,
             link1_inertia: rod_along(a.link1_mass_kg, Vec3::x(), a.link1_length_m),
             link2_inertia: rod_along(a.link2_mass_kg, Vec3::x(), a.link2_length_m),
+            link1_rod: Rod::uniform(a.link1_mass_kg, a.link1_length_m),
+            link2_rod: Rod::uniform(a.link2_mass_kg, a.link2_length_m),
             tree1_origin: Vec3::new(0.0, 0.0, -a.link0_length_m),
             tree2_rotation_t: rot_x(FRAC_PI_2).transpose(),
             tree2_origin: Vec3::new(a.link1_length_m, 0.0, 0.0),
@@ -313,130 +366,6 @@ impl Multibody {
     /// g, m/s^2.
     pub fn gravity_m_s2(&self) -> f64 {
         self.gravity_m_s2
-    }
-
-    /// Link 2's inertia with the payload as a point mass at its tip.
-    #[inline]
-    fn link2_with_payload(&self, payload_kg: f64) -> Inertia {
-        if payload_kg > 0.0 {
-            // A point mass at (L2, 0, 0): h = m (L2, 0, 0), ibar = m diag(0, L2^2, L2^2).
-            let l2 = self.geometry.l2_m;
-            let ml2sq = payload_kg * l2 * l2;
-            self.link2_inertia
-                + Inertia {
-                    m: payload_kg,
-                    h: Vec3::new(payload_kg * l2, 0.0, 0.0),
-                    ibar: Mat3::from_diagonal(&Vec3::new(0.0, ml2sq, ml2sq)),
-                }
-        } else {
-            self.link2_inertia
-        }
-    }
-
-    #[inline(always)]
-    fn kin(&self, q: &Q, dq: &Q, payload_kg: f64) -> (EulerTrig, Kin) {
-        let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
-        let r = trig.world_from_body();
-        let omega_b = trig.body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
-        let v_b = r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z]));
-        let k = self.kin_body(
-            r,
-            omega_b,
-            v_b,
-            [q[idx::THETA1], q[idx::THETA2]],
-            [dq[idx::THETA1], dq[idx::THETA2]],
-            payload_kg,
-        );
-        (trig, k)
-    }
-
-    /// [`Kin`] from the base's rotation, the joint angles and `u = (v_B, omega_B, dtheta)`.
-    #[inline]
-    fn kin_u(&self, r: &Mat3, theta: [f64; 2], u: &[f64; 8], payload_kg: f64) -> Kin {
-        self.kin_body(
-            *r,
-            Vec3::new(u[3], u[4], u[5]),
-            Vec3::new(u[0], u[1], u[2]),
-            theta,
-            [u[6], u[7]],
-            payload_kg,
-        )
-    }
-
-    /// [`Kin`] from the base's rotation and body-frame velocities (no Euler angles).
-    #[inline(always)]
-    fn kin_body(
-        &self,
-        r: Mat3,
-        omega_b: Vec3,
-        v_b: Vec3,
-        theta: [f64; 2],
-        dtheta: [f64; 2],
-        payload_kg: f64,
-    ) -> Kin {
-        let x1 = RevoluteZ::new(theta[0], self.tree1_origin);
-        let x2 = Xform {
-            e: rot_z_transpose_mul(theta[1], &self.tree2_rotation_t),
-            r: self.tree2_origin,
-        };
-        let v0 = Motion {
-            ang: omega_b,
-            lin: v_b,
-        };
-        let v1 = x1.apply_motion(&v0).plus_about_z(dtheta[0]);
-        let v2 = x2.apply_motion(&v1).plus_about_z(dtheta[1]);
-        Kin {
-            r,
-            x1,
-            x2,
-            v0,
-            v1,
-            v2,
-            i2: self.link2_with_payload(payload_kg),
-        }
-    }
-
-    /// The composite-rigid-body algorithm: `M_u` in block form.
-    #[inline(always)]
-    fn crba(&self, k: &Kin) -> Crba {
-        let ic2 = k.i2;
-        let ic1 = self.link1_inertia + k.x2.transpose_inertia(&ic2);
-        let ic0 = self.base_inertia + k.x1.transpose_inertia(&ic1);
-        // Joint 2's column: I^c_2 S_2, carried to link 1 and to the body.
-        let f2 = ic2.mul_about_z();
-        let f2_1 = k.x2.transpose_force(&f2);
-        let b2 = k.x1.transpose_force(&f2_1);
-        // Joint 1's column.
-        let f1 = ic1.mul_about_z();
-        let b1 = k.x1.transpose_force(&f1);
-        Crba {
-            ic0,
-            b1,
-            b2,
-            d11: f1.ang.z,
-            d12: f2_1.ang.z,
-            d22: f2.ang.z,
-        }
-    }
-
-    /// `C_u` (recursive Newton-Euler with zero acceleration, gravity as base acceleration).
-    #[inline(always)]
-    fn bias_u(&self, k: &Kin, dtheta: [f64; 2]) -> [f64; 8] {
-        let g0 = k.r.tr_mul(&Vec3::new(0.0, 0.0, -self.gravity_m_s2));
-        // The base accelerates at -g (no angular part): the products with zero are left out.
-        let a0_lin = -g0;
-        let a1 = k.x1.apply_linear(&a0_lin) + k.v1.cross_about_z(dtheta[0]);
-        let a2 = k.x2.apply_motion(&a1) + k.v2.cross_about_z(dtheta[1]);
-        let f0 = self.base_inertia.mul_linear(&a0_lin)
-            + k.v0.cross_force(&self.base_inertia.mul_motion(&k.v0));
-        let f1 = self.link1_inertia.mul_motion(&a1)
-            + k.v1.cross_force(&self.link1_inertia.mul_motion(&k.v1));
-        let f2 = k.i2.mul_motion(&a2) + k.v2.cross_force(&k.i2.mul_motion(&k.v2));
-        let f1 = f1 + k.x2.transpose_force(&f2);
-        let f0 = f0 + k.x1.transpose_force(&f1);
-        [
-            f0.lin.x, f0.lin.y, f0.lin.z, f0.ang.x, f0.ang.y, f0.ang.z, f1.ang.z, f2.ang.z,
-        ]
     }
 
     /// Forward dynamics: `ddq` from `q`, `dq`, the inputs and the payload mass on the gripper.
@@ -488,52 +417,36 @@ impl Multibody {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
-        let (trig, k) = self.kin(q, dq, payload_kg);
+        let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
         if trig.ct.abs() < EULER_SINGULARITY_COS {
             return Err(DynamicsError::EulerSingularity {
                 theta_rad: q[idx::THETA],
             });
         }
-        let du = self.solve_u(
-            &k,
-            [dq[idx::THETA1], dq[idx::THETA2]],
-            body_wrench,
-            joint_torques_nm,
-        )?;
+        let r = trig.world_from_body();
+        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let v0 = Motion {
+            ang: trig.body_rate(&deta),
+            lin: r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z])),
+        };
+        let du = self
+            .solve_body(
+                &r,
+                [q[idx::THETA1], q[idx::THETA2]],
+                &v0,
+                [dq[idx::THETA1], dq[idx::THETA2]],
+                body_wrench,
+                joint_torques_nm,
+                payload_kg,
+            )
+            .ok_or(DynamicsError::NotPositiveDefinite)?;
         let dv = Vec3::new(du[0], du[1], du[2]);
         let domega = Vec3::new(du[3], du[4], du[5]);
-        let dd_pos = k.r * (dv + k.v0.ang.cross(&k.v0.lin));
-        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let dd_pos = r * (dv + v0.ang.cross(&v0.lin));
         let dd_eta = trig.euler_acceleration(&deta, &domega);
         Ok([
             dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
         ])
-    }
-
-    /// `M_u du = (w; tau) - C_u`: the accelerations in `u` order (the body's linear and
-    /// angular acceleration in body coordinates, the joints').
-    #[inline(always)]
-    fn solve_u(
-        &self,
-        k: &Kin,
-        dtheta: [f64; 2],
-        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
-        joint_torques_nm: [f64; 2],
-    ) -> Result<[f64; 8], DynamicsError> {
-        let m = self.crba(k);
-        let c = self.bias_u(k, dtheta);
-        let w = body_wrench(&k.v0, &k.r);
-        let rhs = [
-            w.lin.x - c[0],
-            w.lin.y - c[1],
-            w.lin.z - c[2],
-            w.ang.x - c[3],
-            w.ang.y - c[4],
-            w.ang.z - c[5],
-            joint_torques_nm[0] - c[6],
-            joint_torques_nm[1] - c[7],
-        ];
-        m.solve(&rhs).ok_or(DynamicsError::NotPositiveDefinite)
     }
 
     /// Forward dynamics in the body's own coordinates, for any attitude (no Euler angles, so
@@ -551,8 +464,20 @@ impl Multibody {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<[f64; 8], DynamicsError> {
-        let k = self.kin_u(world_from_body, theta, u, payload_kg);
-        self.solve_u(&k, [u[6], u[7]], body_wrench, joint_torques_nm)
+        let v0 = Motion {
+            ang: Vec3::new(u[3], u[4], u[5]),
+            lin: Vec3::new(u[0], u[1], u[2]),
+        };
+        self.solve_body(
+            world_from_body,
+            theta,
+            &v0,
+            [u[6], u[7]],
+            body_wrench,
+            joint_torques_nm,
+            payload_kg,
+        )
+        .ok_or(DynamicsError::NotPositiveDefinite)
     }
 
     /// [`Multibody::invariants`] of a state given by the base's pose, the joint angles and
@@ -588,9 +513,9 @@ impl Multibody {
 
     /// The generalized mass matrix `M(q)` in `ddq` (`M(q) ddq + h(q, dq) = tau`).
     pub fn mass_matrix(&self, q: &Q, payload_kg: f64) -> Mat8 {
-        let (_, k) = self.kin(q, &[0.0; 8], payload_kg);
+        let placement = self.placement([q[idx::THETA1], q[idx::THETA2]], payload_kg);
         let s = Self::velocity_map(q);
-        s.transpose() * self.crba(&k).assemble() * s
+        s.transpose() * self.crba_body(&placement).assemble() * s
     }
 
     /// Generalized momentum `M(q) dq`.
@@ -602,33 +527,6 @@ impl Multibody {
     pub fn body_states(&self, q: &Q, dq: &Q, payload_kg: f64) -> [BodyState; 3] {
         let (_, k) = self.kin(q, dq, payload_kg);
         self.bodies_of(&k, Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]))
-    }
-
-    fn bodies_of(&self, k: &Kin, p0: Vec3) -> [BodyState; 3] {
-        let r1 = k.r * k.x1.rotation().transpose();
-        let p1 = k.r * k.x1.r + p0;
-        let r2 = r1 * k.x2.e.transpose();
-        let p2 = r1 * k.x2.r + p1;
-        [
-            BodyState {
-                world_from_body_rotation: k.r,
-                origin_world_m: p0,
-                velocity: k.v0,
-                inertia: self.base_inertia,
-            },
-            BodyState {
-                world_from_body_rotation: r1,
-                origin_world_m: p1,
-                velocity: k.v1,
-                inertia: self.link1_inertia,
-            },
-            BodyState {
-                world_from_body_rotation: r2,
-                origin_world_m: p2,
-                velocity: k.v2,
-                inertia: k.i2,
-            },
-        ]
     }
 
     /// Energy, momentum and centre of mass.
@@ -671,35 +569,91 @@ impl Multibody {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::body_from_frame0_rotation;
+    use proptest::prelude::*;
 
-    #[test]
-    fn the_joints_fixed_rotations_are_the_models() {
-        let t1 = body_from_frame0_rotation().transpose();
-        assert_eq!(Frame0InBody::matrix(), t1);
-        let w = Vec3::new(-0.7, 0.4, 1.9);
-        assert_eq!(Frame0InBody::apply_transpose(&w), t1.transpose() * w);
-        // Joint 1's transform is the general one with E = Rz^T T1, to the bit.
-        let theta = 1.234;
-        let x = RevoluteZ::<Frame0InBody>::new(theta, Vec3::new(0.0, 0.0, -0.1));
-        let general = Xform {
-            e: rot_z_transpose_mul(theta, &t1),
-            r: x.r,
-        };
-        assert_eq!(x.rotation(), general.e);
-        let m = Motion {
-            ang: Vec3::new(0.3, -1.0, 0.5),
-            lin: Vec3::new(1.0, 2.0, -0.5),
-        };
-        assert_eq!(x.apply_motion(&m), general.apply_motion(&m));
-        let f = Force {
-            ang: Vec3::new(-0.2, 0.4, 0.1),
-            lin: Vec3::new(3.0, -1.0, 0.7),
-        };
-        assert_eq!(x.transpose_force(&f), general.transpose_force(&f));
-        let mb = Multibody::new(&Params::default());
-        let i = mb.link1_inertia + general.transpose_inertia(&mb.link2_with_payload(0.2));
-        assert_eq!(x.transpose_inertia(&i), general.transpose_inertia(&i));
+    /// The accelerations by the link-frame recursions ([`links`]), from `q` and `dq` as
+    /// [`Multibody::forward_dynamics_with_motion`] takes them.
+    fn reference_ddq(mb: &Multibody, q: &Q, dq: &Q, w: &Force, tau: [f64; 2], kg: f64) -> Q {
+        let (trig, k) = mb.kin(q, dq, kg);
+        let du = mb
+            .solve_links(&k, [dq[idx::THETA1], dq[idx::THETA2]], |_, _| *w, tau)
+            .expect("positive definite");
+        let dv = Vec3::new(du[0], du[1], du[2]);
+        let domega = Vec3::new(du[3], du[4], du[5]);
+        let dd_pos = k.r * (dv + k.v0.ang.cross(&k.v0.lin));
+        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let dd_eta = trig.euler_acceleration(&deta, &domega);
+        [
+            dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
+        ]
+    }
+
+    /// `new` equals `reference` to 1e-12 of the reference's largest entry (or of 1).
+    fn assert_agree(new: &[f64], reference: &[f64], what: &str) {
+        let scale = reference.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for (i, (a, b)) in new.iter().zip(reference).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-12 * scale,
+                "{what}[{i}]: {a:e} against the link frames' {b:e} (scale {scale:e})"
+            );
+        }
+    }
+
+    fn vec3(r: f64) -> impl Strategy<Value = Vec3> {
+        [-r..r, -r..r, -r..r].prop_map(|[x, y, z]| Vec3::new(x, y, z))
+    }
+
+    fn wrench() -> impl Strategy<Value = Force> {
+        (vec3(2.0), vec3(30.0)).prop_map(|(ang, lin)| Force { ang, lin })
+    }
+
+    /// No payload half the time, else up to 0.5 kg.
+    fn payload() -> impl Strategy<Value = f64> {
+        prop_oneof![Just(0.0), 0.0..0.5]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+
+        #[test]
+        fn the_body_frame_dynamics_equal_the_link_frame_ones_in_the_euler_chart(
+            pos in vec3(5.0),
+            euler in [-3.1..3.1, -1.5..1.5, -3.1..3.1f64],
+            joints in [-3.1..3.1, -3.1..3.1f64],
+            rates in proptest::array::uniform8(-8.0..8.0f64),
+            w in wrench(),
+            tau in [-1.0..1.0, -1.0..1.0f64],
+            kg in payload(),
+        ) {
+            let mb = Multibody::new(&Params::default());
+            let q = [pos.x, pos.y, pos.z, euler[0], euler[1], euler[2], joints[0], joints[1]];
+            let new = mb.forward_dynamics_with_motion(&q, &rates, |_, _| w, tau, kg).unwrap();
+            assert_agree(&new, &reference_ddq(&mb, &q, &rates, &w, tau, kg), "ddq");
+            // The mass matrix too (built from the same blocks).
+            let (_, k) = mb.kin(&q, &rates, kg);
+            let body = mb.crba_body(&mb.placement(joints, kg)).assemble();
+            let links = mb.crba_links(&k).assemble();
+            assert_agree(body.as_slice(), links.as_slice(), "M_u");
+        }
+
+        #[test]
+        fn the_body_frame_dynamics_equal_the_link_frame_ones_on_so3(
+            quat in proptest::array::uniform4(-1.0..1.0f64),
+            joints in [-3.1..3.1, -3.1..3.1f64],
+            u in proptest::array::uniform8(-8.0..8.0f64),
+            w in wrench(),
+            tau in [-1.0..1.0, -1.0..1.0f64],
+            kg in payload(),
+        ) {
+            let norm = quat.iter().map(|x| x * x).sum::<f64>();
+            prop_assume!(norm > 0.01);
+            let r = crate::frames::rotation_from_quat(&crate::frames::quat_normalized(&quat));
+            let mb = Multibody::new(&Params::default());
+            let new = mb.forward_dynamics_body(&r, joints, &u, |_, _| w, tau, kg).unwrap();
+            let k = mb.kin_u(&r, joints, &u, kg);
+            let reference = mb.solve_links(&k, [u[6], u[7]], |_, _| w, tau).unwrap();
+            assert_agree(&new, &reference, "du");
+        }
     }
 
     #[test]

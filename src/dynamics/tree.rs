@@ -1,0 +1,354 @@
+//! The tree's mass matrix and bias forces with every spatial quantity in the body's
+//! coordinates {B}, at the body origin (the hot path of the forward dynamics).
+//!
+//! The recursions of [`super::links`] carry each quantity from link frame to link frame. This
+//! tree is small and fixed (a floating base, joint 1 along the body's x axis, joint 2 across
+//! link 1), so here each link's placement in {B} is written out from the joint angles
+//! (`docs/model.md`, "Dynamics"), and the links' inertias are built in {B} directly from their
+//! moments along their own axes ([`Rod`]): no link frame, no rotation of an inertia, and the
+//! joints' motion subspaces in {B} have three non-zero entries each.
+//!
+//! In {B}, at a state with joint angles `theta` and `u = (v_B, omega_B, dtheta)`:
+//!
+//! - joint 1 turns about `z1 = e_x` through `p1 = (0, 0, -l0)`: `S1 = (e_x; p1 x e_x) =
+//!   (e_x; (0, -l0, 0))`;
+//! - link 1 points along `d1 = (0, -c1, -s1)`, joint 2 sits at `p2 = p1 + l1 d1` and turns
+//!   about `z2 = (0, -s1, c1)`: `S2 = (z2; p2 x z2) = (z2; (-(l1 + l0 s1), 0, 0))`;
+//! - link 2 (and the payload at its tip) points along `d2 = s2 e_x + c2 d1`.
+//!
+//! Velocities `v1 = v0 + S1 dtheta1`, `v2 = v1 + S2 dtheta2`; velocity-product accelerations
+//! `v_i x S_i dtheta_i`; the base accelerating at `-g` in place of gravity (Featherstone,
+//! "Rigid Body Dynamics Algorithms", sections 5.3 and 6.2, written in one frame). The
+//! equations are those of [`super::links`] expressed in other coordinates: the two agree to
+//! rounding (`tests::the_body_frame_dynamics_equal_the_link_frame_ones`).
+
+use super::{Crba, Multibody};
+use crate::frames::{Mat3, Vec3};
+use crate::math;
+use crate::spatial::{Force, Inertia, Motion};
+
+/// A straight link by its moments along its own axis, from its start point: the mass `m`,
+/// the first moment `mu = integral of s dm` and the second moment `j = integral of s^2 dm`
+/// (`s` the distance along the axis). A uniform rod, or one with a point mass at its tip; no
+/// inertia about its own axis (the model's links are slender rods).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Rod {
+    /// Mass, kg.
+    pub m: f64,
+    /// First moment about the start point along the axis, kg m.
+    pub mu: f64,
+    /// Second moment about the start point along the axis, kg m^2.
+    pub j: f64,
+}
+
+impl Rod {
+    /// A uniform rod of `mass_kg` and `length_m`.
+    pub fn uniform(mass_kg: f64, length_m: f64) -> Self {
+        Self {
+            m: mass_kg,
+            mu: mass_kg * length_m / 2.0,
+            j: mass_kg * length_m * length_m / 3.0,
+        }
+    }
+
+    /// This rod with a point mass of `tip_kg` at `length_m` along it.
+    #[inline(always)]
+    pub fn with_tip_mass(self, tip_kg: f64, length_m: f64) -> Self {
+        if tip_kg > 0.0 {
+            Self {
+                m: self.m + tip_kg,
+                mu: self.mu + tip_kg * length_m,
+                j: self.j + tip_kg * length_m * length_m,
+            }
+        } else {
+            self
+        }
+    }
+
+    /// The rigid-body inertia about the origin of the coordinates in which the rod starts at
+    /// `start` and points along the unit vector `axis`. With `x = start + s axis`:
+    /// `h = integral of x dm = m start + mu axis` and
+    /// `ibar = integral of [x]x^T [x]x dm = (start . h + axis . w) 1 - (start h^T + axis w^T)`,
+    /// `w = mu start + j axis` (the bracket is symmetric; its upper half is mirrored).
+    #[inline(always)]
+    pub fn inertia(&self, start: &Vec3, axis: &Vec3) -> Inertia {
+        let h = start * self.m + axis * self.mu;
+        let w = start * self.mu + axis * self.j;
+        let trace = start.dot(&h) + axis.dot(&w);
+        let e = |a: usize, b: usize| start[a] * h[b] + axis[a] * w[b];
+        let (xy, xz, yz) = (-e(0, 1), -e(0, 2), -e(1, 2));
+        Inertia {
+            m: self.m,
+            h,
+            ibar: Mat3::new(
+                trace - e(0, 0),
+                xy,
+                xz,
+                xy,
+                trace - e(1, 1),
+                yz,
+                xz,
+                yz,
+                trace - e(2, 2),
+            ),
+        }
+    }
+}
+
+impl Rod {
+    /// [`Rod::inertia`] for a rod starting on the z axis at `(0, 0, start_z)` and pointing
+    /// along `(0, axis_y, axis_z)` (link 1: in the body's y-z plane), its zeros left out.
+    #[inline(always)]
+    pub fn inertia_in_yz_plane(&self, start_z: f64, axis_y: f64, axis_z: f64) -> Inertia {
+        let h = Vec3::new(0.0, self.mu * axis_y, self.m * start_z + self.mu * axis_z);
+        let (wy, wz) = (self.j * axis_y, self.mu * start_z + self.j * axis_z);
+        let e_zz = start_z * h.z + axis_z * wz;
+        let trace = axis_y * wy + e_zz;
+        let yz = -(axis_y * wz);
+        Inertia {
+            m: self.m,
+            h,
+            ibar: Mat3::new(
+                trace,
+                0.0,
+                0.0,
+                0.0,
+                trace - axis_y * wy,
+                yz,
+                0.0,
+                yz,
+                trace - e_zz,
+            ),
+        }
+    }
+}
+
+/// Joint 1's motion subspace in {B}: `S1 = (e_x; (0, -l0, 0))` (its zeros left out).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Joint1 {
+    /// The joint's distance below the body origin, m.
+    pub l0: f64,
+}
+
+impl Joint1 {
+    /// `v + S1 rate`.
+    #[inline(always)]
+    pub fn add_to(&self, mut v: Motion, rate: f64) -> Motion {
+        v.ang.x += rate;
+        v.lin.y -= self.l0 * rate;
+        v
+    }
+
+    /// `v x S1 rate` = `((0, w_z, -w_y); (l0 w_z, v_z, -l0 w_x - v_y)) rate`.
+    #[inline(always)]
+    pub fn cross(&self, v: &Motion, rate: f64) -> Motion {
+        let (w, l) = (&v.ang, &v.lin);
+        Motion {
+            ang: Vec3::new(0.0, w.z * rate, -(w.y * rate)),
+            lin: Vec3::new(
+                self.l0 * w.z * rate,
+                l.z * rate,
+                -(self.l0 * w.x + l.y) * rate,
+            ),
+        }
+    }
+
+    /// `S1 . f`.
+    #[inline(always)]
+    pub fn dot(&self, f: &Force) -> f64 {
+        f.ang.x - self.l0 * f.lin.y
+    }
+
+    /// `I S1` = `((Ixx + l0 h_z, Iyx, Izx - l0 h_x); (0, -l0 m - h_z, h_y))`.
+    #[inline(always)]
+    pub fn column(&self, i: &Inertia) -> Force {
+        let (b, h) = (&i.ibar, &i.h);
+        Force {
+            ang: Vec3::new(
+                b[(0, 0)] + self.l0 * h.z,
+                b[(1, 0)],
+                b[(2, 0)] - self.l0 * h.x,
+            ),
+            lin: Vec3::new(0.0, -(self.l0 * i.m) - h.z, h.y),
+        }
+    }
+}
+
+/// Joint 2's motion subspace in {B}: `S2 = ((0, zy, zz); (sigma, 0, 0))`, the axis
+/// `z2 = (0, -s1, c1)` and `sigma = -(l1 + l0 s1)`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Joint2 {
+    zy: f64,
+    zz: f64,
+    sigma: f64,
+}
+
+impl Joint2 {
+    /// `v + S2 rate`.
+    #[inline(always)]
+    pub fn add_to(&self, mut v: Motion, rate: f64) -> Motion {
+        v.ang.y += self.zy * rate;
+        v.ang.z += self.zz * rate;
+        v.lin.x += self.sigma * rate;
+        v
+    }
+
+    /// `v x S2 rate`: `(w x z2; w x (sigma, 0, 0) + v x z2) rate`.
+    #[inline(always)]
+    pub fn cross(&self, v: &Motion, rate: f64) -> Motion {
+        let (w, l) = (&v.ang, &v.lin);
+        let (zy, zz, sigma) = (self.zy, self.zz, self.sigma);
+        Motion {
+            ang: Vec3::new(w.y * zz - w.z * zy, -(w.x * zz), w.x * zy) * rate,
+            lin: Vec3::new(
+                l.y * zz - l.z * zy,
+                w.z * sigma - l.x * zz,
+                l.x * zy - w.y * sigma,
+            ) * rate,
+        }
+    }
+
+    /// `S2 . f`.
+    #[inline(always)]
+    pub fn dot(&self, f: &Force) -> f64 {
+        self.zy * f.ang.y + self.zz * f.ang.z + self.sigma * f.lin.x
+    }
+
+    /// `I S2` = `(ibar z2 + h x (sigma, 0, 0); m (sigma, 0, 0) - h x z2)`.
+    #[inline(always)]
+    pub fn column(&self, i: &Inertia) -> Force {
+        let (b, h) = (&i.ibar, &i.h);
+        let (zy, zz, sigma) = (self.zy, self.zz, self.sigma);
+        Force {
+            ang: Vec3::new(
+                b[(0, 1)] * zy + b[(0, 2)] * zz,
+                b[(1, 1)] * zy + b[(1, 2)] * zz + h.z * sigma,
+                b[(2, 1)] * zy + b[(2, 2)] * zz - h.y * sigma,
+            ),
+            lin: Vec3::new(i.m * sigma - (h.y * zz - h.z * zy), h.x * zz, -(h.x * zy)),
+        }
+    }
+}
+
+/// Where the links are in {B} at one pair of joint angles.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Placement {
+    /// Joint 1's motion subspace.
+    pub s1: Joint1,
+    /// Joint 2's motion subspace.
+    pub s2: Joint2,
+    /// Link 1's inertia (about the body origin).
+    pub i1: Inertia,
+    /// Link 2's with the payload.
+    pub i2: Inertia,
+}
+
+impl Multibody {
+    /// The joint axes and the links' inertias in {B} at joint angles `theta`, with
+    /// `payload_kg` at the gripper.
+    #[inline(always)]
+    pub(super) fn placement(&self, theta: [f64; 2], payload_kg: f64) -> Placement {
+        let (l0, l1, l2) = (self.geometry.l0_m, self.geometry.l1_m, self.geometry.l2_m);
+        let (s1, c1) = math::sin_cos(theta[0]);
+        let (s2, c2) = math::sin_cos(theta[1]);
+        let p2 = Vec3::new(0.0, -l1 * c1, -l0 - l1 * s1);
+        let d2 = Vec3::new(s2, -c1 * c2, -s1 * c2);
+        Placement {
+            s1: Joint1 { l0 },
+            s2: Joint2 {
+                zy: -s1,
+                zz: c1,
+                sigma: -(l1 + l0 * s1),
+            },
+            i1: self.link1_rod.inertia_in_yz_plane(-l0, -c1, -s1),
+            i2: self
+                .link2_rod
+                .with_tip_mass(payload_kg, l2)
+                .inertia(&p2, &d2),
+        }
+    }
+
+    /// The composite-rigid-body algorithm in {B}: `M_u` in block form.
+    #[inline(always)]
+    pub(super) fn crba_body(&self, p: &Placement) -> Crba {
+        let ic1 = p.i1 + p.i2;
+        let ic0 = self.base_inertia + ic1;
+        let b1 = p.s1.column(&ic1);
+        let b2 = p.s2.column(&p.i2);
+        Crba {
+            ic0,
+            b1,
+            b2,
+            d11: p.s1.dot(&b1),
+            d12: p.s1.dot(&b2),
+            d22: p.s2.dot(&b2),
+        }
+    }
+
+    /// `C_u` (Coriolis, centrifugal and gravity) in {B} by the recursive Newton-Euler
+    /// algorithm with zero accelerations and the base accelerating at `-g`; `v0` the body's
+    /// spatial velocity in {B}.
+    #[inline(always)]
+    pub(super) fn bias_body(
+        &self,
+        world_from_body: &Mat3,
+        p: &Placement,
+        v0: &Motion,
+        dtheta: [f64; 2],
+    ) -> [f64; 8] {
+        let r = world_from_body;
+        // R^T (0, 0, g): the body's bottom row.
+        let a0 = Vec3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)]) * self.gravity_m_s2;
+        let v1 = p.s1.add_to(*v0, dtheta[0]);
+        let v2 = p.s2.add_to(v1, dtheta[1]);
+        let a1 = p.s1.cross(&v1, dtheta[0]).plus_linear(&a0);
+        let a2 = a1 + p.s2.cross(&v2, dtheta[1]);
+        let f0 =
+            self.base_inertia.mul_linear(&a0) + v0.cross_force(&self.base_inertia.mul_motion(v0));
+        let f1 = p.i1.mul_motion(&a1) + v1.cross_force(&p.i1.mul_motion(&v1));
+        let f2 = p.i2.mul_motion(&a2) + v2.cross_force(&p.i2.mul_motion(&v2));
+        let f1 = f1 + f2;
+        let f0 = f0 + f1;
+        [
+            f0.lin.x,
+            f0.lin.y,
+            f0.lin.z,
+            f0.ang.x,
+            f0.ang.y,
+            f0.ang.z,
+            p.s1.dot(&f1),
+            p.s2.dot(&f2),
+        ]
+    }
+
+    /// `M_u du = (w; tau) - C_u` in {B}: the accelerations in `u` order from the body's
+    /// rotation, the joint angles and `v0 = (omega_B; v_B)`, `dtheta`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn solve_body(
+        &self,
+        world_from_body: &Mat3,
+        theta: [f64; 2],
+        v0: &Motion,
+        dtheta: [f64; 2],
+        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+    ) -> Option<[f64; 8]> {
+        let p = self.placement(theta, payload_kg);
+        let m = self.crba_body(&p);
+        let c = self.bias_body(world_from_body, &p, v0, dtheta);
+        let w = body_wrench(v0, world_from_body);
+        let rhs = [
+            w.lin.x - c[0],
+            w.lin.y - c[1],
+            w.lin.z - c[2],
+            w.ang.x - c[3],
+            w.ang.y - c[4],
+            w.ang.z - c[5],
+            joint_torques_nm[0] - c[6],
+            joint_torques_nm[1] - c[7],
+        ];
+        m.solve(&rhs)
+    }
+}
