@@ -18,6 +18,30 @@ pub struct ThrustMoments {
     pub moments_nm: [f64; 3],
 }
 
+/// Rotors at fixed speeds ([`RotorModel::held`]): thrust and moments, and the rotors' net
+/// spin momentum `Ir Wbar` for the gyroscopic term.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldRotors {
+    /// Thrust and moments before the gyroscopic term.
+    pub thrust_moments: ThrustMoments,
+    /// `Ir (W1 - W2 + W3 - W4)`, kg m^2/s.
+    pub spin_momentum: f64,
+}
+
+impl HeldRotors {
+    /// The wrench on the body in body coordinates at the body rate `omega_body_rad_s`: the
+    /// thrust along z_B, the moments and the gyroscopic moment `-omega_B x (0, 0, Ir Wbar)`.
+    #[inline]
+    pub fn body_wrench(&self, omega_body_rad_s: &Vec3) -> Force {
+        let tm = &self.thrust_moments;
+        let gyro = -omega_body_rad_s.cross(&Vec3::new(0.0, 0.0, self.spin_momentum));
+        Force {
+            ang: Vec3::new(tm.moments_nm[0], tm.moments_nm[1], tm.moments_nm[2]) + gyro,
+            lin: Vec3::new(0.0, 0.0, tm.thrust_n),
+        }
+    }
+}
+
 /// The rotor set: coefficients and geometry (no state).
 #[derive(Clone, Debug, PartialEq)]
 pub struct RotorModel {
@@ -84,12 +108,18 @@ impl RotorModel {
         effectiveness: &[f64; 4],
         omega_body_rad_s: &Vec3,
     ) -> Force {
-        let tm = self.thrust_moments_scaled(speeds_rad_s, effectiveness);
-        let w_bar = speeds_rad_s[0] - speeds_rad_s[1] + speeds_rad_s[2] - speeds_rad_s[3];
-        let gyro = -omega_body_rad_s.cross(&Vec3::new(0.0, 0.0, self.rotor_inertia_kg_m2 * w_bar));
-        Force {
-            ang: Vec3::new(tm.moments_nm[0], tm.moments_nm[1], tm.moments_nm[2]) + gyro,
-            lin: Vec3::new(0.0, 0.0, tm.thrust_n),
+        self.held(speeds_rad_s, effectiveness)
+            .body_wrench(omega_body_rad_s)
+    }
+
+    /// The rotors held at `speeds_rad_s` (with their effectiveness) over a step: their thrust
+    /// and moments once, the gyroscopic term at each of the step's body rates.
+    #[inline]
+    pub fn held(&self, speeds_rad_s: &[f64; 4], effectiveness: &[f64; 4]) -> HeldRotors {
+        let w = speeds_rad_s;
+        HeldRotors {
+            thrust_moments: self.thrust_moments_scaled(speeds_rad_s, effectiveness),
+            spin_momentum: self.rotor_inertia_kg_m2 * (w[0] - w[1] + w[2] - w[3]),
         }
     }
 

@@ -17,7 +17,7 @@ use crate::integrator::rk4_step;
 use crate::kinematics::{Q, idx};
 use crate::math;
 use crate::params::Params;
-use crate::rotors::{MotorLag, RotorModel};
+use crate::rotors::{HeldRotors, MotorLag, RotorModel};
 use std::f64::consts::FRAC_PI_2;
 
 /// Whether the simulation runs, and if not, why.
@@ -320,11 +320,36 @@ impl Plant {
         payload_kg: f64,
         air: &Air,
     ) -> Result<Q, DynamicsError> {
+        let rotors = self
+            .rotors
+            .held(rotor_speeds_rad_s, &air.rotor_effectiveness);
+        self.accelerations_held(
+            q,
+            dq,
+            (rotor_speeds_rad_s, &rotors),
+            joint_torques_nm,
+            payload_kg,
+            air,
+        )
+    }
+
+    /// [`Plant::accelerations_in`] with the rotors' speeds and their
+    /// [`RotorModel::held`] thrust and moments (computed once for a step's four stages).
+    #[inline]
+    fn accelerations_held(
+        &self,
+        q: &Q,
+        dq: &Q,
+        (rotor_speeds_rad_s, rotors): (&[f64; 4], &HeldRotors),
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+        air: &Air,
+    ) -> Result<Q, DynamicsError> {
         if self.drag.is_none() && air.is_calm() {
             return self.multibody.forward_dynamics_with(
                 q,
                 dq,
-                |omega_b| self.rotors.body_wrench(rotor_speeds_rad_s, omega_b),
+                |omega_b| rotors.body_wrench(omega_b),
                 joint_torques_nm,
                 payload_kg,
             );
@@ -344,7 +369,13 @@ impl Plant {
             q,
             dq,
             |v, world_from_body| {
-                self.wrench_in(rotor_speeds_rad_s, air, ee_wrench, v, world_from_body)
+                self.wrench_in(
+                    (rotor_speeds_rad_s, rotors),
+                    air,
+                    ee_wrench,
+                    v,
+                    world_from_body,
+                )
             },
             joint_torques,
             payload_kg,
@@ -376,15 +407,13 @@ impl Plant {
     /// their effectiveness), drag on the airspeed, the pushes.
     fn wrench_in(
         &self,
-        rotor_speeds_rad_s: &[f64; 4],
+        (rotor_speeds_rad_s, rotors): (&[f64; 4], &HeldRotors),
         air: &Air,
         ee_wrench: Option<(Vec3, Vec3)>,
         v: &crate::spatial::Motion,
         world_from_body: &Mat3,
     ) -> crate::spatial::Force {
-        let mut w =
-            self.rotors
-                .body_wrench_scaled(rotor_speeds_rad_s, &air.rotor_effectiveness, &v.ang);
+        let mut w = rotors.body_wrench(&v.ang);
         let body_from_world = world_from_body.transpose();
         if let Some(drag) = &self.drag {
             let airspeed = v.lin - body_from_world * Vec3::from(air.wind_m_s);
@@ -472,7 +501,10 @@ impl Plant {
                 &r,
                 theta,
                 &u,
-                |v, world_from_body| self.wrench_in(&w, air, ee_wrench, v, world_from_body),
+                |v, world_from_body| {
+                    let rotors = self.rotors.held(&w, &air.rotor_effectiveness);
+                    self.wrench_in((&w, &rotors), air, ee_wrench, v, world_from_body)
+                },
                 torques,
                 payload,
             )?;
@@ -570,11 +602,18 @@ impl Plant {
                 let mut y = [0.0; 16];
                 y[..8].copy_from_slice(&state.q);
                 y[8..].copy_from_slice(&state.dq);
+                let rotors = self.rotors.held(&cmd, &air.rotor_effectiveness);
                 let r = rk4_step(&mut y, dt_s, |s: &[f64; 16]| {
                     let q: &Q = s[..8].try_into().expect("8 coordinates");
                     let dq: &Q = s[8..].try_into().expect("8 rates");
-                    let ddq =
-                        self.accelerations_in(q, dq, &cmd, input.joint_torques_nm, payload, air)?;
+                    let ddq = self.accelerations_held(
+                        q,
+                        dq,
+                        (&cmd, &rotors),
+                        input.joint_torques_nm,
+                        payload,
+                        air,
+                    )?;
                     let mut d = [0.0; 16];
                     d[..8].copy_from_slice(dq);
                     d[8..].copy_from_slice(&ddq);
