@@ -726,7 +726,33 @@ impl Plant {
     }
 }
 
+/// Whether `state` is plainly in bounds: every check of [`runaway_reason`] passes by a margin
+/// (a NaN fails every comparison). Most steps end here; the others take the checks one by
+/// one for their message.
+#[inline]
+fn plainly_in_bounds(state: &PlantState) -> bool {
+    let (q, dq) = (&state.q, &state.dq);
+    let first_rate = if state.so3.is_some() { 6 } else { 3 };
+    (0..3).all(|i| q[i].abs() <= runaway::POSITION_M && dq[i].abs() <= runaway::SPEED_M_S)
+        && q[3..].iter().all(|x| x.is_finite())
+        && dq[3..first_rate].iter().all(|x| x.is_finite())
+        && dq[first_rate..]
+            .iter()
+            .all(|x| x.abs() <= runaway::RATE_RAD_S)
+        && state.so3.as_ref().is_none_or(|b| {
+            b.omega_body_rad_s
+                .iter()
+                .all(|w| w.abs() <= runaway::RATE_RAD_S)
+        })
+        // |theta| < 1.5 rad: cos(theta) > 0.07, far from the singularity's 1e-3.
+        && (state.so3.is_some() || q[idx::THETA].abs() < 1.5)
+        && state.rotor_speeds_rad_s.iter().all(|w| w.is_finite())
+}
+
 fn runaway_reason(state: &PlantState) -> Option<String> {
+    if plainly_in_bounds(state) {
+        return None;
+    }
     const NAMES: [&str; 8] = ["X", "Y", "Z", "phi", "theta", "psi", "theta1", "theta2"];
     for i in 0..8 {
         if !state.q[i].is_finite() {
