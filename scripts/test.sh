@@ -95,8 +95,12 @@ wasm-bindgen --target nodejs --out-dir target/wasm-core target/wasm32-unknown-un
 node e2e/wasm-core.mjs target/wasm-core "$qms_bin" target/e2e assets/scenarios/paper.toml \
   assets/scenarios/paper-windy.toml
 
-step "wasm benchmark: the paper scenario with RIC in Node next to native (reports, never fails on speed)"
-node e2e/wasm-bench.mjs target/wasm-core "$qms_bin" target/e2e assets/scenarios/paper.toml 5
+step "wasm benchmark: the paper scenario with RIC in Node next to native, both built with the web profile (reports, never fails on speed)"
+# Like with like: the native side is the command line built with the wasm's own profile (the
+# web profile: opt-level 2 for the core, nalgebra and libm, "s" for the other crates, fat LTO,
+# no debug assertions), not the test profile's binary (debug assertions and overflow checks on).
+cargo build --profile web --locked --no-default-features --bin qms
+node e2e/wasm-bench.mjs target/wasm-core target/web/qms target/e2e assets/scenarios/paper.toml 5
 
 step "tests, core only (--no-default-features): the unit tests and the binary without the app"
 # The integration tests run the same core code with or without the app feature (only the
