@@ -6,10 +6,12 @@ mod bench;
 mod disturbance_flags;
 mod identify;
 mod link;
+mod reference;
 mod run;
 mod sweep;
 
 use app::{StartWith, run_app};
+pub use reference::reference_markdown;
 
 use crate::jsonl::{Service, serve};
 use crate::{Params, Plant};
@@ -22,7 +24,7 @@ use std::process::ExitCode;
 #[command(
     name = "qms",
     version,
-    about = "QMS: quadrotor manipulation system simulator (headless)"
+    about = "QMS: quadrotor manipulation system simulator: the interactive app, or with a subcommand a headless run"
 )]
 struct Cli {
     /// Without a subcommand, `qms` opens the interactive app on the paper scenario.
