@@ -206,7 +206,8 @@ pub struct ScenarioFile {
     pub name: String,
     /// How long the run lasts, s.
     pub duration_s: f64,
-    /// The controller `qms run` uses without `--controller`: `ric`, `fmrlc` or `dflc`.
+    /// The controller `qms run` uses without `--controller`: `ric`, `fmrlc`, `dflc`, `se3`,
+    /// `pid` or a registered one.
     #[serde(default = "default_controller")]
     pub controller: String,
     /// Rates.

@@ -128,7 +128,7 @@ pub struct SweepFile {
     pub name: String,
     /// The base scenario: a file (relative to the spec) or `paper` (the built-in one).
     pub scenario: String,
-    /// The controllers: `ric`, `fmrlc`, `dflc`.
+    /// The controllers, by name: `ric`, `fmrlc`, `dflc`, `se3`, `pid` or a registered one.
     pub controllers: Vec<String>,
     /// Seeds per setting.
     #[serde(default = "one")]
