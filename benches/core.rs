@@ -1,9 +1,10 @@
-//! Criterion benchmarks of the simulation core: one RK4 plant step, FK, IK, the mass matrix.
+//! Criterion benchmarks of the simulation core: one RK4 plant step (calm, and disturbed: drag
+//! on the airspeed in a wind, a push, a weak rotor), FK, IK, the mass matrix.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use qms::frames::Vec3;
 use qms::params::Params;
-use qms::plant::{Plant, PlantInput, PlantState};
+use qms::plant::{Air, Plant, PlantInput, PlantState};
 use qms::rotors::Mixer;
 use std::hint::black_box;
 
@@ -28,6 +29,24 @@ fn benches(c: &mut Criterion) {
                 s = start.clone();
             }
             plant.step(black_box(&mut s), black_box(&input), 1e-3)
+        })
+    });
+    // The same step disturbed: drag on the airspeed in a 3 m/s wind, a 1 N push at the body,
+    // rotor 2 at 80% (what a windy sweep's runs step through).
+    let windy = Plant::new(Params::default()).unwrap().with_drag();
+    let air = Air {
+        wind_m_s: [3.0, 1.0, 0.0],
+        push_force_world_n: [0.0, 1.0, 0.0],
+        rotor_effectiveness: [1.0, 0.8, 1.0, 1.0],
+        ..Air::CALM
+    };
+    c.bench_function("plant_step_rk4_1ms_disturbed", |b| {
+        let mut s = start.clone();
+        b.iter(|| {
+            if s.time_s > 0.5 {
+                s = start.clone();
+            }
+            windy.step_in(black_box(&mut s), black_box(&input), black_box(&air), 1e-3)
         })
     });
     let q = [0.3, -0.2, 1.0, 0.05, -0.04, 0.7, 1.3, 0.2];
