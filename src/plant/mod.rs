@@ -30,6 +30,7 @@ pub enum SimStatus {
     /// Stopped: the state became non-finite or ran away.
     Diverged {
         /// When, s.
+        #[serde(serialize_with = "time_to_the_nanosecond")]
         time_s: f64,
         /// What happened.
         reason: String,
@@ -37,10 +38,23 @@ pub enum SimStatus {
     /// Stopped: the vehicle or the arm touched the ground.
     Crashed {
         /// When, s.
+        #[serde(serialize_with = "time_to_the_nanosecond")]
         time_s: f64,
         /// What touched, where.
         reason: String,
     },
+}
+
+/// A stop's time as JSON gives it: rounded to the nanosecond, so the sum of a thousand 1 ms
+/// steps reads 40.516, not 40.515999999996275 (the state keeps the sum itself; only steps
+/// finer than a nanosecond would lose digits here).
+fn time_to_the_nanosecond<S: serde::Serializer>(time_s: &f64, ser: S) -> Result<S::Ok, S::Error> {
+    let rounded = (time_s * 1e9).round() / 1e9;
+    ser.serialize_f64(if rounded.is_finite() {
+        rounded
+    } else {
+        *time_s
+    })
 }
 
 impl SimStatus {
