@@ -67,6 +67,33 @@ fn a_run_that_stops_early_says_who_what_when_and_why_in_words() {
         !line.contains("Crashed {") && !line.contains("time_s"),
         "{line}"
     );
+    // The JSON's stop time is the same instant without the sum's rounding error: at most nine
+    // decimals (a 1 ms step: three), not 0.91299999999999937.
+    let (ok, json, stderr) = qms(&[
+        "run",
+        &paper(),
+        "--controller",
+        "ric",
+        "--fault",
+        "1:0@0.5",
+        "--no-files",
+        "--json",
+    ]);
+    assert!(ok, "{stderr}");
+    let start = json.find("\"time_s\":").expect("a stop time in the JSON") + "\"time_s\":".len();
+    let number: String = json[start..]
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || *c == '.')
+        .collect();
+    assert!(
+        number.split('.').nth(1).is_some_and(|d| d.len() <= 3),
+        "the JSON's stop time {number} has the step sum's rounding error"
+    );
+    let said: f64 = time.parse().unwrap();
+    assert!(
+        (number.parse::<f64>().unwrap() - said).abs() < 5e-4,
+        "the JSON says {number} s, the message {line}"
+    );
 }
 
 #[test]
@@ -246,11 +273,11 @@ fn qms_link_prints_a_link_that_qms_run_link_replays_and_bad_links_are_refused() 
     assert!(ok, "{err}");
     let link = link.trim();
     assert!(link.starts_with("http://127.0.0.1:8080/#run="), "{link}");
-    // The README's link to the pick is this one (the same inputs give the same bytes).
-    let readme = std::fs::read_to_string("README.md").unwrap();
+    // The user guide's link to the pick is this one (the same inputs give the same bytes).
+    let page = std::fs::read_to_string("docs/timeline.md").unwrap();
     assert!(
-        readme.contains(link),
-        "the README's link to the pick is not `qms link --at 15`'s"
+        page.contains(link),
+        "docs/timeline.md's link to the pick is not `qms link --at 15`'s"
     );
     let dir = std::env::temp_dir().join(format!("qms-cli-link-{}", std::process::id()));
     let (ok, out, err) = qms(&["run", "--link", link, "--out", dir.to_str().unwrap()]);
