@@ -105,6 +105,90 @@ fn requested_backends() -> Result<eframe::wgpu::Backends, String> {
     }
 }
 
+/// What the page lacks to draw with `backends`, or `None` when it has one of them: a WebGL2
+/// context (tried on a canvas of its own) or a WebGPU adapter (`navigator.gpu.requestAdapter()`
+/// answering one). Asked before the app starts, so a browser without either gets a page that
+/// says so instead of wgpu's error.
+async fn missing_graphics(backends: eframe::wgpu::Backends) -> Option<String> {
+    use eframe::wgpu::Backends;
+    let window = web_sys::window()?;
+    let webgl2 = || {
+        window
+            .document()
+            .and_then(|d| d.create_element("canvas").ok())
+            .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+            .and_then(|c| c.get_context("webgl2").ok().flatten())
+            .is_some()
+    };
+    if backends.contains(Backends::GL) && webgl2() {
+        return None;
+    }
+    if backends.contains(Backends::BROWSER_WEBGPU) && webgpu_adapter(&window).await {
+        return None;
+    }
+    Some(
+        if backends == Backends::GL {
+            "This browser offers no WebGL2, which the address asks for (?backend=gl): remove \
+             ?backend=gl to let QMS use WebGPU where the browser has it."
+        } else if backends == Backends::BROWSER_WEBGPU {
+            "This browser offers no WebGPU adapter, which the address asks for (?backend=webgpu): \
+             remove ?backend=webgpu to let QMS use WebGL2."
+        } else {
+            "This browser offers neither WebGPU nor WebGL2, and QMS draws its 3D view and its \
+             panels with one of them."
+        }
+        .to_string(),
+    )
+}
+
+/// Whether `navigator.gpu.requestAdapter()` gives an adapter.
+async fn webgpu_adapter(window: &web_sys::Window) -> bool {
+    use js_sys::Reflect;
+    let Ok(navigator) = Reflect::get(window, &"navigator".into()) else {
+        return false;
+    };
+    let gpu = match Reflect::get(&navigator, &"gpu".into()) {
+        Ok(gpu) if !gpu.is_undefined() && !gpu.is_null() => gpu,
+        _ => return false,
+    };
+    let Some(request) = Reflect::get(&gpu, &"requestAdapter".into())
+        .ok()
+        .and_then(|f| f.dyn_into::<js_sys::Function>().ok())
+    else {
+        return false;
+    };
+    let Some(promise) = request
+        .call0(&gpu)
+        .ok()
+        .and_then(|p| p.dyn_into::<js_sys::Promise>().ok())
+    else {
+        return false;
+    };
+    wasm_bindgen_futures::JsFuture::from(promise)
+        .await
+        .is_ok_and(|adapter| !adapter.is_null() && !adapter.is_undefined())
+}
+
+/// The page's own explanation (`#qms_nogpu` in index.html: what to try, the user guide),
+/// with what is missing, instead of the canvas.
+fn show_no_graphics(missing: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    for id in ["qms_loading", "the_canvas_id"] {
+        if let Some(el) = document.get_element_by_id(id) {
+            el.remove();
+        }
+    }
+    if let Some(el) = document.get_element_by_id("qms_nogpu_missing") {
+        el.set_text_content(Some(missing));
+    }
+    if let Some(el) = document.get_element_by_id("qms_nogpu") {
+        let _ = el.set_attribute("style", "display: block");
+    }
+    web_sys::console::error_1(&format!("QMS: {missing}").into());
+}
+
 /// Whether the address asks for `flag` (`?flag`, `?flag=1`, `?flag=true`): `compare` (compare
 /// mode), `robustness` (the Robustness window with its default sweep running),
 /// `identification` (the Identification window, its default experiment fitted), `bench` (the
@@ -143,18 +227,16 @@ pub fn start() {
         depth_buffer: 24,
         ..Default::default()
     };
-    match requested_backends() {
-        Ok(backends) => {
-            if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) =
-                &mut web_options.wgpu_options.wgpu_setup
-            {
-                setup.instance_descriptor.backends = backends;
-            }
-        }
+    let backends = match requested_backends() {
+        Ok(backends) => backends,
         Err(e) => {
             show_error(&e);
             return;
         }
+    };
+    if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) = &mut web_options.wgpu_options.wgpu_setup
+    {
+        setup.instance_descriptor.backends = backends;
     }
     if requested("bench") {
         run_bench();
@@ -185,6 +267,10 @@ pub fn start() {
             show_error("QMS: the page has no <canvas id=\"the_canvas_id\">");
             return;
         };
+        if let Some(missing) = missing_graphics(backends).await {
+            show_no_graphics(&missing);
+            return;
+        }
         let runner = eframe::WebRunner::new();
         let started = runner
             .start(

@@ -30,6 +30,10 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
     ("Esc", "close the guide or the open drawer"),
 ];
 
+/// The user guide, beside the app on the site `scripts/site.sh` builds (the app at the root,
+/// the guide under `guide/`): relative to the page, so a fork's copy links to its own guide.
+pub const USER_GUIDE_URL: &str = "guide/index.html";
+
 impl QmsApp {
     /// Open the guide again.
     pub fn open_guide(&mut self) {
@@ -65,13 +69,15 @@ impl QmsApp {
             .max_width(width)
             .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
             .show(ctx, |ui| {
-                let tall = (screen.height() - 160.0).max(120.0);
+                // The screen less the title bar, the user guide's line and the close button.
+                let tall = (screen.height() - 210.0).max(120.0);
                 egui::ScrollArea::vertical()
                     .max_height(tall)
                     .min_scrolled_height(tall.min(560.0))
                     .show(ui, |ui| self.guide_ui(ui));
                 ui.separator();
-                // Always in sight, under the scrolled part.
+                // Always in sight, under the scrolled part: the user guide, and the close.
+                self.user_guide_link(ui);
                 let close = ui.button("got it").on_hover_text(
                     "close the guide (it will not open by itself again; \"?\" brings it back)",
                 );
@@ -149,5 +155,27 @@ impl QmsApp {
                     });
                 }
             });
+    }
+
+    /// Where the rest is: the user guide (every panel, the formats, the command line, the
+    /// model, Python), one short line that fits a phone's guide window. In the browser a link
+    /// to it beside the app; natively where it is.
+    fn user_guide_link(&mut self, ui: &mut egui::Ui) {
+        const WHAT: &str = "every panel and window, the file formats, the command line, the model \
+                            and the controllers, Python";
+        if cfg!(target_arch = "wasm32") {
+            let link = ui
+                .add(
+                    egui::Hyperlink::from_label_and_url("open the user guide", USER_GUIDE_URL)
+                        .open_in_new_tab(true),
+                )
+                .on_hover_text(WHAT);
+            self.widgets.insert("guide/user_guide".into(), link.rect);
+        } else {
+            ui.label("the user guide: docs/ in the repository")
+                .on_hover_text(format!(
+                    "{WHAT}; `bash scripts/site.sh` builds it beside the web app"
+                ));
+        }
     }
 }
