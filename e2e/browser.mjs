@@ -1,9 +1,10 @@
-// Browser end-to-end test: the trunk build (dist/) served from 127.0.0.1 to the machine's
+// Browser end-to-end test: the site (scripts/site.sh's target/site/: the trunk build at the
+// root, the user guide under guide/; or a bare dist/) served from 127.0.0.1 to the machine's
 // Chromium, driven by playwright-core, once on WebGPU and once on WebGL2. Everything is read
 // through the app's read-only state hook `window.qms.state()` and checked in screenshots.
 //
-// Usage: node e2e/browser.mjs DIST_DIR OUT_DIR [webgpu|gl ...]   (default: both backends;
-// with gl, the every-screen checks too; `screens` alone runs only those)
+// Usage: node e2e/browser.mjs SITE_DIR OUT_DIR [webgpu|gl|screens|site ...]   (default: both
+// backends, the every-screen checks and the site's; `screens` or `site` alone runs only those)
 // Env: QMS_CHROMIUM (default /usr/bin/chromium).
 import { createServer } from "node:http";
 import { readFile, mkdir, writeFile, rm, mkdtemp, stat } from "node:fs/promises";
@@ -21,7 +22,9 @@ const dist = resolve(distArg);
 const outDir = resolve(outArg);
 // `screens` alone: only the every-screen checks (they run with `gl`).
 const onlyScreens = backendArgs.length === 1 && backendArgs[0] === "screens";
-const backends = onlyScreens ? [] : backendArgs.length ? backendArgs : ["webgpu", "gl"];
+const onlySite = backendArgs.length === 1 && backendArgs[0] === "site";
+const backends = onlyScreens || onlySite ? [] : backendArgs.length ? backendArgs : ["webgpu", "gl"];
+const siteChecks = onlySite || backendArgs.length === 0;
 const executablePath = process.env.QMS_CHROMIUM || "/usr/bin/chromium";
 
 /** The bound on loading: navigation to the first frame the app draws (measured here: about 1 s). */
@@ -46,6 +49,10 @@ const BACKEND_FLAGS = {
   gl: ["--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
 };
 const EXPECTED_RENDERER = { webgpu: /^BrowserWebGpu/, gl: /^Gl/ };
+// A browser with neither WebGPU nor WebGL2: no WebGL (the 3D APIs off) and, without
+// --enable-unsafe-webgpu, no WebGPU adapter (measured with this Chromium: webgl2 null,
+// requestAdapter() null).
+const NO_GRAPHICS_FLAGS = ["--disable-3d-apis"];
 
 const MIME = {
   ".html": "text/html; charset=utf-8",
@@ -54,13 +61,20 @@ const MIME = {
   ".css": "text/css",
   ".png": "image/png",
   ".toml": "text/plain",
+  ".svg": "image/svg+xml",
+  ".json": "application/json",
+  ".woff2": "font/woff2",
+  ".woff": "font/woff",
+  ".ttf": "font/ttf",
+  ".txt": "text/plain",
 };
 
 function serve(root) {
   const server = createServer(async (req, res) => {
     const url = new URL(req.url, "http://127.0.0.1");
     const rel = normalize(decodeURIComponent(url.pathname)).replace(/^([/\\])+/, "");
-    const path = join(root, rel === "" ? "index.html" : rel);
+    // A folder's address (`/`, `/guide/`) serves its index.html, as a static host does.
+    const path = join(root, rel === "" || rel.endsWith("/") ? join(rel, "index.html") : rel);
     if (!path.startsWith(root)) {
       res.writeHead(403).end();
       return;
@@ -668,8 +682,8 @@ async function runScreens(port) {
     };
     // A gesture until `pred` holds, at most three times; the last state either way (the
     // caller's check reports it).
-    const gestureUntil = async (from, to, what, pred) =>
-      (await actUntil(3, () => gesture(from, to), what, "gestures", pred, 0)) ?? (await state());
+    const gestureUntil = async (from, to, what, pred, waitMs = 0) =>
+      (await actUntil(3, () => gesture(from, to), what, "gestures", pred, waitMs)) ?? (await state());
     const canvas = () =>
       page.evaluate(() => {
         const c = document.getElementById("the_canvas_id");
@@ -713,7 +727,8 @@ async function runScreens(port) {
       check.that(tabHeight >= 35.5, `touch-sized tabs: ${tabHeight.toFixed(1)} CSS px tall`);
       check.measured.phone_tab_height_px = tabHeight;
       inside(s, W, H, "phone, drawers closed");
-      await p.page.screenshot({ path: join(outDir, "browser-phone.png") });
+      // In CSS pixels (390 x 844): the user guide's picture of the phone layout (docs/phone.png).
+      await p.page.screenshot({ path: join(outDir, "browser-phone.png"), scale: "css" });
       for (const d of ["simulation", "controller", "plots", "share"]) {
         s = await p.tapUntil(`tab/${d}`, `the ${d} drawer`, (s) => s.layout.drawer === d && s.widgets[`drawer/${d}`]);
         const r = s.widgets[`drawer/${d}`];
@@ -732,10 +747,11 @@ async function runScreens(port) {
       const before = s.target.position_m.slice();
       // Anywhere in the view: from its middle, not from the marker.
       const [mx, my] = [(v[0] + v[2]) / 2, (v[1] + v[3]) / 2];
-      await p.gesture([[mx, my]], [[mx + 110, my + 50]]);
-      s = await p.waitState("the target moved by touch", (s) => dist3(s.target.position_m, before) > 0.1, 15);
+      // Tried again (at most three times) like the orbit and the pinch: at the page's 1 to 3
+      // frames a second here a drag's first move can land before a frame has seen the press.
+      s = await p.gestureUntil([[mx, my]], [[mx + 110, my + 50]], "the target moved by touch", (s) => dist3(s.target.position_m, before) > 0.1, 5000);
       const goal = s.target.position_m;
-      check.that(s.target.reachable, `a drag in move-target mode moves the target ${dist3(goal, before).toFixed(2)} m`);
+      check.that(s.target.reachable && dist3(goal, before) > 0.1, `a drag in move-target mode moves the target ${dist3(goal, before).toFixed(2)} m`);
       s = await p.waitState("the vehicle at the touched target", (s) => dist3(s.ee_position_m, goal) < 0.05, 120);
       check.that(s.status === "running", `the vehicle flies there: end effector ${dist3(s.ee_position_m, goal).toFixed(3)} m from it`);
       await p.page.screenshot({ path: join(outDir, "browser-phone-moved.png") });
@@ -806,6 +822,80 @@ async function runScreens(port) {
   return check;
 }
 
+// The site: the app's first-run guide links into the user guide (beside the app, under
+// guide/), the guide links back and draws its screenshots; and a browser with neither WebGPU
+// nor WebGL2 gets the page that says what is missing and what to try, not wgpu's error.
+async function runSite(port) {
+  const check = new Check("site");
+  const browsers = [];
+  const launch = async (flags) => {
+    const profile = await mkdtemp(join(tmpdir(), "qms-chromium-"));
+    const browser = await chromium.launch({
+      executablePath,
+      headless: true,
+      args: [...BASE_FLAGS, ...flags],
+      env: { ...process.env, HOME: profile },
+    });
+    browsers.push([browser, profile]);
+    return browser;
+  };
+  const origin = `http://127.0.0.1:${port}`;
+  try {
+    const guide = await stat(join(dist, "guide", "index.html")).then(() => true, () => false);
+    if (check.that(guide, `the served folder holds the user guide (${dist}/guide/index.html: scripts/site.sh builds it)`)) {
+      const browser = await launch(BACKEND_FLAGS.gl);
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+      await page.goto(`${origin}/?backend=gl`);
+      // A fresh profile: the first-run guide opens, its user-guide link beside "got it".
+      const s = await waitForState(page, "[site] ", "the first-run guide's link to the user guide",
+        (s) => Array.isArray(s.widgets?.["guide/user_guide"]), 60, (s) => Object.keys(s.widgets ?? {}));
+      const [x, y] = centre(s.widgets["guide/user_guide"]);
+      const [popup] = await Promise.all([page.waitForEvent("popup", { timeout: 30_000 }), page.mouse.click(x, y)]);
+      await popup.waitForLoadState("load");
+      check.that(popup.url() === `${origin}/guide/index.html`, `the help's link opens the user guide in a new tab: ${popup.url()}`);
+      const title = await popup.title();
+      check.that(/QMS user guide/.test(title), `the guide's title: "${title}"`);
+      const back = await popup.evaluate(() =>
+        [...document.querySelectorAll("main a")].map((a) => a.href).filter((h) => !h.includes("/guide/") && h.endsWith("/index.html")));
+      check.that(back.length > 0, `the guide links back to the app: ${back[0]}`);
+      if (back.length) {
+        const status = await popup.evaluate(async (h) => (await fetch(h)).status, back[0]);
+        check.that(status === 200, `the app's page answers ${status}`);
+      }
+      await popup.goto(`${origin}/guide/app.html`);
+      await popup.waitForLoadState("load");
+      const images = await popup.evaluate(() =>
+        [...document.querySelectorAll("main img")].map((i) => [i.getAttribute("src"), i.naturalWidth]));
+      check.that(images.length >= 4 && images.every(([, w]) => w > 0),
+        `the app chapter's ${images.length} screenshots load: ${images.map(([src, w]) => `${src} ${w} px`).join(", ")}`);
+      await popup.screenshot({ path: join(outDir, "guide.png") });
+    }
+    const browser = await launch(NO_GRAPHICS_FLAGS);
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    await page.goto(`${origin}/`);
+    const shown = await page
+      .waitForFunction(() => document.getElementById("qms_nogpu")?.style.display === "block", null, { timeout: 60_000 })
+      .then(() => true, () => false);
+    const text = await page.evaluate(() => document.getElementById("qms_nogpu")?.innerText ?? "");
+    check.that(shown && /neither WebGPU nor WebGL2/.test(text) && /hardware acceleration/.test(text),
+      `no WebGPU, no WebGL2: the page says so and what to try ("${text.split("\n").slice(0, 2).join(" / ")}")`);
+    const gone = await page.evaluate(() => !document.getElementById("the_canvas_id") && !document.getElementById("qms_loading"));
+    check.that(gone, "the canvas and the loading line are gone");
+    const href = await page.evaluate(() => document.getElementById("qms_nogpu_guide")?.href ?? "");
+    const status = href ? await page.evaluate(async (h) => (await fetch(h)).status, href) : 0;
+    check.that(!guide || status === 200, `its link to the guide (${href}) answers ${status}`);
+    await page.screenshot({ path: join(outDir, "no-graphics.png") });
+  } catch (e) {
+    check.that(false, `the site checks stopped: ${e.message}`);
+  } finally {
+    for (const [browser, profile] of browsers) {
+      await browser.close();
+      await rm(profile, { recursive: true, force: true });
+    }
+  }
+  return check;
+}
+
 await mkdir(outDir, { recursive: true });
 const server = await serve(dist);
 const port = server.address().port;
@@ -828,11 +918,19 @@ if (backends.includes("gl") || onlyScreens) {
   report.screens = { ...c.measured, wall_s: (Date.now() - t0) / 1000, failures: c.failures };
   if (c.failures.length) failed++;
 }
+if (siteChecks) {
+  const t0 = Date.now();
+  const c = await runSite(port);
+  report.site = { ...c.measured, wall_s: (Date.now() - t0) / 1000, failures: c.failures };
+  if (c.failures.length) failed++;
+}
 server.close();
 await writeFile(join(outDir, "browser.json"), JSON.stringify(report, null, 2));
 for (const [b, r] of Object.entries(report)) {
   const what =
-    b === "screens"
+    b === "site"
+      ? "the help's link into the guide, the page without WebGPU and WebGL2"
+      : b === "screens"
       ? `phone view ${((r.phone_view_share ?? 0) * 100).toFixed(0)}% of the screen, ${r.taps_retried ?? "-"} tap(s) tried again`
       : `first frame ${r.first_frame_s?.toFixed(1)} s, ${r.fps?.toFixed(1)} fps, ${r.renderer}`;
   console.log(`${b}: ${r.failures.length ? "FAILED" : "passed"} in ${r.wall_s.toFixed(1)} s; ${what}`);

@@ -1,8 +1,9 @@
 # QMS: install what the build and the tests need that is missing (sourced by serve.sh and
 # test.sh; every step says what it does). Versions are pinned: wasm-bindgen-cli to the
-# wasm-bindgen of Cargo.lock, trunk to 0.21.14 (0.22 needs a newer rustc).
+# wasm-bindgen of Cargo.lock, trunk to 0.21.14 (0.22 needs a newer rustc), mdBook to 0.5.4.
 
 TRUNK_VERSION=0.21.14
+MDBOOK_VERSION=0.5.4
 
 # A step's heading, with the seconds since the script started, the disk space left and the
 # size of target/ (a CI machine once ran out of disk in the web build).
@@ -118,4 +119,19 @@ wasm_opt_tool() {
 # The binaryen version Trunk.toml pins (wasm_opt = "version_N" -> N).
 wasm_opt_version() {
   sed -n 's/^wasm_opt = "version_\([0-9]*\)"$/\1/p' Trunk.toml
+}
+
+# mdBook for the user guide (docs/): built without its `serve` and `watch` features (no web
+# server, no file watcher: fewer crates) and unoptimized (the book is small: it builds in a
+# second either way; the install takes about 2 minutes on 2 cores instead of 5).
+book_tool() {
+  need_cargo
+  export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+  if [ "$(mdbook --version 2>/dev/null)" != "mdbook v$MDBOOK_VERSION" ]; then
+    echo "installing mdbook $MDBOOK_VERSION (about 2 minutes on 2 cores)"
+    cargo install --quiet --locked mdbook --version "$MDBOOK_VERSION" --no-default-features \
+      --features search --debug --force
+  else
+    echo "mdbook $MDBOOK_VERSION present"
+  fi
 }

@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
 # QMS: every test CI runs. Installs what it needs that is missing (Debian packages, the
 # rustfmt/clippy components, the wasm32 target, wasm-bindgen-cli and trunk, the npm test
-# packages), then: rustfmt, clippy (native and wasm32), the no-GUI-core check, cargo test with
-# and without default features, the web build, the browser tests (WebGPU and WebGL2), the
-# desktop test, and the native-vs-wasm32 trajectory comparison. Usage: bash scripts/test.sh
+# packages, mdBook), then: rustfmt, clippy (native and wasm32), the no-GUI-core check, cargo test
+# with and without default features (the user guide's generated and checked pages among the
+# tests), the web build, the site (the app and the guide, links checked), the browser tests
+# (WebGPU, WebGL2, every screen, the site), the desktop test, and the native-vs-wasm32
+# trajectory comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
 need_cargo
 
-# The web bundle's size budget: the wasm the page loads, KiB (measured: see the README; 6656
+# The web bundle's size budget: the wasm the page loads, KiB (measured: docs/performance.md; 6656
 # before the timeline, links and video, which added 306 KiB; 6784 before the Identification
 # window, the narrow layout and the guide, which added 168 KiB; 6912 before the app's one text
 # font, which took 294 KiB off: 6,748,852 bytes, 6591 KiB); 6656 before the controller
 # interface, the geometric and PID controllers with their gain tables and panels, and the
-# registry of users' controllers, which took the wasm from 6,781,838 to 6,914,071 bytes.
+# registry of users' controllers, which took the wasm from 6,781,838 to 6,914,071 bytes; since then
+# 6,942,211 (the body-frame dynamics, the page's check for WebGPU and WebGL2 before the app starts,
+# the guide's link to the user guide; not broken down).
 WASM_BUDGET_KB=6784
 
 step "toolchain: rustfmt and clippy components"
@@ -32,8 +36,9 @@ command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 apt_install "${packages[@]}"
 runtime_dir
 
-step "web tools: wasm32 target, wasm-bindgen-cli, trunk"
+step "web tools: wasm32 target, wasm-bindgen-cli, trunk; mdBook for the user guide"
 web_tools
+book_tool
 
 step "npm packages for the end-to-end tests and wasm-opt (e2e/package-lock.json)"
 (cd e2e && npm ci --no-audit --no-fund --loglevel=error)
@@ -123,7 +128,11 @@ if [ "$wasm_bytes" -gt "$wasm_budget_bytes" ]; then
   exit 1
 fi
 
-step "browser tests: headless Chromium on WebGPU and on WebGL2 (screenshots in target/e2e/)"
-node e2e/browser.mjs dist target/e2e webgpu gl
+step "the site: the app and the user guide (mdBook) in target/site/, every link checked (scripts/site.sh)"
+python3 scripts/check_links.py --self-test
+bash scripts/site.sh --reuse-dist
+
+step "browser tests: headless Chromium on WebGPU and on WebGL2, every screen, the site (screenshots in target/e2e/)"
+node e2e/browser.mjs target/site target/e2e
 
 step "all checks passed in ${SECONDS} s"
