@@ -80,9 +80,11 @@ fn a_run_that_stops_early_says_who_what_when_and_why_in_words() {
         "--json",
     ]);
     assert!(ok, "{stderr}");
+    // The JSON is pretty-printed: `"time_s": 0.913`.
     let start = json.find("\"time_s\":").expect("a stop time in the JSON") + "\"time_s\":".len();
     let number: String = json[start..]
         .chars()
+        .skip_while(|c| c.is_whitespace())
         .take_while(|c| c.is_ascii_digit() || *c == '.')
         .collect();
     assert!(
