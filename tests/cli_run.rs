@@ -41,15 +41,17 @@ fn no_files_json_prints_metrics_for_every_controller() {
 #[test]
 fn a_run_that_stops_early_says_who_what_when_and_why_in_words() {
     // Rotor 1 lost at 0.5 s: the vehicle falls and the gripper hits the ground.
-    let (ok, _, stderr) = qms(&[
+    let scenario = paper();
+    let run = [
         "run",
-        &paper(),
+        scenario.as_str(),
         "--controller",
         "ric",
         "--fault",
         "1:0@0.5",
         "--no-files",
-    ]);
+    ];
+    let (ok, _, stderr) = qms(&run);
     assert!(ok, "a stopped run is a result, not an error: {stderr}");
     let line = stderr
         .lines()
@@ -69,16 +71,7 @@ fn a_run_that_stops_early_says_who_what_when_and_why_in_words() {
     );
     // The JSON's stop time is the same instant without the sum's rounding error: at most nine
     // decimals (a 1 ms step: three), not 0.91299999999999937.
-    let (ok, json, stderr) = qms(&[
-        "run",
-        &paper(),
-        "--controller",
-        "ric",
-        "--fault",
-        "1:0@0.5",
-        "--no-files",
-        "--json",
-    ]);
+    let (ok, json, stderr) = qms(&[&run[..], &["--json"]].concat());
     assert!(ok, "{stderr}");
     // The JSON is pretty-printed: `"time_s": 0.913`.
     let start = json.find("\"time_s\":").expect("a stop time in the JSON") + "\"time_s\":".len();
