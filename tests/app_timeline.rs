@@ -7,11 +7,13 @@
 
 mod common;
 
-use common::ui::{app, click_at, harness};
+use common::ui::{app, click_at, harness, until_opened};
 use common::world;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use qms::app::QmsApp;
+use qms::timeline::link;
+use qms::timeline::recording::{RECORDING_VERSION, Recording, ScenarioSource};
 
 /// `steps` plant steps, a frame every 250 (the timeline observes at frames).
 fn fly(h: &mut Harness<'static, QmsApp>, steps: u64) {
@@ -139,7 +141,7 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     let mut other = harness(app());
     other.run();
     other.state_mut().open_link(&url).unwrap();
-    other.step();
+    until_opened(&mut other);
     let b = other.state();
     assert!(b.reviewing());
     assert_eq!(b.session.steps(), a.session.steps());
@@ -151,6 +153,7 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     let mut opened = app();
     opened.open_link(&url).unwrap();
     let mut fresh = harness(opened);
+    until_opened(&mut fresh);
     fresh.run();
     assert_eq!(
         fresh.state().camera,
@@ -223,7 +226,7 @@ fn a_saved_recording_opens_again_at_its_instant() {
     other
         .state_mut()
         .open_recording_text("run.qms.json", rec.to_json().as_bytes());
-    other.step();
+    until_opened(&mut other);
     assert_eq!(world(&other.state().session), world(&h.state().session));
     // Another version is refused with its message; nothing changes.
     let newer = rec
@@ -236,4 +239,100 @@ fn a_saved_recording_opens_again_at_its_instant() {
     let msg = other.state().session.message.clone();
     assert!(msg.contains("version 7"), "{msg}");
     assert_eq!(world(&other.state().session), before);
+}
+
+/// A link to `seconds` of the paper scenario's flight with no input, shown at `at_s`.
+fn long_link(seconds: u64, at_s: u64) -> (Recording, String) {
+    let rec = Recording {
+        qms_recording: RECORDING_VERSION,
+        scenario: ScenarioSource::Builtin("paper".into()),
+        end_step: seconds * 1000,
+        at_step: at_s * 1000,
+        view: None,
+        journal: Vec::new(),
+    };
+    let url = link::link(link::DEFAULT_BASE_URL, &rec);
+    (rec, url)
+}
+
+#[test]
+fn a_long_link_opens_over_many_frames_showing_how_far_it_is() {
+    let (rec, url) = long_link(120, 90);
+    let mut h = harness(app());
+    h.run();
+    let fresh = world(&h.state().session);
+    h.state_mut().open_link(&url).unwrap();
+    assert_eq!(
+        world(&h.state().session),
+        fresh,
+        "nothing flown before a frame"
+    );
+    let mut done = Vec::new();
+    while let Some(o) = h.state().opening() {
+        let (done_s, end_s) = o.progress_s();
+        assert_eq!(end_s, 120.0);
+        done.push(done_s);
+        h.step();
+        if h.state().opening().is_some() && done.len() > 1 {
+            // The page keeps drawing: the window (after its first, sizing, frame) says how
+            // far the replay is.
+            assert!(
+                h.query_by_label_contains("Replaying a link's run")
+                    .is_some(),
+                "no progress shown"
+            );
+            assert_eq!(world(&h.state().session), fresh, "replaced before the end");
+        }
+        assert!(done.len() < 10_000);
+    }
+    assert!(
+        done.len() >= 3 && done.windows(2).all(|w| w[1] > w[0]),
+        "the replay advanced over several frames: {done:?}"
+    );
+    eprintln!(
+        "120 s of flight opened in {} frames: {:?} s",
+        done.len(),
+        done
+    );
+    // The same run as a replay in one go, shown at its instant.
+    let (whole, _) = rec.replay().unwrap();
+    let a = h.state();
+    assert_eq!(world(a.live()), world(&whole));
+    assert!(a.reviewing());
+    assert_eq!(a.session.steps(), 90_000);
+    assert!(
+        a.session
+            .message
+            .starts_with("opened a link's run of 120.00 s")
+    );
+}
+
+#[test]
+fn cancelling_a_link_being_opened_keeps_the_session() {
+    let (_, url) = long_link(600, 10);
+    let mut h = harness(app());
+    h.run();
+    let fresh = world(&h.state().session);
+    h.state_mut().open_link(&url).unwrap();
+    h.step();
+    h.step();
+    let (done_s, _) = h.state().opening().expect("still opening").progress_s();
+    assert!(done_s > 0.0 && done_s < 600.0, "{done_s}");
+    let cancel = h.state().widgets["opening/cancel"];
+    click_at(&mut h, cancel.center());
+    let a = h.state();
+    assert!(a.opening().is_none());
+    assert_eq!(
+        world(&a.session),
+        fresh,
+        "a cancelled link changed the session"
+    );
+    assert!(!a.reviewing());
+    assert!(
+        a.session.message.contains("cancelled"),
+        "{}",
+        a.session.message
+    );
+    h.run();
+    assert!(h.query_by_label_contains("Replaying").is_none());
 }

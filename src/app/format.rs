@@ -14,6 +14,20 @@ pub fn widget_text(v: f64, decimals: std::ops::RangeInclusive<usize>) -> String 
     ))
 }
 
+/// `x` rounded to a whole number with thousands separators: "1,240" for 1240.4 (negative
+/// values print as 0).
+pub fn whole(x: f64) -> String {
+    let digits = format!("{:.0}", x.max(0.0));
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
 fn unsigned_zero(s: String) -> String {
     match s.strip_prefix('-') {
         Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_owned(),
@@ -23,7 +37,7 @@ fn unsigned_zero(s: String) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{fixed, widget_text};
+    use super::{fixed, whole, widget_text};
 
     #[test]
     fn a_value_that_rounds_to_zero_has_no_sign() {
@@ -40,5 +54,15 @@ mod tests {
         // The widgets' text: egui's, unsigned at zero.
         assert_eq!(widget_text(-0.0001, 2..=2), "0.00");
         assert_eq!(widget_text(-0.25, 2..=2), "-0.25");
+    }
+
+    #[test]
+    fn whole_numbers_have_thousands_separators() {
+        assert_eq!(whole(0.0), "0");
+        assert_eq!(whole(-3.0), "0");
+        assert_eq!(whole(999.4), "999");
+        assert_eq!(whole(1240.4), "1,240");
+        assert_eq!(whole(3600.0), "3,600");
+        assert_eq!(whole(1_234_567.0), "1,234,567");
     }
 }

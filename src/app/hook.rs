@@ -129,6 +129,10 @@ impl QmsApp {
         state["timeline"] = self.timeline_json();
         state["link"] = json!(self.last_link);
         state["notice"] = json!(self.notice);
+        state["opening"] = self.opening.as_ref().map_or(Value::Null, |o| {
+            let (done_s, end_s) = o.progress_s();
+            json!({ "done_s": done_s, "end_s": end_s })
+        });
         state["pictures_last"] = json!(self.pictures.last);
         state
     }

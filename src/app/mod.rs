@@ -21,6 +21,7 @@ mod guide;
 mod hook;
 pub mod identification_panel;
 pub mod layout;
+mod opening;
 pub mod picture;
 mod plots;
 pub mod push;
@@ -104,6 +105,8 @@ pub struct QmsApp {
     pub timeline: crate::timeline::Timeline,
     /// The live run set aside while a recorded instant is shown.
     pub review: Option<timeline_bar::Review>,
+    /// A recorded run being opened (replayed over the frames), if any.
+    opening: Option<opening::Opening>,
     /// The last share link made.
     pub last_link: Option<String>,
     /// A notice over the view (a link refused), until dismissed.
@@ -231,6 +234,7 @@ impl QmsApp {
             robustness: Default::default(),
             timeline,
             review: None,
+            opening: None,
             last_link: None,
             notice: None,
             pictures: Default::default(),
@@ -279,7 +283,8 @@ impl QmsApp {
         self.widgets.clear();
         let dt = f64::from(ui.input(|i| i.unstable_dt)).clamp(0.0, status::MAX_FRAME_ADVANCE_S);
         let t0 = self.session.focused().state.plant.time_s;
-        let steps = if self.reviewing() {
+        self.opening_frame(ui.ctx());
+        let steps = if self.reviewing() || self.opening.is_some() {
             0
         } else {
             self.session.advance(dt)
@@ -302,6 +307,7 @@ impl QmsApp {
         self.panels(ui);
         self.robustness_window(&ui.ctx().clone());
         self.identification_window(&ui.ctx().clone(), dt);
+        self.opening_window(&ui.ctx().clone());
         self.notice_window(&ui.ctx().clone());
         self.guide_window(&ui.ctx().clone());
         self.poll_pictures(&ui.ctx().clone());

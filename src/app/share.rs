@@ -36,12 +36,13 @@ impl QmsApp {
         link::link(&base, &self.recording())
     }
 
-    /// Open a share link: on success the recorded run replayed and its instant shown;
-    /// otherwise the session is left as it is and the notice says why.
+    /// Open a share link: checked now, then replayed over the next frames
+    /// ([`QmsApp::opening`]) and its instant shown; a refused link leaves the session as it is
+    /// and the notice says why.
     pub fn open_link(&mut self, text: &str) -> Result<(), String> {
         let result = link::decode(text)
             .map_err(|e| e.to_string())
-            .and_then(|r| self.open_recording(&r));
+            .and_then(|r| self.open_recording(&r, "a link's run"));
         if let Err(e) = &result {
             self.notice = Some(format!(
                 "This link was not opened: {e}. The default scenario is shown."
@@ -51,41 +52,11 @@ impl QmsApp {
         result
     }
 
-    /// Open a recording: replay it, take its camera, show its instant (paused).
-    pub fn open_recording(&mut self, recording: &Recording) -> Result<(), String> {
-        let (mut live, timeline) = recording.replay().map_err(|e| e.to_string())?;
-        live.clock = Some(clock_ns);
-        live.playing = false;
-        self.timeline = timeline;
-        self.review = None;
-        let at = recording.at_step;
-        let end = live.steps();
-        self.session = live;
-        if at < end {
-            self.show_step(at);
-        }
-        if let Some(v) = &recording.view {
-            self.camera.target = v.target_m;
-            self.camera.yaw_rad = v.yaw_rad;
-            self.camera.pitch_rad = v.pitch_rad;
-            self.camera.distance_m = v.distance_m;
-            self.follow = v.follow;
-            // The recorded camera, not the start-up framing of the first frame.
-            self.frame_pending = false;
-        }
-        self.session.message = format!(
-            "opened a recorded run of {:.2} s at t = {:.2} s",
-            end as f64 * self.session.focused().sim.plant_dt_s,
-            self.session.time_s()
-        );
-        Ok(())
-    }
-
     /// Open a recording file's text (named `name` in errors).
     pub fn open_recording_text(&mut self, name: &str, bytes: &[u8]) {
         let result = Recording::from_json(bytes)
             .map_err(|e| e.to_string())
-            .and_then(|r| self.open_recording(&r));
+            .and_then(|r| self.open_recording(&r, &format!("the recording {name}")));
         if let Err(e) = result {
             self.session.message = format!("{name}: {e}");
         }

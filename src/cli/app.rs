@@ -48,7 +48,7 @@ pub(super) fn run_app(
                 app.start_identification();
             }
             if let Some(recording) = &open
-                && let Err(e) = app.open_recording(recording)
+                && let Err(e) = app.open_recording(recording, "the recorded run")
             {
                 app.notice = Some(format!("The recording was not opened: {e}"));
             }

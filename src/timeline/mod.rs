@@ -15,6 +15,7 @@
 
 pub mod link;
 pub mod recording;
+pub mod replay;
 
 use crate::interactive::{Entry, Session, Snapshot, replay};
 

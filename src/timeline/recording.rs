@@ -5,6 +5,7 @@
 //! step) gives the recorded run bit for bit.
 
 use super::Timeline;
+use super::replay::Replay;
 use crate::input::InputError;
 use crate::interactive::{Entry, Input, Session, replay};
 use crate::scenario::Scenario;
@@ -237,44 +238,20 @@ impl Recording {
     }
 
     /// Replay it: the session at its end (`end_step`) and its timeline. The instant to show
-    /// is `at_step` ([`Timeline::session_at`]).
+    /// is `at_step` ([`Timeline::session_at`]). In one go: [`Recording::start_replay`] slices
+    /// the same replay for a front end that keeps drawing.
     pub fn replay(&self) -> Result<(Session, Timeline), RecordingError> {
-        let scenario = self.scenario()?;
-        let mut session = Session::new(scenario);
+        self.start_replay()?
+            .finish()
+            .map_err(RecordingError::Invalid)
+    }
+
+    /// Start replaying it a slice at a time: its scenario loaded and the recording checked,
+    /// nothing flown yet.
+    pub fn start_replay(&self) -> Result<Replay, RecordingError> {
+        let session = Session::new(self.scenario()?);
         self.check(session.focused().sim.plant_dt_s)?;
-        let mut timeline = Timeline::new(&session);
-        let every = (timeline.limits().every_s / session.focused().sim.plant_dt_s)
-            .round()
-            .max(1.0) as u64;
-        let mut next = 0;
-        loop {
-            let to = ((session.steps() / every + 1) * every).min(self.end_step);
-            next = replay(&mut session, &self.journal, next, to);
-            timeline.observe(&session);
-            if session.steps() >= self.end_step || !session.any_running() {
-                break;
-            }
-        }
-        // Inputs after every vehicle stopped still apply (a place after a crash, ...).
-        replay(&mut session, &self.journal, next, self.end_step);
-        if session.steps() != self.end_step {
-            return Err(RecordingError::Invalid(InputError::field(
-                "end_step",
-                format!(
-                    "the run stopped at step {} ({}) before the recording's end_step {}",
-                    session.steps(),
-                    session
-                        .focused()
-                        .state
-                        .plant
-                        .status
-                        .reason()
-                        .unwrap_or("no vehicle flies"),
-                    self.end_step
-                ),
-            )));
-        }
-        Ok((session, timeline))
+        Ok(Replay::new(session, self.journal.clone(), self.end_step))
     }
 
     /// The recorded run from its start to `at_step`: the focused vehicle's samples (taken

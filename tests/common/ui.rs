@@ -73,3 +73,15 @@ pub fn click_at(h: &mut Harness<'static, QmsApp>, at: eframe::egui::Pos2) {
         h.step();
     }
 }
+
+/// Frames until the recorded run being opened (a link, a recording) is replayed and shown;
+/// the frames it took. Panics after 10,000 frames.
+pub fn until_opened(h: &mut Harness<'static, QmsApp>) -> u64 {
+    let mut frames = 0;
+    while h.state().opening().is_some() {
+        assert!(frames < 10_000, "still opening after {frames} frames");
+        h.step();
+        frames += 1;
+    }
+    frames
+}
