@@ -429,3 +429,85 @@ fn the_views_hint_line_is_whole_inside_the_view_in_compare_mode() {
         );
     }
 }
+
+#[test]
+fn a_tap_on_a_tab_opens_its_drawer_at_a_frame_a_second() {
+    use eframe::egui::{Event, PointerButton, TouchDeviceId, TouchId, TouchPhase};
+    use qms::app::layout::Drawer;
+    let mut h = sized(390.0, 844.0);
+    h.run();
+    let mut now_s = 100.0;
+    // What eframe hands egui for a touch (the pointer events and the touch), in the frame
+    // drawn at `now_s`; frames a second apart as on a loaded software-rendered page.
+    let mut frame =
+        |h: &mut egui_kittest::Harness<'static, qms::app::QmsApp>, pos, phase: TouchPhase| {
+            let pressed = phase == TouchPhase::Start;
+            h.event(Event::PointerButton {
+                pos,
+                button: PointerButton::Primary,
+                pressed,
+                modifiers: Default::default(),
+            });
+            if !pressed {
+                h.event(Event::PointerGone);
+            }
+            h.event(Event::Touch {
+                device_id: TouchDeviceId(1),
+                id: TouchId(0),
+                phase,
+                pos,
+                force: None,
+            });
+            now_s += 1.0;
+            h.input_mut().time = Some(now_s);
+            h.step();
+        };
+    // The press seen by one frame, the release by the next a second later (egui's click
+    // wants a release within 0.8 s of the press, as the frames measure it).
+    let mut tap = |h: &mut egui_kittest::Harness<'static, qms::app::QmsApp>, widget: &str| {
+        let pos = h.state().widgets[widget].center();
+        frame(h, pos, TouchPhase::Start);
+        frame(h, pos, TouchPhase::End);
+    };
+    for d in Drawer::ALL {
+        tap(&mut h, &format!("tab/{}", d.key()));
+        assert_eq!(h.state().drawer, Some(d), "a tap on the {d:?} tab");
+        h.step();
+        assert_eq!(h.state().drawer, Some(d), "one tap toggles once");
+    }
+    tap(&mut h, "tab/share");
+    assert_eq!(h.state().drawer, None, "a tap on the open tab closes it");
+    tap(&mut h, "tab/move_target");
+    assert!(h.state().touch_target);
+    // A quick tap (press and release in one frame) still counts once.
+    let pos = h.state().widgets["tab/plots"].center();
+    for pressed in [true, false] {
+        h.event(Event::PointerButton {
+            pos,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Default::default(),
+        });
+    }
+    h.event(Event::PointerGone);
+    h.step();
+    assert_eq!(h.state().drawer, Some(Drawer::Plots));
+    h.step();
+    assert_eq!(h.state().drawer, Some(Drawer::Plots));
+    // A press on a tab released in the view (a drag) is not a tap.
+    let from = h.state().widgets["tab/simulation"].center();
+    let to = h.state().view_rect.unwrap().center();
+    let button = |pos, pressed| Event::PointerButton {
+        pos,
+        button: PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    h.event(button(from, true));
+    h.step();
+    h.event(Event::PointerMoved(to));
+    h.event(button(to, false));
+    h.event(Event::PointerGone);
+    h.step();
+    assert_eq!(h.state().drawer, Some(Drawer::Plots));
+}

@@ -3,7 +3,7 @@
 //! [`NARROW_WIDTH`] points, a phone or a tablet held upright): a full-width 3D view, a row of
 //! tabs over it that open one drawer at a time (simulation, controller, plots, share) and a
 //! "move target" mode for touch; the status line and the timeline stay at the bottom. Touch
-//! screens get widgets large enough to hit.
+//! screens get widgets large enough to hit, and the tabs answer a tap at any frame rate.
 
 use super::*;
 
@@ -68,6 +68,48 @@ impl Drawer {
             Drawer::Share => "share",
         }
     }
+}
+
+/// A tap the tabs answer on its release, whatever the frame rate: egui's own click wants the
+/// release within 0.8 s of the press as its frames measure it, and a page drawn at a frame a
+/// second sees a quick tap's press in one frame and its release in the next, a second later
+/// (a long press to egui: the tap is lost).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct TapTracker {
+    /// Where the primary press still down began, if it began on this tracker's layer.
+    press: Option<egui::Pos2>,
+}
+
+impl TapTracker {
+    /// Read this frame's events (once a frame): the press and release of a tap completed in
+    /// it, if any (the first).
+    pub(super) fn frame(&mut self, ui: &egui::Ui) -> Option<(egui::Pos2, egui::Pos2)> {
+        let layer = ui.layer_id();
+        let events = ui.input(|i| i.events.clone());
+        let mut tap = None;
+        for e in &events {
+            if let egui::Event::PointerButton {
+                pos,
+                button: egui::PointerButton::Primary,
+                pressed,
+                ..
+            } = e
+            {
+                if *pressed {
+                    let on_layer = ui.ctx().layer_id_at(*pos).is_none_or(|l| l == layer);
+                    self.press = on_layer.then_some(*pos);
+                } else if let Some(p) = self.press.take() {
+                    tap = tap.or(Some((p, *pos)));
+                }
+            }
+        }
+        tap
+    }
+}
+
+/// Whether `tap` (from [`TapTracker::frame`]) pressed and released inside `rect`.
+fn tapped(tap: Option<(egui::Pos2, egui::Pos2)>, rect: egui::Rect) -> bool {
+    tap.is_some_and(|(p, q)| rect.contains(p) && rect.contains(q))
 }
 
 /// A window's width: `wanted`, or the screen's width less a margin when that is narrower.
@@ -175,6 +217,7 @@ impl QmsApp {
 
     /// The tabs over the view, and the target's height in "move target" mode.
     fn tabs(&mut self, ui: &mut egui::Ui) {
+        let tap = self.tab_taps.frame(ui);
         ui.horizontal_wrapped(|ui| {
             for d in Drawer::ALL {
                 let on = self.drawer == Some(d);
@@ -182,7 +225,7 @@ impl QmsApp {
                     .selectable_label(on, d.label())
                     .on_hover_text(d.help());
                 self.widgets.insert(format!("tab/{}", d.key()), r.rect);
-                if r.clicked() {
+                if r.clicked() || tapped(tap, r.rect) {
                     self.drawer = if on { None } else { Some(d) };
                 }
             }
@@ -190,7 +233,7 @@ impl QmsApp {
                 .selectable_label(self.touch_target, "move target")
                 .on_hover_text("a one-finger drag in the view moves the end effector's target; the vehicle flies there when you let go");
             self.widgets.insert("tab/move_target".into(), r.rect);
-            if r.clicked() {
+            if r.clicked() || tapped(tap, r.rect) {
                 self.touch_target = !self.touch_target;
                 self.drawer = None;
             }

@@ -127,6 +127,8 @@ pub struct QmsApp {
     pub drawer: Option<layout::Drawer>,
     /// "Move target" mode: a one-finger drag anywhere in the view moves the target.
     pub touch_target: bool,
+    /// The tabs' taps, answered on release whatever the frame rate.
+    tab_taps: layout::TapTracker,
     /// Whether a touch was ever seen (touch-sized widgets from then on).
     pub touch_seen: bool,
     /// Which spacing the style has: the touch-sized one or egui's (none before the first frame).
@@ -246,6 +248,7 @@ impl QmsApp {
             drawer: None,
             touch_target: false,
             touch_seen: false,
+            tab_taps: Default::default(),
             spacing_for_touch: None,
             base_spacing: None,
             identification: Default::default(),
