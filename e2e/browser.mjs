@@ -512,6 +512,13 @@ async function runBackend(backend, port) {
     s = await waitState("the refusal notice", (s) => s.notice && s.frames > 2, 30);
     check.that(/damaged|cut short/.test(s.notice) && s.scenario.startsWith("Khalifa"), `a damaged link is refused: "${s.notice}"`);
     await shot("link-refused");
+    // A link far too long (Chromium's addresses stop at 2 MB; the app's links at 1 MB): refused
+    // by its length before its text reaches the wasm memory, which does not grow.
+    const memBefore = s.wasm_memory_bytes;
+    await page.evaluate(() => { location.hash = "run=" + "A".repeat(1900000); });
+    s = await waitState("the too-long notice", (s) => s.notice && /characters long/.test(s.notice), 30);
+    const grew = s.wasm_memory_bytes - memBefore;
+    check.that(memBefore > 0 && grew < 512 * 1024, `a 1.9 MB link is refused ("${s.notice.slice(0, 80)}..."); the wasm memory grew by ${grew} bytes (of ${memBefore})`);
 
     // 13. The Robustness window's sweep in the page, time-sliced (wasm has no threads here):
     //     it advances in a share of each frame while the page keeps drawing.

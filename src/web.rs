@@ -18,6 +18,26 @@ fn show_error(message: &str) {
     web_sys::console::error_1(&message.into());
 }
 
+/// The page address's fragment when it may hold a share link (`#run=` in it), or its refusal
+/// by length alone: JavaScript gives the length without the text being copied into the wasm
+/// memory, which never shrinks, so a 50 MB address costs the page nothing. `None`: no
+/// fragment, or (`only_links`) one without `run=`.
+fn address_link(only_links: bool) -> Option<Result<String, crate::timeline::link::LinkError>> {
+    let location = web_sys::window()?.location();
+    let hash: js_sys::JsString = js_sys::Reflect::get(&location, &"hash".into())
+        .ok()?
+        .dyn_into()
+        .ok()?;
+    let units = hash.length() as usize;
+    if units <= 1 || (only_links && !hash.includes("run=", 0)) {
+        return None;
+    }
+    if let Err(e) = crate::timeline::link::check_address_length(units) {
+        return Some(Err(e));
+    }
+    Some(Ok(String::from(hash)))
+}
+
 thread_local! {
     /// The running app, for the state hook.
     static RUNNER: std::cell::RefCell<Option<eframe::WebRunner>> =
@@ -78,6 +98,16 @@ pub fn qms_state() -> String {
                 |app| {
                     let mut state = app.state_json();
                     state["bench"] = BENCH.with(|b| b.borrow().clone()).unwrap_or_default();
+                    // The wasm memory's size, bytes (it grows and never shrinks).
+                    state["wasm_memory_bytes"] = wasm_bindgen::memory()
+                        .dyn_into::<js_sys::WebAssembly::Memory>()
+                        .map(|m| {
+                            m.buffer()
+                                .unchecked_into::<js_sys::ArrayBuffer>()
+                                .byte_length()
+                        })
+                        .unwrap_or(0)
+                        .into();
                     state.to_string()
                 },
             )
@@ -246,11 +276,8 @@ pub fn start() {
     let links = crate::app::LinkInbox::default();
     let inbox = links.clone();
     let on_hash = wasm_bindgen::closure::Closure::<dyn FnMut()>::new(move || {
-        let hash = web_sys::window()
-            .and_then(|w| w.location().hash().ok())
-            .unwrap_or_default();
-        if hash.contains("run=") {
-            *inbox.borrow_mut() = Some(hash);
+        if let Some(link) = address_link(true) {
+            *inbox.borrow_mut() = Some(link);
         }
     });
     if let Some(w) = web_sys::window() {
@@ -292,11 +319,12 @@ pub fn start() {
                     }
                     // A share link: `#run=...` in the address (a bad one is refused with a
                     // notice; the default scenario stays).
-                    let hash = web_sys::window()
-                        .and_then(|w| w.location().hash().ok())
-                        .unwrap_or_default();
-                    if !hash.trim_start_matches('#').is_empty() {
-                        let _ = app.open_link(&hash);
+                    match address_link(false) {
+                        Some(Ok(link)) => {
+                            let _ = app.open_link(&link);
+                        }
+                        Some(Err(e)) => app.refuse_link(&e.to_string()),
+                        None => {}
                     }
                     Ok(Box::new(app))
                 }),

@@ -157,8 +157,11 @@ pub type Widgets = std::collections::BTreeMap<String, egui::Rect>;
 type Inbox = std::rc::Rc<std::cell::RefCell<Option<(String, String)>>>;
 
 /// Where the web entry leaves a share link pasted into the page's address for the app.
+/// A link too long to read is refused there by its length (the text never copied into the
+/// wasm memory).
 #[cfg(target_arch = "wasm32")]
-pub type LinkInbox = std::rc::Rc<std::cell::RefCell<Option<String>>>;
+pub type LinkInbox =
+    std::rc::Rc<std::cell::RefCell<Option<Result<String, crate::timeline::link::LinkError>>>>;
 
 /// The controllers' clock: nanoseconds since the first call (the page's `performance.now()`
 /// in the browser: its coarse ticks still give an unbiased mean over many steps).
@@ -266,11 +269,15 @@ impl QmsApp {
         #[cfg(target_arch = "wasm32")]
         {
             let pasted = self.pasted_links.borrow_mut().take();
-            if let Some(link) = pasted
-                && self.last_link.as_deref().and_then(|l| l.split('#').nth(1))
-                    != Some(link.trim_start_matches('#'))
-            {
-                let _ = self.open_link(&link);
+            match pasted {
+                Some(Ok(link))
+                    if self.last_link.as_deref().and_then(|l| l.split('#').nth(1))
+                        != Some(link.trim_start_matches('#')) =>
+                {
+                    let _ = self.open_link(&link);
+                }
+                Some(Err(e)) => self.refuse_link(&e.to_string()),
+                _ => {}
             }
             let picked = self.upload.borrow_mut().take();
             if let Some((name, text)) = picked {

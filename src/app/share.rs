@@ -44,12 +44,17 @@ impl QmsApp {
             .map_err(|e| e.to_string())
             .and_then(|r| self.open_recording(&r, "a link's run"));
         if let Err(e) = &result {
-            self.notice = Some(format!(
-                "This link was not opened: {e}. The default scenario is shown."
-            ));
-            self.session.message = format!("link refused: {e}");
+            self.refuse_link(e);
         }
         result
+    }
+
+    /// A link refused (`why`): the notice says so, the session stays as it is.
+    pub fn refuse_link(&mut self, why: &str) {
+        self.notice = Some(format!(
+            "This link was not opened: {why}. The default scenario is shown."
+        ));
+        self.session.message = format!("link refused: {why}");
     }
 
     /// Open a recording file's text (named `name` in errors).

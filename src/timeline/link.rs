@@ -96,13 +96,86 @@ pub fn decode(link: &str) -> Result<Recording, LinkError> {
     let packed = URL_SAFE_NO_PAD
         .decode(data)
         .map_err(|e| LinkError::Base64(format!("its data is not base64url ({e})")))?;
-    let mut json = Vec::new();
-    flate2::read::ZlibDecoder::new(packed.as_slice())
-        .take(MAX_INFLATED_BYTES + 1)
-        .read_to_end(&mut json)
-        .map_err(|e| LinkError::Inflate(e.to_string()))?;
-    if json.len() as u64 > MAX_INFLATED_BYTES {
-        return Err(LinkError::TooBig);
-    }
+    let json = inflate_within(&packed, MAX_INFLATED_BYTES as usize)?;
     Ok(Recording::from_json(&json)?)
+}
+
+/// The text `address` would be in a browser's address bar: refused by its length alone when
+/// no link could be that long (the fragment's data over [`MAX_LINK_CHARS`] and room for
+/// `#run=` and a few other parts), so that a front end can refuse it before copying it.
+pub fn check_address_length(chars: usize) -> Result<(), LinkError> {
+    if chars > MAX_LINK_CHARS + 64 {
+        return Err(LinkError::TooLong { chars });
+    }
+    Ok(())
+}
+
+/// `packed` (zlib) inflated a chunk at a time, refused as [`LinkError::TooBig`] as soon as it
+/// would pass `limit` bytes; the buffer never holds more than `limit` bytes of room, so a
+/// refused link costs no more memory than the limit.
+pub fn inflate_within(packed: &[u8], limit: usize) -> Result<Vec<u8>, LinkError> {
+    let mut z = flate2::read::ZlibDecoder::new(packed);
+    let mut out = Vec::new();
+    let mut chunk = vec![0u8; 64 << 10];
+    loop {
+        let n = z
+            .read(&mut chunk)
+            .map_err(|e| LinkError::Inflate(e.to_string()))?;
+        if n == 0 {
+            return Ok(out);
+        }
+        if out.len() + n > limit {
+            return Err(LinkError::TooBig);
+        }
+        if out.capacity() - out.len() < n {
+            // Doubling, as a Vec grows, but never past the limit.
+            let room = (out.capacity() * 2).max(out.len() + n).min(limit);
+            out.reserve_exact(room - out.len());
+        }
+        out.extend_from_slice(&chunk[..n]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn zlib(bytes: &[u8]) -> Vec<u8> {
+        let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::best());
+        z.write_all(bytes).unwrap();
+        z.finish().unwrap()
+    }
+
+    #[test]
+    fn inflating_stops_at_the_limit_and_never_holds_more_room() {
+        let limit = 300_000;
+        // A bomb: 5 MB of zeros packs into about 5 KB.
+        let bomb = zlib(&vec![0u8; 5_000_000]);
+        assert!(bomb.len() < 10_000);
+        assert_eq!(inflate_within(&bomb, limit), Err(LinkError::TooBig));
+        // At the limit exactly it inflates, in a buffer no larger than the limit.
+        let data: Vec<u8> = (0..limit).map(|i| (i % 251) as u8).collect();
+        let out = inflate_within(&zlib(&data), limit).unwrap();
+        assert_eq!(out, data);
+        assert!(out.capacity() <= limit, "{} bytes of room", out.capacity());
+        // One byte over is refused.
+        let over: Vec<u8> = (0..=limit).map(|i| (i % 251) as u8).collect();
+        assert_eq!(inflate_within(&zlib(&over), limit), Err(LinkError::TooBig));
+        // Damaged data says so.
+        let mut cut = zlib(&data);
+        cut.truncate(cut.len() / 2);
+        assert!(matches!(
+            inflate_within(&cut, limit),
+            Err(LinkError::Inflate(_))
+        ));
+    }
+
+    #[test]
+    fn an_address_too_long_for_a_link_is_refused_by_its_length() {
+        assert!(check_address_length(MAX_LINK_CHARS).is_ok());
+        assert_eq!(
+            check_address_length(50 << 20),
+            Err(LinkError::TooLong { chars: 50 << 20 })
+        );
+    }
 }
