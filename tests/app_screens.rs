@@ -511,3 +511,126 @@ fn a_tap_on_a_tab_opens_its_drawer_at_a_frame_a_second() {
     h.step();
     assert_eq!(h.state().drawer, Some(Drawer::Plots));
 }
+
+#[test]
+fn the_side_panels_show_their_scroll_bar_and_their_last_section_whole_at_the_end() {
+    use eframe::egui::{Event, MouseWheelUnit, vec2};
+    for (w, hgt) in [(1280.0, 800.0), (1024.0, 640.0), (1400.0, 1400.0)] {
+        let mut h = sized(w, hgt);
+        h.run();
+        for panel_name in ["panel/controls", "panel/controller"] {
+            let panel = h.state().widgets[panel_name];
+            let content = h.state().widgets[&format!("{panel_name}/content")];
+            let overflows = content.height() > panel.height();
+            // A bar beside the content (its own room) when it is taller than the panel; none
+            // when it fits.
+            assert_eq!(
+                content.width() < panel.width() - 4.0,
+                overflows,
+                "{w} x {hgt}: {panel_name} {panel:?}, content {content:?}"
+            );
+        }
+        let panel = h.state().widgets["panel/controls"];
+        h.event(Event::PointerMoved(panel.center()));
+        for _ in 0..10 {
+            h.event(Event::MouseWheel {
+                unit: MouseWheelUnit::Point,
+                delta: vec2(0.0, -400.0),
+                modifiers: Default::default(),
+                phase: eframe::egui::TouchPhase::Move,
+                source: eframe::egui::MouseWheelSource::Wheel,
+            });
+            h.step();
+        }
+        // The scroll's animation settles.
+        h.run_steps(40);
+        let panel = h.state().widgets["panel/controls"];
+        let last = h.state().widgets["button/frame"];
+        assert!(
+            last.min.y >= panel.min.y && last.max.y <= panel.max.y - 4.0,
+            "{w} x {hgt}: the View section's last button at {last:?} is cut by, or touches, the panel {panel:?}"
+        );
+    }
+}
+
+#[test]
+fn the_timelines_buttons_keep_clear_of_the_windows_edge_on_every_screen() {
+    for (w, hgt) in [
+        (1280.0, 800.0),
+        (1024.0, 640.0),
+        (768.0, 1024.0),
+        (390.0, 844.0),
+    ] {
+        let mut h = sized(w, hgt);
+        h.run();
+        for _ in 0..3000 {
+            h.state_mut().session.step_once();
+        }
+        h.step();
+        h.state_mut().show_step(1500);
+        h.run();
+        assert!(h.state().reviewing());
+        let bar = h.state().widgets["timeline/bar"];
+        // The harness's root has a margin of 8 points on each side.
+        let edge = w - 8.0;
+        for name in ["timeline/resume", "timeline/live"] {
+            let r = h.state().widgets[name];
+            assert!(
+                r.max.x <= edge - 4.0 && r.min.x >= 8.0,
+                "{w} x {hgt}: {name} at {r:?}, the window's edge at {edge}"
+            );
+        }
+        assert!(bar.width() >= 120.0, "{w} x {hgt}: the bar {bar:?}");
+        assert!(bar.max.x <= edge, "{w} x {hgt}: the bar {bar:?}");
+    }
+}
+
+#[test]
+fn a_phones_status_line_is_one_row_whatever_it_says() {
+    let (w, hgt) = (390.0, 844.0);
+    let mut h = sized(w, hgt);
+    h.run();
+    let one_row = |h: &egui_kittest::Harness<'static, qms::app::QmsApp>, what: &str| {
+        let panel = h.state().widgets["panel/status"];
+        let help = h.state().widgets["button/help"];
+        assert!(
+            panel.height() < help.height() + 16.0 && panel.max.x <= w - 8.0 + 0.5,
+            "{what}: the status line {panel:?} is more than its row ({help:?})"
+        );
+    };
+    one_row(&h, "paused");
+    h.state_mut().session.message =
+        "opened a link's run of 120.00 s at t = 90.00 s, and a long message after it".into();
+    h.state_mut().session.playing = true;
+    for _ in 0..5 {
+        h.step();
+    }
+    one_row(&h, "flying with a long message");
+    assert!(
+        h.query_by_label_contains("opened a link's run").is_some(),
+        "the message is still there, cut"
+    );
+    h.state_mut().session.playing = false;
+    for _ in 0..2000 {
+        h.state_mut().session.step_once();
+    }
+    h.step();
+    h.state_mut().show_step(500);
+    h.run();
+    one_row(&h, "reviewing");
+    h.state_mut().back_to_live();
+    // A crash: its reset buttons and what happened, on the same row.
+    let s = &mut h.state_mut().session;
+    // The vehicle put below the ground: the next step stops it.
+    s.focused_mut().state.plant.q[2] = -0.5;
+    for _ in 0..100 {
+        if !s.focused().state.plant.status.is_running() {
+            break;
+        }
+        s.step_once();
+    }
+    assert!(!s.focused().state.plant.status.is_running(), "it crashed");
+    h.run();
+    assert!(h.state().widgets.contains_key("status/reset_defaults"));
+    one_row(&h, "crashed");
+}

@@ -112,6 +112,23 @@ fn tapped(tap: Option<(egui::Pos2, egui::Pos2)>, rect: egui::Rect) -> bool {
     tap.is_some_and(|(p, q)| rect.contains(p) && rect.contains(q))
 }
 
+/// A side panel's content in a vertical scroll area whose bar shows whenever the content is
+/// taller than the panel, beside it (egui's floating bar is invisible until hovered: a
+/// section cut at the panel's bottom looked like the end), with a margin under the last
+/// section so that, scrolled to the end, it does not touch the edge. The content's rectangle.
+fn side_scroll(
+    ui: &mut egui::Ui,
+    content: impl FnOnce(&mut egui::Ui),
+) -> egui::scroll_area::ScrollAreaOutput<egui::Rect> {
+    ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        let top = ui.cursor().min;
+        content(ui);
+        ui.add_space(ui.spacing().item_spacing.y * 2.0);
+        egui::Rect::from_min_max(top, ui.min_rect().max)
+    })
+}
+
 /// A window's width: `wanted`, or the screen's width less a margin when that is narrower.
 pub(super) fn window_width(ctx: &egui::Context, wanted: f32) -> f32 {
     wanted.min(ctx.content_rect().width() - 16.0).max(160.0)
@@ -162,7 +179,8 @@ impl QmsApp {
     /// The status line at the bottom, handed what it reads and acts on.
     fn status_bar(&mut self, ui: &mut egui::Ui) {
         let live_time_s = self.review.as_ref().map(|r| r.live.time_s());
-        egui::Panel::bottom("status").show(ui, |ui| {
+        let compact = self.narrow;
+        let shown = egui::Panel::bottom("status").show(ui, |ui| {
             status::status_line(
                 ui,
                 &self.frame_stats,
@@ -170,8 +188,11 @@ impl QmsApp {
                 &mut self.widgets,
                 &mut self.guide_open,
                 live_time_s,
+                compact,
             )
         });
+        self.widgets
+            .insert("panel/status".into(), shown.response.rect);
     }
 
     fn wide_panels(&mut self, ui: &mut egui::Ui) {
@@ -183,17 +204,25 @@ impl QmsApp {
             .resizable(true)
             .default_size(290.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
+                let panel = ui.max_rect();
+                let shown = side_scroll(ui, |ui| {
                     ui.add_enabled_ui(editable, |ui| self.controls(ui));
                 });
+                self.widgets.insert("panel/controls".into(), panel);
+                self.widgets
+                    .insert("panel/controls/content".into(), shown.inner);
             });
         egui::Panel::right("controller")
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
+                let panel = ui.max_rect();
+                let shown = side_scroll(ui, |ui| {
                     ui.add_enabled_ui(editable, |ui| self.controller_panel(ui));
                 });
+                self.widgets.insert("panel/controller".into(), panel);
+                self.widgets
+                    .insert("panel/controller/content".into(), shown.inner);
             });
         egui::Panel::bottom("plots")
             .resizable(true)

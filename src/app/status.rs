@@ -125,8 +125,26 @@ pub(super) fn status_line(
     widgets: &mut Widgets,
     guide_open: &mut bool,
     live_time_s: Option<f64>,
+    compact: bool,
 ) {
-    ui.horizontal_wrapped(|ui| {
+    // A phone's line (`compact`): one row, short words, the details on hover, the rest cut
+    // with "…" rather than a second and third row over the view.
+    let layout = egui::Layout::left_to_right(egui::Align::Center).with_main_wrap(!compact);
+    // A label, its hover text if any; on a phone cut to the room left, and left out when
+    // there is none.
+    let label = |ui: &mut egui::Ui, text: RichText, hover: Option<&str>| {
+        let r = if !compact {
+            ui.label(text)
+        } else if ui.available_width() >= 24.0 {
+            ui.add(egui::Label::new(text).truncate())
+        } else {
+            return;
+        };
+        if let Some(h) = hover {
+            r.on_hover_text(h);
+        }
+    };
+    ui.with_layout(layout, |ui| {
         let help = ui
             .button(" ? ")
             .on_hover_text("the guide: what to try first, the keys and gestures (F1)");
@@ -143,7 +161,11 @@ pub(super) fn status_line(
             }
             // Gains that destabilized the loop would do it again: offer the defaults.
             let defaults = ui
-                .button("reset with default gains")
+                .button(if compact {
+                    "default gains"
+                } else {
+                    "reset with default gains"
+                })
                 .on_hover_text("the scenario's start with the default RIC and FMRLC gains");
             if defaults.clicked() {
                 session.reset_gains();
@@ -154,36 +176,55 @@ pub(super) fn status_line(
             ui.separator();
         }
         let st = &session.focused().state.plant;
-        ui.label(format!("t = {:.2} s", st.time_s));
-        ui.separator();
-        match stats.speed_text(session.playing) {
-            None => {
-                ui.label("paused");
+        // A phone with a stopped run: the ways back and what happened (its time in it) fill
+        // the row; the time, speed and controller are for a flying one.
+        if !compact || st.status.is_running() {
+            label(ui, RichText::new(format!("t = {:.2} s", st.time_s)), None);
+            ui.separator();
+            let fps = stats.fps();
+            let frames = if stats.cpu_s > 0.0 {
+                format!("{fps:.1} fps, {:.2} ms CPU per frame", stats.cpu_s * 1000.0)
+            } else {
+                format!("{fps:.1} fps")
+            };
+            match stats.speed_text(session.playing) {
+                None => {
+                    label(ui, RichText::new("paused"), Some(&frames));
+                }
+                Some((text, false)) => {
+                    let shown = if compact { "real time".into() } else { text.clone() };
+                    label(ui, RichText::new(shown), Some(&format!("{text}; {frames}")));
+                }
+                Some((text, true)) => {
+                    let shown = if compact {
+                        format!("slow x{:.2}", stats.real_time_factor)
+                    } else {
+                        text.clone()
+                    };
+                    label(
+                        ui,
+                        RichText::new(shown).color(Color32::from_rgb(200, 120, 0)),
+                        Some(&format!("{text}: the page cannot draw fast enough to keep real time, the flight plays slower, the physics unchanged; {frames}")),
+                    );
+                }
             }
-            Some((text, false)) => {
-                ui.label(text);
+            ui.separator();
+            if !compact {
+                ui.label(frames);
+                ui.separator();
             }
-            Some((text, true)) => {
-                ui.label(RichText::new(text).color(Color32::from_rgb(200, 120, 0)))
-                    .on_hover_text("the page cannot draw fast enough to keep real time: the flight plays slower, the physics unchanged");
-            }
+            let name = session.focused().kind.name().to_uppercase();
+            label(
+                ui,
+                RichText::new(if compact {
+                    name
+                } else {
+                    format!("controller {name}")
+                }),
+                None,
+            );
+            ui.separator();
         }
-        ui.separator();
-        let fps = stats.fps();
-        if stats.cpu_s > 0.0 {
-            ui.label(format!(
-                "{fps:.1} fps, {:.2} ms CPU per frame",
-                stats.cpu_s * 1000.0
-            ));
-        } else {
-            ui.label(format!("{fps:.1} fps"));
-        }
-        ui.separator();
-        ui.label(format!(
-            "controller {}",
-            session.focused().kind.name().to_uppercase()
-        ));
-        ui.separator();
         if let Some(held) = session.held_push() {
             let f = session.applied_force_n();
             let n = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
@@ -191,10 +232,12 @@ pub(super) fn status_line(
                 crate::disturbance::PushPoint::Body => "the body",
                 crate::disturbance::PushPoint::EndEffector => "the gripper",
             };
-            ui.label(
+            label(
+                ui,
                 RichText::new(format!("pushing {at}: {n:.1} N"))
                     .color(Color32::from_rgb(230, 120, 20))
                     .strong(),
+                None,
             );
             ui.separator();
         }
@@ -207,25 +250,39 @@ pub(super) fn status_line(
             None => match live_time_s {
                 // A past instant is shown: say so, with where the live run is.
                 Some(live_s) => {
-                    ui.label(
-                        RichText::new(format!(
-                            "reviewing t = {:.2} s (the live run is at {live_s:.2} s)",
-                            session.time_s()
-                        ))
-                        .color(Color32::from_rgb(40, 90, 200))
-                        .strong(),
+                    let long = format!(
+                        "reviewing t = {:.2} s (the live run is at {live_s:.2} s)",
+                        session.time_s()
+                    );
+                    let shown = if compact {
+                        format!("reviewing {:.2} s", session.time_s())
+                    } else {
+                        long.clone()
+                    };
+                    label(
+                        ui,
+                        RichText::new(shown)
+                            .color(Color32::from_rgb(40, 90, 200))
+                            .strong(),
+                        Some(&long),
                     );
                 }
                 None => {
-                    ui.label(RichText::new("flying").color(Color32::from_rgb(20, 140, 60)));
+                    label(
+                        ui,
+                        RichText::new("flying").color(Color32::from_rgb(20, 140, 60)),
+                        None,
+                    );
                 }
             },
             Some((what, time_s, reason)) => {
-                ui.label(
-                    RichText::new(format!("{what} at {time_s:.2} s: {reason}"))
-                        .color(Color32::RED)
-                        .strong(),
-                );
+                let long = format!("{what} at {time_s:.2} s: {reason}");
+                let shown = if compact {
+                    format!("{what} at {time_s:.2} s")
+                } else {
+                    long.clone()
+                };
+                label(ui, RichText::new(shown).color(Color32::RED).strong(), Some(&long));
             }
         }
         // Compare mode: the other vehicles that stopped, each with why; one reset for all
@@ -251,8 +308,7 @@ pub(super) fn status_line(
         if !others.is_empty() {
             ui.separator();
             for (what, reason) in others {
-                ui.label(RichText::new(what).color(Color32::RED).strong())
-                    .on_hover_text(reason);
+                label(ui, RichText::new(what).color(Color32::RED).strong(), Some(&reason));
             }
             if session.focused().state.plant.status.is_running() {
                 let reset = ui.button("reset all");
@@ -264,7 +320,7 @@ pub(super) fn status_line(
         }
         if !session.message.is_empty() {
             ui.separator();
-            ui.label(&session.message);
+            label(ui, RichText::new(&session.message), Some(&session.message));
         }
     });
 }

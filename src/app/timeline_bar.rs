@@ -23,6 +23,33 @@ pub struct Review {
     carry_s: f64,
 }
 
+/// The review's buttons after the bar.
+const RESUME: &str = "resume from here";
+/// See [`RESUME`].
+const BACK_TO_LIVE: &str = "back to live";
+
+/// The shortest the bar is drawn, points.
+const MIN_BAR_WIDTH: f32 = 120.0;
+
+/// The width of what follows the bar ([`QmsApp::after_bar`]) in `ui`'s fonts and spacing,
+/// with the gap before it and a margin after it, points.
+fn after_bar_width(ui: &egui::Ui, time_text: &str, reviewing: bool) -> f32 {
+    let text = |t: &str, style: egui::TextStyle| {
+        egui::WidgetText::from(t)
+            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, style)
+            .size()
+            .x
+    };
+    let gap = ui.spacing().item_spacing.x;
+    let button = |t: &str| text(t, egui::TextStyle::Button) + 2.0 * ui.spacing().button_padding.x;
+    let mut width = gap + text(time_text, egui::TextStyle::Body);
+    if reviewing {
+        width += gap + button(RESUME) + gap + button(BACK_TO_LIVE);
+    }
+    // A margin after the last button, so it does not touch the window's edge.
+    width + 2.0 * gap
+}
+
 /// The playback speeds offered.
 const SPEEDS: [f64; 6] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0];
 
@@ -104,7 +131,7 @@ impl QmsApp {
         let dt = live.focused().sim.plant_dt_s;
         let shown = self.session.steps();
         let markers = self.timeline.markers(live);
-        ui.horizontal(|ui| {
+        let second_row = ui.horizontal(|ui| {
             let reviewing = self.review.is_some();
             if reviewing {
                 let playing = self.review.as_ref().is_some_and(|r| r.playing);
@@ -135,9 +162,18 @@ impl QmsApp {
                         "the run is recorded as it goes; drag the timeline to look back",
                     );
             }
-            // Room for the time and the review's buttons after the bar.
-            let room = if self.narrow { 130.0 } else { 330.0 };
-            let width = (ui.available_width() - room).max(80.0);
+            // Room for the time and the review's buttons after the bar, measured in this
+            // style's fonts and spacing; where the bar would be shorter than
+            // [`MIN_BAR_WIDTH`] with them (a phone), they go on a row of their own.
+            let time_text = format!("t = {:.2} s of {:.2} s", shown as f64 * dt, b as f64 * dt);
+            let after = after_bar_width(ui, &time_text, reviewing);
+            let own_row = ui.available_width() - after < MIN_BAR_WIDTH;
+            let width = if own_row {
+                ui.available_width() - ui.spacing().item_spacing.x
+            } else {
+                ui.available_width() - after
+            }
+            .max(MIN_BAR_WIDTH);
             let (rect, response) =
                 ui.allocate_exact_size(egui::vec2(width, 22.0), egui::Sense::click_and_drag());
             self.widgets.insert("timeline/bar".into(), rect);
@@ -209,26 +245,15 @@ impl QmsApp {
                 }
             });
             let _ = response;
-            ui.label(format!(
-                "t = {:.2} s of {:.2} s",
-                shown as f64 * dt,
-                b as f64 * dt
-            ));
-            if reviewing {
-                let resume = ui.button("resume from here").on_hover_text(
-                    "continue the live run from this instant (the recorded future is dropped)",
-                );
-                self.widgets.insert("timeline/resume".into(), resume.rect);
-                if resume.clicked() {
-                    self.resume_here();
-                }
-                let back = ui.button("back to live");
-                self.widgets.insert("timeline/live".into(), back.rect);
-                if back.clicked() {
-                    self.back_to_live();
-                }
+            if !own_row {
+                self.after_bar(ui, &time_text, reviewing);
             }
+            own_row.then_some(time_text)
         });
+        if let Some(time_text) = second_row.inner {
+            let reviewing = self.review.is_some();
+            ui.horizontal(|ui| self.after_bar(ui, &time_text, reviewing));
+        }
         // On a narrow screen the summary and the share buttons are in the Share drawer.
         if !self.narrow {
             ui.horizontal_wrapped(|ui| {
@@ -236,6 +261,26 @@ impl QmsApp {
                 ui.separator();
                 self.share_buttons(ui);
             });
+        }
+    }
+
+    /// What follows the bar: the time, and while reviewing "resume from here" and "back to
+    /// live" (their width: [`after_bar_width`]).
+    fn after_bar(&mut self, ui: &mut egui::Ui, time_text: &str, reviewing: bool) {
+        ui.label(time_text);
+        if reviewing {
+            let resume = ui.button(RESUME).on_hover_text(
+                "continue the live run from this instant (the recorded future is dropped)",
+            );
+            self.widgets.insert("timeline/resume".into(), resume.rect);
+            if resume.clicked() {
+                self.resume_here();
+            }
+            let back = ui.button(BACK_TO_LIVE);
+            self.widgets.insert("timeline/live".into(), back.rect);
+            if back.clicked() {
+                self.back_to_live();
+            }
         }
     }
 
