@@ -180,8 +180,8 @@ fn a_phone_gets_a_full_width_view_and_drawers_that_fit() {
     let (w, hgt) = (390.0, 844.0);
     let mut h = sized(w, hgt);
     h.run();
-    assert!(h.state().narrow);
-    let view = h.state().view_rect.unwrap();
+    assert!(h.state().layout.narrow);
+    let view = h.state().drawn.view_rect.unwrap();
     let share = view.width() * view.height() / (w * hgt);
     assert!(
         share >= 0.6,
@@ -204,7 +204,7 @@ fn a_phone_gets_a_full_width_view_and_drawers_that_fit() {
     };
     for d in Drawer::ALL {
         tab(&mut h, d);
-        assert_eq!(h.state().drawer, Some(d));
+        assert_eq!(h.state().layout.drawer, Some(d));
         let rect = h.state().widgets[&format!("drawer/{}", d.key())];
         assert!(
             rect.min.x >= 0.0 && rect.max.x <= w && rect.min.y >= 0.0 && rect.max.y <= hgt,
@@ -222,7 +222,7 @@ fn a_phone_gets_a_full_width_view_and_drawers_that_fit() {
     h.state_mut().session.playing = false;
     h.run();
     tab(&mut h, Drawer::Simulation);
-    assert_eq!(h.state().drawer, None);
+    assert_eq!(h.state().layout.drawer, None);
     // The status line stays.
     assert!(h.query_all_by_label_contains("t = ").next().is_some());
     assert!(h.state().widgets.contains_key("button/help"));
@@ -232,17 +232,17 @@ fn a_phone_gets_a_full_width_view_and_drawers_that_fit() {
 fn a_tablet_upright_uses_drawers_and_a_laptop_the_side_panels() {
     let mut h = sized(768.0, 1024.0);
     h.run();
-    assert!(h.state().narrow);
+    assert!(h.state().layout.narrow);
     widgets_inside(&h, 768.0, "768 x 1024");
     let mut h = sized(1280.0, 800.0);
     h.run();
-    assert!(!h.state().narrow);
+    assert!(!h.state().layout.narrow);
     assert!(
         h.state().widgets.contains_key("button/pick"),
         "the left panel is shown"
     );
     widgets_inside(&h, 1280.0, "1280 x 800");
-    let view = h.state().view_rect.unwrap();
+    let view = h.state().drawn.view_rect.unwrap();
     assert!(view.width() > 500.0, "{view:?}");
 }
 
@@ -302,12 +302,12 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
     let mut h = harness(app());
     h.run();
     let app = h.state();
-    let view = app.view_rect.unwrap();
-    let body = app.body_screen.unwrap();
-    let ee = app.ee_screen.unwrap();
+    let view = app.drawn.view_rect.unwrap();
+    let body = app.drawn.body_screen.unwrap();
+    let ee = app.drawn.ee_screen.unwrap();
     let p = app.session.focused().payload.position_world_m;
     let size = [f64::from(view.width()), f64::from(view.height())];
-    let payload = app.camera.project([p.x, p.y, p.z], size).unwrap();
+    let payload = app.view.camera.project([p.x, p.y, p.z], size).unwrap();
     let payload = view.min + eframe::egui::vec2(payload[0] as f32, payload[1] as f32);
     for (name, s) in [("body", body), ("gripper", ee), ("payload", payload)] {
         assert!(
@@ -322,7 +322,7 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
         "body {body:?} payload {payload:?} in {view:?}"
     );
     // Follow: the camera looks between the body and the gripper as the vehicle moves.
-    h.state_mut().follow = true;
+    h.state_mut().view.follow = true;
     h.state_mut().session.playing = true;
     for _ in 0..20 {
         h.step();
@@ -335,7 +335,7 @@ fn the_default_camera_frames_the_vehicle_and_the_payload_and_follow_keeps_the_ar
         .sim
         .ee_actual(&app.session.focused().state)
         .position;
-    let t = app.camera.target;
+    let t = app.view.camera.target;
     assert!(
         (t[2] - 0.5 * (q[2] + ee[2])).abs() < 0.05,
         "{t:?} {q:?} {ee:?}"
@@ -353,10 +353,10 @@ fn the_default_camera_keeps_the_vehicle_in_view_through_the_paper_scenario() {
         }
         h.run();
         let app = h.state();
-        let view = app.view_rect.unwrap();
+        let view = app.drawn.view_rect.unwrap();
         for (name, s) in [
-            ("body", app.body_screen.unwrap()),
-            ("gripper", app.ee_screen.unwrap()),
+            ("body", app.drawn.body_screen.unwrap()),
+            ("gripper", app.drawn.ee_screen.unwrap()),
         ] {
             assert!(
                 view.shrink(10.0).contains(s),
@@ -372,7 +372,7 @@ fn the_identification_window_fits_a_phone() {
     h.run();
     h.state_mut().start_identification();
     h.run();
-    assert!(h.state().narrow && h.state().identification.result.is_some());
+    assert!(h.state().layout.narrow && h.state().identification.result.is_some());
     drawn_and_inside(
         &h,
         &[
@@ -396,7 +396,7 @@ fn the_robustness_window_fits_a_phone() {
     for _ in 0..5 {
         h.step();
     }
-    assert!(h.state().narrow && h.state().robustness.open);
+    assert!(h.state().layout.narrow && h.state().robustness.open);
     drawn_and_inside(
         &h,
         &[
@@ -421,7 +421,7 @@ fn the_views_hint_line_is_whole_inside_the_view_in_compare_mode() {
         let kinds = qms::control::ControllerKind::all();
         h.state_mut().session.set_compare(&kinds).unwrap();
         h.run();
-        let view = h.state().view_rect.unwrap();
+        let view = h.state().drawn.view_rect.unwrap();
         let hint = h.state().widgets["view/hint"];
         assert!(
             view.contains_rect(hint),
@@ -471,14 +471,18 @@ fn a_tap_on_a_tab_opens_its_drawer_at_a_frame_a_second() {
     };
     for d in Drawer::ALL {
         tap(&mut h, &format!("tab/{}", d.key()));
-        assert_eq!(h.state().drawer, Some(d), "a tap on the {d:?} tab");
+        assert_eq!(h.state().layout.drawer, Some(d), "a tap on the {d:?} tab");
         h.step();
-        assert_eq!(h.state().drawer, Some(d), "one tap toggles once");
+        assert_eq!(h.state().layout.drawer, Some(d), "one tap toggles once");
     }
     tap(&mut h, "tab/share");
-    assert_eq!(h.state().drawer, None, "a tap on the open tab closes it");
+    assert_eq!(
+        h.state().layout.drawer,
+        None,
+        "a tap on the open tab closes it"
+    );
     tap(&mut h, "tab/move_target");
-    assert!(h.state().touch_target);
+    assert!(h.state().layout.touch_target);
     // A quick tap (press and release in one frame) still counts once.
     let pos = h.state().widgets["tab/plots"].center();
     for pressed in [true, false] {
@@ -491,12 +495,12 @@ fn a_tap_on_a_tab_opens_its_drawer_at_a_frame_a_second() {
     }
     h.event(Event::PointerGone);
     h.step();
-    assert_eq!(h.state().drawer, Some(Drawer::Plots));
+    assert_eq!(h.state().layout.drawer, Some(Drawer::Plots));
     h.step();
-    assert_eq!(h.state().drawer, Some(Drawer::Plots));
+    assert_eq!(h.state().layout.drawer, Some(Drawer::Plots));
     // A press on a tab released in the view (a drag) is not a tap.
     let from = h.state().widgets["tab/simulation"].center();
-    let to = h.state().view_rect.unwrap().center();
+    let to = h.state().drawn.view_rect.unwrap().center();
     let button = |pos, pressed| Event::PointerButton {
         pos,
         button: PointerButton::Primary,
@@ -509,7 +513,7 @@ fn a_tap_on_a_tab_opens_its_drawer_at_a_frame_a_second() {
     h.event(button(to, false));
     h.event(Event::PointerGone);
     h.step();
-    assert_eq!(h.state().drawer, Some(Drawer::Plots));
+    assert_eq!(h.state().layout.drawer, Some(Drawer::Plots));
 }
 
 #[test]
@@ -633,4 +637,16 @@ fn a_phones_status_line_is_one_row_whatever_it_says() {
     h.run();
     assert!(h.state().widgets.contains_key("status/reset_defaults"));
     one_row(&h, "crashed");
+    // A laptop's line wraps a long message, but stays a line or two.
+    let mut h = sized(1280.0, 800.0);
+    h.state_mut().session.message = "t = 15.00 s: scenario event skipped: the gripper already holds a payload, and more words after that to fill the line twice over".into();
+    for _ in 0..60 {
+        h.step();
+    }
+    let panel = h.state().widgets["panel/status"];
+    let help = h.state().widgets["button/help"];
+    assert!(
+        panel.height() < 2.0 * help.height() + 24.0,
+        "a laptop's status line {panel:?} for a row of {help:?}"
+    );
 }

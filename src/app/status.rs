@@ -129,7 +129,6 @@ pub(super) fn status_line(
 ) {
     // A phone's line (`compact`): one row, short words, the details on hover, the rest cut
     // with "…" rather than a second and third row over the view.
-    let layout = egui::Layout::left_to_right(egui::Align::Center).with_main_wrap(!compact);
     // A label, its hover text if any; on a phone cut to the room left, and left out when
     // there is none.
     let label = |ui: &mut egui::Ui, text: RichText, hover: Option<&str>| {
@@ -144,7 +143,7 @@ pub(super) fn status_line(
             r.on_hover_text(h);
         }
     };
-    ui.with_layout(layout, |ui| {
+    let line = |ui: &mut egui::Ui| {
         let help = ui
             .button(" ? ")
             .on_hover_text("the guide: what to try first, the keys and gestures (F1)");
@@ -192,7 +191,11 @@ pub(super) fn status_line(
                     label(ui, RichText::new("paused"), Some(&frames));
                 }
                 Some((text, false)) => {
-                    let shown = if compact { "real time".into() } else { text.clone() };
+                    let shown = if compact {
+                        "real time".into()
+                    } else {
+                        text.clone()
+                    };
                     label(ui, RichText::new(shown), Some(&format!("{text}; {frames}")));
                 }
                 Some((text, true)) => {
@@ -204,7 +207,9 @@ pub(super) fn status_line(
                     label(
                         ui,
                         RichText::new(shown).color(Color32::from_rgb(200, 120, 0)),
-                        Some(&format!("{text}: the page cannot draw fast enough to keep real time, the flight plays slower, the physics unchanged; {frames}")),
+                        Some(&format!(
+                            "{text}: the page cannot draw fast enough to keep real time, the flight plays slower, the physics unchanged; {frames}"
+                        )),
                     );
                 }
             }
@@ -282,7 +287,11 @@ pub(super) fn status_line(
                 } else {
                     long.clone()
                 };
-                label(ui, RichText::new(shown).color(Color32::RED).strong(), Some(&long));
+                label(
+                    ui,
+                    RichText::new(shown).color(Color32::RED).strong(),
+                    Some(&long),
+                );
             }
         }
         // Compare mode: the other vehicles that stopped, each with why; one reset for all
@@ -308,7 +317,11 @@ pub(super) fn status_line(
         if !others.is_empty() {
             ui.separator();
             for (what, reason) in others {
-                label(ui, RichText::new(what).color(Color32::RED).strong(), Some(&reason));
+                label(
+                    ui,
+                    RichText::new(what).color(Color32::RED).strong(),
+                    Some(&reason),
+                );
             }
             if session.focused().state.plant.status.is_running() {
                 let reset = ui.button("reset all");
@@ -322,7 +335,12 @@ pub(super) fn status_line(
             ui.separator();
             label(ui, RichText::new(&session.message), Some(&session.message));
         }
-    });
+    };
+    if compact {
+        ui.horizontal(line);
+    } else {
+        ui.horizontal_wrapped(line);
+    }
 }
 
 #[cfg(test)]
