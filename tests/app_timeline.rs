@@ -124,8 +124,8 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     let bar = h.state().widgets["timeline/bar"];
     click_at(&mut h, bar.lerp_inside(eframe::egui::vec2(0.6, 0.5)));
     // A camera of the user's own, not the start-up framing.
-    h.state_mut().camera.yaw_rad += 0.5;
-    h.state_mut().camera.distance_m *= 1.3;
+    h.state_mut().view.camera.yaw_rad += 0.5;
+    h.state_mut().view.camera.distance_m *= 1.3;
     h.get_by_label("copy link").click();
     h.step();
     let a = h.state();
@@ -147,7 +147,7 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     assert_eq!(b.session.steps(), a.session.steps());
     assert_eq!(world(&b.session), world(&a.session));
     assert_eq!(world(b.live()), world(a.live()));
-    assert_eq!(b.camera, a.camera);
+    assert_eq!(b.view.camera, a.view.camera);
     // Opened before the first frame (a page started from a link): the link's camera, not
     // the start-up framing.
     let mut opened = app();
@@ -156,8 +156,8 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     until_opened(&mut fresh);
     fresh.run();
     assert_eq!(
-        fresh.state().camera,
-        a.camera,
+        fresh.state().view.camera,
+        a.view.camera,
         "the link's camera at start-up"
     );
 

@@ -450,8 +450,8 @@ fn ctrl_drag_on_the_vehicle_pushes_it() {
     use eframe::egui::{Event, Modifiers, PointerButton, Pos2, vec2};
     let mut h = harness(flying_app());
     h.run_steps(2);
-    let body = h.state().body_screen.expect("the body is on screen");
-    let yaw0 = h.state().camera.yaw_rad;
+    let body = h.state().drawn.body_screen.expect("the body is on screen");
+    let yaw0 = h.state().view.camera.yaw_rad;
     let ctrl = Modifiers {
         ctrl: true,
         ..Modifiers::NONE
@@ -499,7 +499,7 @@ fn ctrl_drag_on_the_vehicle_pushes_it() {
     assert!(h.state().session.held_push().is_none());
     assert_eq!(h.state().session.applied_force_n(), [0.0; 3]);
     // The drag pushed; it did not orbit the camera.
-    assert_eq!(h.state().camera.yaw_rad, yaw0);
+    assert_eq!(h.state().view.camera.yaw_rad, yaw0);
 }
 
 /// The compare switch flies all three controllers; a click on a vehicle in the view focuses
@@ -521,7 +521,7 @@ fn compare_mode_switch_focus_and_per_controller_gains() {
     let dflc = 2;
     h.state_mut().session.vehicles[dflc].state.plant.q[1] += 0.6;
     h.run_steps(2);
-    let screens = h.state().vehicle_screens.clone();
+    let screens = h.state().drawn.vehicle_screens.clone();
     let at = screens[dflc].expect("drawn");
     let apart = screens[0].expect("drawn").distance(at);
     assert!(apart > 40.0, "the vehicles are {apart} points apart");
@@ -585,6 +585,7 @@ fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_la
     // All in the same state: in lanes they are drawn apart, in a row.
     let screens: Vec<_> = h
         .state()
+        .drawn
         .vehicle_screens
         .iter()
         .map(|p| p.unwrap())
@@ -605,7 +606,7 @@ fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_la
         "the physics untouched"
     );
     // Drag the target from its marker (in the focused lane) 60 points right.
-    let from = h.state().target_screen.unwrap();
+    let from = h.state().drawn.target_screen.unwrap();
     let before = h.state().session.target.position_m;
     let to = from + vec2(60.0, 0.0);
     drag(&mut h, from, to - from, 6);
@@ -615,7 +616,7 @@ fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_la
         qms::math::hypot(after[0] - before[0], after[1] - before[1]) > 0.05,
         "the target moved: {before:?} -> {after:?}"
     );
-    let marker = h.state().target_screen.unwrap();
+    let marker = h.state().drawn.target_screen.unwrap();
     assert!(
         marker.distance(to) < 3.0,
         "the marker is drawn under the pointer ({marker:?}, pointer {to:?})"
@@ -625,6 +626,7 @@ fn compare_mode_draws_lanes_and_the_target_follows_the_pointer_in_the_focused_la
     h.run();
     let screens: Vec<_> = h
         .state()
+        .drawn
         .vehicle_screens
         .iter()
         .map(|p| p.unwrap())

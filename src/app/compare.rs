@@ -35,8 +35,8 @@ impl QmsApp {
         if r.changed() {
             if comparing {
                 // Lanes sideways on the screen as it is now, every lane framed.
-                self.visuals.lane_axis = super::scene::lane_axis_of(&self.camera);
-                self.frame_pending = true;
+                self.view.visuals.lane_axis = super::scene::lane_axis_of(&self.view.camera);
+                self.view.frame_pending = true;
             }
             let kinds: Vec<ControllerKind> = if comparing {
                 ControllerKind::all()
@@ -99,11 +99,11 @@ impl QmsApp {
         ui.horizontal_wrapped(|ui| {
             ui.label("draw");
             let lanes = ui
-                .radio_value(&mut self.visuals.lanes, true, "in lanes")
+                .radio_value(&mut self.view.visuals.lanes, true, "in lanes")
                 .on_hover_text("each vehicle's world drawn beside the others, 0.8 m apart sideways (the physics and the target are the same in every lane)");
             self.widgets.insert("compare/lanes".into(), lanes.rect);
             let overlaid = ui
-                .radio_value(&mut self.visuals.lanes, false, "overlaid")
+                .radio_value(&mut self.view.visuals.lanes, false, "overlaid")
                 .on_hover_text("every vehicle where it flies, on top of each other");
             self.widgets.insert("compare/overlaid".into(), overlaid.rect);
         });
@@ -142,7 +142,12 @@ impl QmsApp {
             y += 20.0;
         }
         // A stopped vehicle says so where it lies.
-        for (v, at) in self.session.vehicles.iter().zip(&self.vehicle_screens) {
+        for (v, at) in self
+            .session
+            .vehicles
+            .iter()
+            .zip(&self.drawn.vehicle_screens)
+        {
             if let (false, Some(at)) = (v.running(), at) {
                 painter.text(
                     *at + egui::vec2(0.0, -18.0),
@@ -164,6 +169,7 @@ impl QmsApp {
             return;
         };
         let hit = self
+            .drawn
             .vehicle_screens
             .iter()
             .enumerate()

@@ -242,7 +242,7 @@ impl QmsApp {
         });
         ui.separator();
         ui.heading("View");
-        ui.checkbox(&mut self.follow, "follow the vehicle")
+        ui.checkbox(&mut self.view.follow, "follow the vehicle")
             .on_hover_text("the camera keeps looking at the vehicle as it flies");
         ui.horizontal(|ui| {
             let frame = ui.button("frame the vehicle").on_hover_text(
@@ -250,14 +250,14 @@ impl QmsApp {
             );
             self.widgets.insert("button/frame".into(), frame.rect);
             if frame.clicked() {
-                self.frame_pending = true;
+                self.view.frame_pending = true;
             }
             if ui
                 .button("reset view")
                 .on_hover_text("the default camera over the whole grid")
                 .clicked()
             {
-                self.camera = OrbitCamera::default();
+                self.view.camera = OrbitCamera::default();
             }
         });
     }

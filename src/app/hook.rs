@@ -90,9 +90,9 @@ impl QmsApp {
             "renderer": self.renderer_info,
             "pixels_per_point": self.pixels_per_point,
             "screen": {
-                "view": self.view_rect.map_or(Value::Null, rect),
-                "target": pos(self.target_screen),
-                "body": pos(self.body_screen),
+                "view": self.drawn.view_rect.map_or(Value::Null, rect),
+                "target": pos(self.drawn.target_screen),
+                "body": pos(self.drawn.body_screen),
             },
             "widgets": widgets,
             "disturbances": self.disturbances_json(),
@@ -104,7 +104,7 @@ impl QmsApp {
             "frame_interval_ms": self.frame_stats.interval_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),
             "comparing": s.comparing(),
-            "scene_instances": self.scene_instances,
+            "scene_instances": self.drawn.scene_instances,
             "focus": s.focus,
             "vehicles": s.vehicles.iter().enumerate().map(|(i, v)| {
                 let a = v.sim.ee_actual(&v.state).position;
@@ -122,7 +122,7 @@ impl QmsApp {
                     "status_reason": reason,
                     "ee_error_m": e,
                     "payload_carried": v.payload.carried,
-                    "screen_body": pos(self.vehicle_screens.get(i).copied().flatten()),
+                    "screen_body": pos(self.drawn.vehicle_screens.get(i).copied().flatten()),
                 })
             }).collect::<Vec<_>>(),
         });
@@ -204,20 +204,20 @@ impl QmsApp {
     /// The screen's layout, the guide and the camera.
     fn layout_json(&self) -> Value {
         json!({
-            "narrow": self.narrow,
-            "drawer": self.drawer.map(|d| d.key()),
-            "touch_seen": self.touch_seen,
-            "move_target": self.touch_target,
+            "narrow": self.layout.narrow,
+            "drawer": self.layout.drawer.map(|d| d.key()),
+            "touch_seen": self.layout.touch_seen,
+            "move_target": self.layout.touch_target,
             "guide": {
                 "open": self.guide_open,
                 "dismissed": self.settings.guide_dismissed,
             },
             "camera": {
-                "target_m": self.camera.target,
-                "yaw_rad": self.camera.yaw_rad,
-                "pitch_rad": self.camera.pitch_rad,
-                "distance_m": self.camera.distance_m,
-                "follow": self.follow,
+                "target_m": self.view.camera.target,
+                "yaw_rad": self.view.camera.yaw_rad,
+                "pitch_rad": self.view.camera.pitch_rad,
+                "distance_m": self.view.camera.distance_m,
+                "follow": self.view.follow,
             },
             "plot_time_range_s": self.plots.time_range_s,
         })
@@ -270,7 +270,7 @@ impl QmsApp {
                 "at": p.at,
                 "anchor_world_m": p.anchor_world_m,
             })),
-            "ee_screen": pos(self.ee_screen),
+            "ee_screen": pos(self.drawn.ee_screen),
         })
     }
 }

@@ -240,7 +240,7 @@ impl QmsApp {
             .open(&mut open)
             .default_width(super::layout::window_width(ctx, 620.0))
             .max_width(super::layout::window_width(ctx, f32::INFINITY))
-            .default_pos(if self.narrow {
+            .default_pos(if self.layout.narrow {
                 egui::pos2(8.0, 40.0)
             } else {
                 egui::pos2(320.0, 40.0)
@@ -310,7 +310,7 @@ impl QmsApp {
     }
 
     fn stand_settings(&mut self, ui: &mut egui::Ui) {
-        let narrow = self.narrow;
+        let narrow = self.layout.narrow;
         let p = &mut self.identification;
         // Two settings a row, one on a phone.
         let pair_done = |ui: &mut egui::Ui| {
@@ -567,7 +567,7 @@ impl QmsApp {
         };
         let r = &res.report;
         ui.label(RichText::new(format!("Fit: {} ({} points)", res.source, r.points)).strong());
-        let narrow = self.narrow;
+        let narrow = self.layout.narrow;
         let value = |est: f64, truth: Option<f64>| -> [String; 2] {
             match truth {
                 Some(t) => [

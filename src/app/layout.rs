@@ -14,6 +14,25 @@ pub const NARROW_WIDTH: f32 = 800.0;
 /// pixels is about 9.5 mm on a phone, near the 9 mm that touch guidelines ask for).
 pub const TOUCH_HEIGHT: f32 = 36.0;
 
+/// The layout's own state.
+#[derive(Debug, Default)]
+pub struct LayoutState {
+    /// Whether the last frame was laid out for a narrow screen (drawers, not side panels).
+    pub narrow: bool,
+    /// The drawer open on a narrow screen, if any.
+    pub drawer: Option<Drawer>,
+    /// "Move target" mode: a one-finger drag anywhere in the view moves the target.
+    pub touch_target: bool,
+    /// Whether a touch was ever seen (touch-sized widgets from then on).
+    pub touch_seen: bool,
+    /// The tabs' taps, answered on release whatever the frame rate.
+    tab_taps: TapTracker,
+    /// Which spacing the style has: the touch-sized one or egui's (none before the first frame).
+    spacing_for_touch: Option<bool>,
+    /// egui's own spacing, kept to go back to it.
+    base_spacing: Option<egui::style::Spacing>,
+}
+
 /// A drawer of the narrow layout.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Drawer {
@@ -139,24 +158,25 @@ impl QmsApp {
     pub(super) fn panels(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         if ui.input(|i| i.any_touches()) {
-            self.touch_seen = true;
+            self.layout.touch_seen = true;
         }
-        self.narrow = ctx.content_rect().width() < NARROW_WIDTH;
-        self.touch_spacing(&ctx, self.narrow || self.touch_seen);
-        if self.narrow {
+        self.layout.narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        self.touch_spacing(&ctx, self.layout.narrow || self.layout.touch_seen);
+        if self.layout.narrow {
             self.narrow_panels(ui);
         } else {
-            self.drawer = None;
+            self.layout.drawer = None;
             self.wide_panels(ui);
         }
     }
 
     /// Touch-sized widgets, or egui's own sizes back.
     fn touch_spacing(&mut self, ctx: &egui::Context, touch: bool) {
-        if self.spacing_for_touch == Some(touch) {
+        if self.layout.spacing_for_touch == Some(touch) {
             return;
         }
         let base = self
+            .layout
             .base_spacing
             .get_or_insert_with(|| ctx.global_style().spacing.clone())
             .clone();
@@ -173,13 +193,13 @@ impl QmsApp {
                 s.scroll = egui::style::ScrollStyle::solid();
             }
         });
-        self.spacing_for_touch = Some(touch);
+        self.layout.spacing_for_touch = Some(touch);
     }
 
     /// The status line at the bottom, handed what it reads and acts on.
     fn status_bar(&mut self, ui: &mut egui::Ui) {
         let live_time_s = self.review.as_ref().map(|r| r.live.time_s());
-        let compact = self.narrow;
+        let compact = self.layout.narrow;
         let shown = egui::Panel::bottom("status").show(ui, |ui| {
             status::status_line(
                 ui,
@@ -239,35 +259,35 @@ impl QmsApp {
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).inner_margin(0.0))
             .show(ui, |ui| self.view_3d(ui));
-        if let (Some(drawer), Some(view)) = (self.drawer, self.view_rect) {
+        if let (Some(drawer), Some(view)) = (self.layout.drawer, self.drawn.view_rect) {
             self.drawer_area(&ui.ctx().clone(), drawer, view);
         }
     }
 
     /// The tabs over the view, and the target's height in "move target" mode.
     fn tabs(&mut self, ui: &mut egui::Ui) {
-        let tap = self.tab_taps.frame(ui);
+        let tap = self.layout.tab_taps.frame(ui);
         ui.horizontal_wrapped(|ui| {
             for d in Drawer::ALL {
-                let on = self.drawer == Some(d);
+                let on = self.layout.drawer == Some(d);
                 let r = ui
                     .selectable_label(on, d.label())
                     .on_hover_text(d.help());
                 self.widgets.insert(format!("tab/{}", d.key()), r.rect);
                 if r.clicked() || tapped(tap, r.rect) {
-                    self.drawer = if on { None } else { Some(d) };
+                    self.layout.drawer = if on { None } else { Some(d) };
                 }
             }
             let r = ui
-                .selectable_label(self.touch_target, "move target")
+                .selectable_label(self.layout.touch_target, "move target")
                 .on_hover_text("a one-finger drag in the view moves the end effector's target; the vehicle flies there when you let go");
             self.widgets.insert("tab/move_target".into(), r.rect);
             if r.clicked() || tapped(tap, r.rect) {
-                self.touch_target = !self.touch_target;
-                self.drawer = None;
+                self.layout.touch_target = !self.layout.touch_target;
+                self.layout.drawer = None;
             }
         });
-        if self.touch_target && !self.reviewing() {
+        if self.layout.touch_target && !self.reviewing() {
             ui.horizontal(|ui| {
                 let mut z = self.session.target.position_m[2];
                 let label = ui.label("height");

@@ -53,14 +53,12 @@ use scene::{Visuals, build_scene};
 pub struct QmsApp {
     /// The session it shows.
     pub session: Session,
-    /// The 3D view's camera.
-    pub camera: OrbitCamera,
-    /// Whether the camera follows the vehicle.
-    pub follow: bool,
-    visuals: Visuals,
-    dragging_target: bool,
-    /// The push held by Ctrl-drag, if any.
-    push_grab: Option<push::Grab>,
+    /// The 3D view's own state: the camera, what the pointer holds, the framing.
+    pub view: view::ViewState,
+    /// Where the view drew things last frame (tests, compare mode's click-to-focus, the hook).
+    pub drawn: view::Drawn,
+    /// The layout for the screen: narrow or wide, the drawer open, touch.
+    pub layout: layout::LayoutState,
     /// The Disturbances panel's own state.
     disturbances_panel: disturbances_panel::DisturbancesPanelState,
     /// The live plots' state (the variables shown, paused, their scale).
@@ -72,19 +70,6 @@ pub struct QmsApp {
     pub frame_stats: status::FrameStats,
     /// The file paths typed or chosen (scenario, export, recording).
     paths: files::Paths,
-    /// The 3D view's rectangle and the target marker's screen position last frame (for
-    /// tests and for the browser state hook).
-    pub view_rect: Option<egui::Rect>,
-    /// Where the target marker was drawn last frame.
-    pub target_screen: Option<egui::Pos2>,
-    /// Where the vehicle's body centre was drawn last frame.
-    pub body_screen: Option<egui::Pos2>,
-    /// Where the gripper was drawn last frame.
-    pub ee_screen: Option<egui::Pos2>,
-    /// Where each vehicle's body was drawn last frame (compare mode's click-to-focus).
-    pub vehicle_screens: Vec<Option<egui::Pos2>>,
-    /// Mesh instances in the last frame's 3D scene.
-    pub scene_instances: usize,
     /// Frames drawn so far.
     pub frames: u64,
     /// Rectangles of the widgets end-to-end tests press, by name ("controller/fmrlc",
@@ -119,22 +104,6 @@ pub struct QmsApp {
     pub settings: settings::Settings,
     /// Where it keeps them (none: nowhere, as in the headless tests).
     pub settings_store: Option<settings::Store>,
-    /// Frame the vehicle and the payload in the next frame (at start, F, "frame").
-    pub frame_pending: bool,
-    /// Whether the last frame was laid out for a narrow screen (drawers, not side panels).
-    pub narrow: bool,
-    /// The drawer open on a narrow screen, if any.
-    pub drawer: Option<layout::Drawer>,
-    /// "Move target" mode: a one-finger drag anywhere in the view moves the target.
-    pub touch_target: bool,
-    /// The tabs' taps, answered on release whatever the frame rate.
-    tab_taps: layout::TapTracker,
-    /// Whether a touch was ever seen (touch-sized widgets from then on).
-    pub touch_seen: bool,
-    /// Which spacing the style has: the touch-sized one or egui's (none before the first frame).
-    spacing_for_touch: Option<bool>,
-    /// egui's own spacing, kept to go back to it.
-    base_spacing: Option<egui::style::Spacing>,
     /// The Identification window (the virtual test stand, fits, apply to the mixer).
     pub identification: identification_panel::IdentificationPanel,
     /// A scenario file picked in the browser, waiting for the next frame.
@@ -212,23 +181,15 @@ impl QmsApp {
         let timeline = crate::timeline::Timeline::new(&session);
         Self {
             session,
-            camera: OrbitCamera::default(),
-            follow: false,
-            visuals: Visuals::default(),
-            dragging_target: false,
-            push_grab: None,
+            view: Default::default(),
+            drawn: Default::default(),
+            layout: Default::default(),
             disturbances_panel: Default::default(),
-            ee_screen: None,
-            vehicle_screens: Vec::new(),
-            scene_instances: 0,
             plots: Default::default(),
             controller_panel: Default::default(),
             has_renderer,
             frame_stats: Default::default(),
             paths: Default::default(),
-            view_rect: None,
-            target_screen: None,
-            body_screen: None,
             frames: 0,
             widgets: Default::default(),
             renderer_info: None,
@@ -246,14 +207,6 @@ impl QmsApp {
             guide_open: false,
             settings: Default::default(),
             settings_store: None,
-            frame_pending: true,
-            narrow: false,
-            drawer: None,
-            touch_target: false,
-            touch_seen: false,
-            tab_taps: Default::default(),
-            spacing_for_touch: None,
-            base_spacing: None,
             identification: Default::default(),
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
@@ -305,6 +258,7 @@ impl QmsApp {
         self.frame_stats.record(clock_ns() * 1e-9, added_s);
         let sim_dt = steps as f64 * self.session.focused().sim.plant_dt_s;
         for (p, w) in self
+            .view
             .visuals
             .rotor_phase_rad
             .iter_mut()
@@ -359,7 +313,7 @@ impl QmsApp {
             if self.guide_open {
                 self.dismiss_guide();
             } else {
-                self.drawer = None;
+                self.layout.drawer = None;
             }
         }
         if ui.ctx().memory(|m| m.focused().is_some()) {
@@ -375,7 +329,7 @@ impl QmsApp {
             self.open_guide();
         }
         if frame {
-            self.frame_pending = true;
+            self.view.frame_pending = true;
         }
         if self.reviewing() {
             return;

@@ -97,13 +97,13 @@ impl QmsApp {
             self.show_step(opening.at_step);
         }
         if let Some(v) = &opening.view {
-            self.camera.target = v.target_m;
-            self.camera.yaw_rad = v.yaw_rad;
-            self.camera.pitch_rad = v.pitch_rad;
-            self.camera.distance_m = v.distance_m;
-            self.follow = v.follow;
+            self.view.camera.target = v.target_m;
+            self.view.camera.yaw_rad = v.yaw_rad;
+            self.view.camera.pitch_rad = v.pitch_rad;
+            self.view.camera.distance_m = v.distance_m;
+            self.view.follow = v.follow;
             // The recorded camera, not the start-up framing of the first frame.
-            self.frame_pending = false;
+            self.view.frame_pending = false;
         }
         self.session.message = format!(
             "opened {} of {:.2} s at t = {:.2} s",

@@ -220,7 +220,7 @@ impl QmsApp {
         );
         for (purpose, image) in arrived {
             self.pictures.waiting = self.pictures.waiting.saturating_sub(1);
-            let view = match self.view_rect {
+            let view = match self.drawn.view_rect {
                 Some(r) => image.region(&r, Some(self.pixels_per_point)),
                 None => (*image).clone(),
             };

@@ -42,8 +42,8 @@ impl QmsApp {
             && let Some(pos) = press
         {
             let candidates = [
-                (PushPoint::EndEffector, self.ee_screen),
-                (PushPoint::Body, self.body_screen),
+                (PushPoint::EndEffector, self.drawn.ee_screen),
+                (PushPoint::Body, self.drawn.body_screen),
             ];
             let hit = candidates
                 .iter()
@@ -54,17 +54,17 @@ impl QmsApp {
                 let st = &self.session.focused().state.plant;
                 let (p, _) = spring::point_motion(&self.session.focused().sim.plant, st, at);
                 let l = self.lane_m(self.session.focus);
-                self.push_grab = Some(Grab {
+                self.view.push_grab = Some(Grab {
                     at,
                     plane_point: Vector3::new(p.x + l[0], p.y + l[1], p.z + l[2]),
                 });
             }
         }
-        let Some(grab) = self.push_grab else {
+        let Some(grab) = self.view.push_grab else {
             return false;
         };
         if response.drag_stopped() || !ui.input(|i| i.pointer.primary_down()) {
-            self.push_grab = None;
+            self.view.push_grab = None;
             self.session.release_push();
             return true;
         }
@@ -72,9 +72,10 @@ impl QmsApp {
             .interact_pointer_pos()
             .or(ui.input(|i| i.pointer.latest_pos()))
             && let Some(hit) = self
+                .view
                 .camera
                 .ray(to_local(pos), size)
-                .hit_plane(&grab.plane_point, &self.camera.forward())
+                .hit_plane(&grab.plane_point, &self.view.camera.forward())
         {
             // The cursor in the focused lane; the anchor in the world the vehicle flies in.
             let l = self.lane_m(self.session.focus);
@@ -94,7 +95,8 @@ impl QmsApp {
         // Drawn in the focused vehicle's lane (compare mode).
         let l = self.lane_m(self.session.focus);
         let on_screen = |p: [f64; 3]| {
-            self.camera
+            self.view
+                .camera
                 .project([p[0] + l[0], p[1] + l[1], p[2] + l[2]], size)
                 .map(|s| rect.min + egui::vec2(s[0] as f32, s[1] as f32))
         };

@@ -9,19 +9,23 @@ use crate::timeline::recording::{Recording, View};
 
 impl QmsApp {
     /// The camera as a recording's view.
-    fn view(&self) -> View {
+    fn recorded_view(&self) -> View {
         View {
-            target_m: self.camera.target,
-            yaw_rad: self.camera.yaw_rad,
-            pitch_rad: self.camera.pitch_rad,
-            distance_m: self.camera.distance_m,
-            follow: self.follow,
+            target_m: self.view.camera.target,
+            yaw_rad: self.view.camera.yaw_rad,
+            pitch_rad: self.view.camera.pitch_rad,
+            distance_m: self.view.camera.distance_m,
+            follow: self.view.follow,
         }
     }
 
     /// The recording of the live run, to be shown at the instant shown now.
     pub fn recording(&self) -> Recording {
-        Recording::of(self.live(), self.session.steps(), Some(self.view()))
+        Recording::of(
+            self.live(),
+            self.session.steps(),
+            Some(self.recorded_view()),
+        )
     }
 
     /// The share link of [`QmsApp::recording`]: the page's own address in the browser,

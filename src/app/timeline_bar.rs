@@ -255,7 +255,7 @@ impl QmsApp {
             ui.horizontal(|ui| self.after_bar(ui, &time_text, reviewing));
         }
         // On a narrow screen the summary and the share buttons are in the Share drawer.
-        if !self.narrow {
+        if !self.layout.narrow {
             ui.horizontal_wrapped(|ui| {
                 ui.label(RichText::new(self.timeline_summary()).small());
                 ui.separator();

@@ -6,10 +6,59 @@
 
 use super::*;
 
+/// The 3D view's own state: the camera, what the pointer holds, the framing asked for.
+#[derive(Debug)]
+pub struct ViewState {
+    /// The camera.
+    pub camera: OrbitCamera,
+    /// Whether the camera follows the vehicle.
+    pub follow: bool,
+    /// How the scene is drawn (the rotors' phase, compare mode's lanes).
+    pub(super) visuals: Visuals,
+    /// Whether the target marker is being dragged.
+    pub(super) dragging_target: bool,
+    /// The push held by Ctrl-drag, if any.
+    pub(super) push_grab: Option<push::Grab>,
+    /// Frame the vehicle and the payload in the next frame (at start, F, "frame").
+    pub frame_pending: bool,
+}
+
+impl Default for ViewState {
+    /// The default camera, framing at the first frame.
+    fn default() -> Self {
+        Self {
+            camera: OrbitCamera::default(),
+            follow: false,
+            visuals: Visuals::default(),
+            dragging_target: false,
+            push_grab: None,
+            frame_pending: true,
+        }
+    }
+}
+
+/// Where the view drew things last frame, in screen points (the tests, compare mode's
+/// click-to-focus and the browser's state hook read them).
+#[derive(Debug, Default)]
+pub struct Drawn {
+    /// The 3D view's rectangle.
+    pub view_rect: Option<egui::Rect>,
+    /// The target marker.
+    pub target_screen: Option<egui::Pos2>,
+    /// The focused vehicle's body centre.
+    pub body_screen: Option<egui::Pos2>,
+    /// Its gripper.
+    pub ee_screen: Option<egui::Pos2>,
+    /// Each vehicle's body.
+    pub vehicle_screens: Vec<Option<egui::Pos2>>,
+    /// Mesh instances in the scene.
+    pub scene_instances: usize,
+}
+
 impl QmsApp {
     /// Where vehicle `i` is drawn relative to where it flies (compare mode's lanes), m.
     pub(super) fn lane_m(&self, i: usize) -> [f64; 3] {
-        let o = scene::lane_offset_m(&self.session, &self.visuals, i);
+        let o = scene::lane_offset_m(&self.session, &self.view.visuals, i);
         [o.x, o.y, o.z]
     }
 
@@ -47,14 +96,15 @@ impl QmsApp {
     pub(super) fn view_3d(&mut self, ui: &mut egui::Ui) {
         let (rect, response) =
             ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
-        self.view_rect = Some(rect);
+        self.drawn.view_rect = Some(rect);
         let size = [
             f64::from(rect.width()).max(1.0),
             f64::from(rect.height()).max(1.0),
         ];
-        if self.frame_pending {
-            self.frame_pending = false;
-            self.camera = self
+        if self.view.frame_pending {
+            self.view.frame_pending = false;
+            self.view.camera = self
+                .view
                 .camera
                 .framing(&self.framed_points(), size[0] / size[1]);
         }
@@ -65,10 +115,10 @@ impl QmsApp {
             .sim
             .ee_actual(&self.session.focused().state)
             .position;
-        if self.follow {
+        if self.view.follow {
             // Between the body and the gripper: the arm stays in the view (in its lane).
             let l = self.lane_m(self.session.focus);
-            self.camera.target = [
+            self.view.camera.target = [
                 0.5 * (q[0] + ee[0]) + l[0],
                 0.5 * (q[1] + ee[1]) + l[1],
                 0.5 * (q[2] + ee[2]) + l[2],
@@ -79,20 +129,23 @@ impl QmsApp {
         // Drawn in the focused vehicle's lane (compare mode), flown where it is.
         let lane = self.lane_m(self.session.focus);
         let drawn = |p: [f64; 3]| [p[0] + lane[0], p[1] + lane[1], p[2] + lane[2]];
-        self.target_screen = self
+        self.drawn.target_screen = self
+            .view
             .camera
             .project(drawn(self.session.target.position_m), size)
             .map(on_screen);
-        self.body_screen = self
+        self.drawn.body_screen = self
+            .view
             .camera
             .project(drawn([q[0], q[1], q[2]]), size)
             .map(on_screen);
-        self.ee_screen = self.camera.project(drawn(ee), size).map(on_screen);
-        self.vehicle_screens = (0..self.session.vehicles.len())
+        self.drawn.ee_screen = self.view.camera.project(drawn(ee), size).map(on_screen);
+        self.drawn.vehicle_screens = (0..self.session.vehicles.len())
             .map(|i| {
                 let q = self.session.vehicles[i].state.plant.q;
                 let l = self.lane_m(i);
-                self.camera
+                self.view
+                    .camera
                     .project([q[0] + l[0], q[1] + l[1], q[2] + l[2]], size)
                     .map(on_screen)
             })
@@ -110,26 +163,30 @@ impl QmsApp {
         // Two fingers: pan (their common motion) and zoom (their spread, below); no orbit.
         let multi = ui.input(|i| i.multi_touch());
         // A finger is wider than a mouse pointer: a larger marker to hit.
-        let grab_radius = if self.touch_seen { 32.0 } else { 18.0 };
+        let grab_radius = if self.layout.touch_seen { 32.0 } else { 18.0 };
         if response.drag_started_by(egui::PointerButton::Primary)
             && !pushing
             && !reviewing
             && multi.is_none()
-            && let (Some(pos), Some(marker)) = (press, self.target_screen)
+            && let (Some(pos), Some(marker)) = (press, self.drawn.target_screen)
         {
             // In "move target" mode any drag in the view moves the target.
-            self.dragging_target = self.touch_target || pos.distance(marker) < grab_radius;
+            self.view.dragging_target =
+                self.layout.touch_target || pos.distance(marker) < grab_radius;
         }
         let shift = ui.input(|i| i.modifiers.shift);
         if let Some(touch) = multi {
             let d = touch.translation_delta;
-            self.camera.pan(f64::from(d.x), f64::from(d.y), size[1]);
-        } else if self.dragging_target && response.dragged_by(egui::PointerButton::Primary) {
+            self.view
+                .camera
+                .pan(f64::from(d.x), f64::from(d.y), size[1]);
+        } else if self.view.dragging_target && response.dragged_by(egui::PointerButton::Primary) {
             let mut p = self.session.target.position_m;
             if shift {
-                p[2] -= f64::from(response.drag_delta().y) * self.camera.distance_m * 0.002;
+                p[2] -= f64::from(response.drag_delta().y) * self.view.camera.distance_m * 0.002;
             } else if let Some(pos) = response.interact_pointer_pos()
                 && let Some(hit) = self
+                    .view
                     .camera
                     .ray(to_local(pos), size)
                     .hit_horizontal_plane(p[2] + lane[2])
@@ -142,16 +199,18 @@ impl QmsApp {
             self.session.preview_target(p, rpy);
         } else if response.dragged_by(egui::PointerButton::Primary) && !pushing {
             let d = response.drag_delta();
-            self.camera.orbit(f64::from(d.x), f64::from(d.y));
+            self.view.camera.orbit(f64::from(d.x), f64::from(d.y));
         }
         if response.dragged_by(egui::PointerButton::Secondary)
             || response.dragged_by(egui::PointerButton::Middle)
         {
             let d = response.drag_delta();
-            self.camera.pan(f64::from(d.x), f64::from(d.y), size[1]);
+            self.view
+                .camera
+                .pan(f64::from(d.x), f64::from(d.y), size[1]);
         }
-        if response.drag_stopped() && self.dragging_target {
-            self.dragging_target = false;
+        if response.drag_stopped() && self.view.dragging_target {
+            self.view.dragging_target = false;
             let _ = self.session.commit_target();
         }
         if response.hovered()
@@ -159,16 +218,17 @@ impl QmsApp {
             || multi.is_some_and(|m| rect.contains(m.center_pos))
         {
             let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            self.camera
+            self.view
+                .camera
                 .zoom(f64::from(zoom) * (f64::from(scroll) * 0.002).exp());
         }
         let frame = build_scene(
             &self.session,
-            &self.camera,
+            &self.view.camera,
             size[0] / size[1],
-            &self.visuals,
+            &self.view.visuals,
         );
-        self.scene_instances = frame.instance_count();
+        self.drawn.scene_instances = frame.instance_count();
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, Color32::from_rgb(232, 236, 242));
         if self.has_renderer {
@@ -187,7 +247,7 @@ impl QmsApp {
         }
         // Grid scale labels and the target's state, drawn by egui over the 3D view.
         for v in [-4.0, -2.0, 2.0, 4.0] {
-            if let Some(p) = self.camera.project([v, 0.0, 0.0], size) {
+            if let Some(p) = self.view.camera.project([v, 0.0, 0.0], size) {
                 painter.text(
                     rect.min + egui::vec2(p[0] as f32, p[1] as f32),
                     egui::Align2::CENTER_TOP,
@@ -197,7 +257,9 @@ impl QmsApp {
                 );
             }
         }
-        if let (Some(marker), Some(problem)) = (self.target_screen, &self.session.target.problem) {
+        if let (Some(marker), Some(problem)) =
+            (self.drawn.target_screen, &self.session.target.problem)
+        {
             painter.text(
                 marker + egui::vec2(14.0, -14.0),
                 egui::Align2::LEFT_BOTTOM,
@@ -208,7 +270,7 @@ impl QmsApp {
         }
         self.disturbance_overlays(&painter, rect, size);
         self.compare_legend(&painter, rect);
-        let hint = if self.narrow || self.touch_seen {
+        let hint = if self.layout.narrow || self.layout.touch_seen {
             "one finger: orbit   two: pan   pinch: zoom   ?: help"
         } else {
             "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause   ?: help"
