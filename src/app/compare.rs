@@ -1,8 +1,10 @@
 //! Compare mode's controls: the compare switch with a check box per controller, which vehicle
 //! the gains panel edits, the view's legend and click-to-focus.
 
-use super::QmsApp;
+use super::view::ViewState;
+use super::{QmsApp, Widgets};
 use crate::control::ControllerKind;
+use crate::interactive::Session;
 use eframe::egui::{self, Color32, RichText};
 
 /// A controller's colour for egui.
@@ -24,91 +26,6 @@ pub fn label(kind: ControllerKind) -> &'static str {
 }
 
 impl QmsApp {
-    /// The controller choice: one controller (radio buttons, switched without a jump), or
-    /// compare mode (a check box per controller, and which vehicle is edited).
-    pub(super) fn controller_choice(&mut self, ui: &mut egui::Ui) {
-        let mut comparing = self.session.comparing();
-        let r = ui
-            .checkbox(&mut comparing, "compare")
-            .on_hover_text("fly several controllers side by side, each its own vehicle, in the same world (same disturbances, target, pick and place)");
-        self.widgets.insert("compare/on".into(), r.rect);
-        if r.changed() {
-            if comparing {
-                // Lanes sideways on the screen as it is now, every lane framed.
-                self.view.visuals.lane_axis = super::scene::lane_axis_of(&self.view.camera);
-                self.view.frame_pending = true;
-            }
-            let kinds: Vec<ControllerKind> = if comparing {
-                ControllerKind::all()
-            } else {
-                vec![self.session.focused().kind]
-            };
-            if let Err(e) = self.session.set_compare(&kinds) {
-                self.session.message = e;
-            }
-        }
-        if !self.session.comparing() {
-            let mut kind = self.session.focused().kind;
-            ui.horizontal_wrapped(|ui| {
-                for k in ControllerKind::all() {
-                    let r = ui.radio_value(&mut kind, k, label(k));
-                    self.widgets
-                        .insert(format!("controller/{}", k.name()), r.rect);
-                }
-            });
-            if kind != self.session.focused().kind {
-                self.session.switch_controller(kind);
-            }
-            return;
-        }
-        let flying: Vec<ControllerKind> = self.session.vehicles.iter().map(|v| v.kind).collect();
-        ui.horizontal_wrapped(|ui| {
-            for k in ControllerKind::all() {
-                let mut on = flying.contains(&k);
-                let r = ui.checkbox(&mut on, RichText::new(label(k)).color(colour32(k)));
-                self.widgets.insert(format!("compare/{}", k.name()), r.rect);
-                if r.changed() {
-                    let kinds: Vec<ControllerKind> = ControllerKind::all()
-                        .into_iter()
-                        .filter(|x| if *x == k { on } else { flying.contains(x) })
-                        .collect();
-                    if let Err(e) = self.session.set_compare(&kinds) {
-                        self.session.message = e;
-                    }
-                }
-            }
-        });
-        ui.horizontal_wrapped(|ui| {
-            ui.label("editing");
-            let mut focus = self.session.focus;
-            for (i, v) in self.session.vehicles.iter().enumerate() {
-                let r = ui.radio_value(
-                    &mut focus,
-                    i,
-                    RichText::new(label(v.kind)).color(colour32(v.kind)),
-                );
-                self.widgets
-                    .insert(format!("focus/{}", v.kind.name()), r.rect);
-            }
-            if focus != self.session.focus {
-                self.session.focus_on(focus);
-            }
-        })
-        .response
-        .on_hover_text("the gains below and the inspector edit this vehicle's controller; click a vehicle in the view to choose it");
-        ui.horizontal_wrapped(|ui| {
-            ui.label("draw");
-            let lanes = ui
-                .radio_value(&mut self.view.visuals.lanes, true, "in lanes")
-                .on_hover_text("each vehicle's world drawn beside the others, 0.8 m apart sideways (the physics and the target are the same in every lane)");
-            self.widgets.insert("compare/lanes".into(), lanes.rect);
-            let overlaid = ui
-                .radio_value(&mut self.view.visuals.lanes, false, "overlaid")
-                .on_hover_text("every vehicle where it flies, on top of each other");
-            self.widgets.insert("compare/overlaid".into(), overlaid.rect);
-        });
-    }
-
     /// The view's legend in compare mode: each controller's colour, the focused one marked,
     /// a stopped one with its status (also written over the vehicle).
     pub(super) fn compare_legend(&self, painter: &egui::Painter, rect: egui::Rect) {
@@ -181,4 +98,93 @@ impl QmsApp {
             self.session.message = format!("editing {}", label(self.session.focused().kind));
         }
     }
+}
+
+/// The controller choice: one controller (radio buttons, switched without a jump), or
+/// compare mode (a check box per controller, and which vehicle is edited).
+pub(super) fn controller_choice(
+    ui: &mut egui::Ui,
+    session: &mut Session,
+    view: &mut ViewState,
+    widgets: &mut Widgets,
+) {
+    let mut comparing = session.comparing();
+    let r = ui
+        .checkbox(&mut comparing, "compare")
+        .on_hover_text("fly several controllers side by side, each its own vehicle, in the same world (same disturbances, target, pick and place)");
+    widgets.insert("compare/on".into(), r.rect);
+    if r.changed() {
+        if comparing {
+            // Lanes sideways on the screen as it is now, every lane framed.
+            view.visuals.lane_axis = super::scene::lane_axis_of(&view.camera);
+            view.frame_pending = true;
+        }
+        let kinds: Vec<ControllerKind> = if comparing {
+            ControllerKind::all()
+        } else {
+            vec![session.focused().kind]
+        };
+        if let Err(e) = session.set_compare(&kinds) {
+            session.message = e;
+        }
+    }
+    if !session.comparing() {
+        let mut kind = session.focused().kind;
+        ui.horizontal_wrapped(|ui| {
+            for k in ControllerKind::all() {
+                let r = ui.radio_value(&mut kind, k, label(k));
+                widgets.insert(format!("controller/{}", k.name()), r.rect);
+            }
+        });
+        if kind != session.focused().kind {
+            session.switch_controller(kind);
+        }
+        return;
+    }
+    let flying: Vec<ControllerKind> = session.vehicles.iter().map(|v| v.kind).collect();
+    ui.horizontal_wrapped(|ui| {
+        for k in ControllerKind::all() {
+            let mut on = flying.contains(&k);
+            let r = ui.checkbox(&mut on, RichText::new(label(k)).color(colour32(k)));
+            widgets.insert(format!("compare/{}", k.name()), r.rect);
+            if r.changed() {
+                let kinds: Vec<ControllerKind> = ControllerKind::all()
+                    .into_iter()
+                    .filter(|x| if *x == k { on } else { flying.contains(x) })
+                    .collect();
+                if let Err(e) = session.set_compare(&kinds) {
+                    session.message = e;
+                }
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("editing");
+        let mut focus = session.focus;
+        for (i, v) in session.vehicles.iter().enumerate() {
+            let r = ui.radio_value(
+                &mut focus,
+                i,
+                RichText::new(label(v.kind)).color(colour32(v.kind)),
+            );
+            widgets
+                .insert(format!("focus/{}", v.kind.name()), r.rect);
+        }
+        if focus != session.focus {
+            session.focus_on(focus);
+        }
+    })
+    .response
+    .on_hover_text("the gains below and the inspector edit this vehicle's controller; click a vehicle in the view to choose it");
+    ui.horizontal_wrapped(|ui| {
+        ui.label("draw");
+        let lanes = ui
+            .radio_value(&mut view.visuals.lanes, true, "in lanes")
+            .on_hover_text("each vehicle's world drawn beside the others, 0.8 m apart sideways (the physics and the target are the same in every lane)");
+        widgets.insert("compare/lanes".into(), lanes.rect);
+        let overlaid = ui
+            .radio_value(&mut view.visuals.lanes, false, "overlaid")
+            .on_hover_text("every vehicle where it flies, on top of each other");
+        widgets.insert("compare/overlaid".into(), overlaid.rect);
+    });
 }

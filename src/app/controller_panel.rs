@@ -4,6 +4,7 @@
 // Drawing only: the platform's trigonometry is fine here (clippy.toml keeps it out of the core).
 #![allow(clippy::disallowed_methods)]
 
+use super::view::ViewState;
 use super::*;
 
 /// The Controller panel's own state.
@@ -88,174 +89,172 @@ pub(super) fn heat_map(ui: &mut egui::Ui, rules: &[[f64; FUZZY_SETS]; FUZZY_SETS
     }
 }
 
-impl QmsApp {
-    pub(super) fn controller_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Controller");
-        self.controller_choice(ui);
-        if self.session.comparing() {
-            ui.separator();
-            self.scoreboard(ui);
-        }
+/// The right panel, handed its state, the session, the view (compare mode's lanes) and
+/// the widget registry.
+pub(super) fn controller_panel(
+    ui: &mut egui::Ui,
+    panel: &mut ControllerPanelState,
+    session: &mut Session,
+    view: &mut ViewState,
+    widgets: &mut Widgets,
+) {
+    ui.heading("Controller");
+    compare::controller_choice(ui, session, view, widgets);
+    if session.comparing() {
         ui.separator();
-        ui.horizontal(|ui| {
-            egui::ComboBox::from_label("gains of channel")
-                .selected_text(CHANNELS[self.controller_panel.gain_channel])
-                .show_ui(ui, |ui| {
-                    for (c, name) in CHANNELS.iter().enumerate() {
-                        ui.selectable_value(&mut self.controller_panel.gain_channel, c, *name);
+        scoreboard::scoreboard(ui, session, widgets);
+    }
+    ui.separator();
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_label("gains of channel")
+            .selected_text(CHANNELS[panel.gain_channel])
+            .show_ui(ui, |ui| {
+                for (c, name) in CHANNELS.iter().enumerate() {
+                    ui.selectable_value(&mut panel.gain_channel, c, *name);
+                }
+            });
+    });
+    let c = panel.gain_channel;
+    ui.label(RichText::new("RIC gains (Table 2)").strong());
+    let ric = session.focused().sim.controller.ric.gains[c];
+    let edit = gain_grid(
+        ui,
+        "ric",
+        &RicGains::NAMES,
+        widgets,
+        |n| ric.get(n).unwrap_or(0.0),
+        |n| crate::help::ric_gain(c, n),
+    );
+    if let Some((name, v)) = edit
+        && let Err(e) = session.set_ric_gain(c, name, v)
+    {
+        session.message = e;
+    }
+    ui.label(RichText::new("FMRLC gains").strong());
+    let fm = session.focused().sim.controller.fmrlc.gains[c];
+    let edit = gain_grid(
+        ui,
+        "fmrlc",
+        &FmrlcGains::NAMES,
+        widgets,
+        |n| fm.get(n).unwrap_or(0.0),
+        |n| crate::help::fmrlc_gain(c, n),
+    );
+    if let Some((name, v)) = edit
+        && let Err(e) = session.set_fmrlc_gain(c, name, v)
+    {
+        session.message = e;
+    }
+    // A registered controller's own gains, as it declares them.
+    let declared = session.focused().sim.controller.declared_gains();
+    if !declared.is_empty() {
+        let kind = session.focused().kind;
+        ui.label(RichText::new(format!("{} gains", kind.name())).strong());
+        let mut edited = None;
+        egui::Grid::new("declared gains")
+            .num_columns(2)
+            .show(ui, |ui| {
+                for g in &declared {
+                    let mut v = g.value;
+                    let label = ui.label(&g.name).on_hover_text(&g.help);
+                    let speed = v.abs().max(1e-3) * 0.01;
+                    let field = ui
+                        .add(
+                            egui::DragValue::new(&mut v)
+                                .speed(speed)
+                                .range(g.min..=g.max),
+                        )
+                        .labelled_by(label.id)
+                        .on_hover_text(&g.help);
+                    widgets.insert(format!("gain/{}/{}", kind.name(), g.name), field.rect);
+                    if field.changed() {
+                        edited = Some((g.name.clone(), v));
                     }
-                });
-        });
-        let c = self.controller_panel.gain_channel;
-        ui.label(RichText::new("RIC gains (Table 2)").strong());
-        let ric = self.session.focused().sim.controller.ric.gains[c];
-        let edit = gain_grid(
-            ui,
-            "ric",
-            &RicGains::NAMES,
-            &mut self.widgets,
-            |n| ric.get(n).unwrap_or(0.0),
-            |n| crate::help::ric_gain(c, n),
-        );
-        if let Some((name, v)) = edit
-            && let Err(e) = self.session.set_ric_gain(c, name, v)
+                    ui.end_row();
+                }
+            });
+        if let Some((name, v)) = edited
+            && let Err(e) = session.set_declared_gain(kind, &name, v)
         {
-            self.session.message = e;
+            session.message = e;
         }
-        ui.label(RichText::new("FMRLC gains").strong());
-        let fm = self.session.focused().sim.controller.fmrlc.gains[c];
-        let edit = gain_grid(
-            ui,
-            "fmrlc",
-            &FmrlcGains::NAMES,
-            &mut self.widgets,
-            |n| fm.get(n).unwrap_or(0.0),
-            |n| crate::help::fmrlc_gain(c, n),
-        );
+    }
+    // The baselines' gains (for every channel at once), open while that controller flies.
+    let flying = session.focused().kind;
+    for (kind, title, names) in [
+        (ControllerKind::Se3, "SE(3) gains", &Se3Gains::NAMES[..]),
+        (ControllerKind::Pid, "PID gains", &PidGains::NAMES[..]),
+    ] {
+        let controller = &session.focused().sim.controller;
+        let values: Vec<f64> = names
+            .iter()
+            .map(|n| controller.baseline_gain(kind, n).unwrap_or(0.0))
+            .collect();
+        let edit = egui::CollapsingHeader::new(RichText::new(title).strong())
+            .id_salt(kind.name())
+            .open((kind == flying).then_some(true))
+            .show(ui, |ui| {
+                gain_grid(
+                    ui,
+                    kind.name(),
+                    names,
+                    widgets,
+                    |n| {
+                        names
+                            .iter()
+                            .position(|m| *m == n)
+                            .map_or(0.0, |i| values[i])
+                    },
+                    |n| crate::help::baseline_gain(kind, n),
+                )
+            })
+            .body_returned
+            .flatten();
         if let Some((name, v)) = edit
-            && let Err(e) = self.session.set_fmrlc_gain(c, name, v)
+            && let Err(e) = session.set_baseline_gain(kind, name, v)
         {
-            self.session.message = e;
+            session.message = e;
         }
-        // A registered controller's own gains, as it declares them.
-        let declared = self.session.focused().sim.controller.declared_gains();
-        if !declared.is_empty() {
-            let kind = self.session.focused().kind;
-            ui.label(RichText::new(format!("{} gains", kind.name())).strong());
-            let mut edited = None;
-            egui::Grid::new("declared gains")
-                .num_columns(2)
-                .show(ui, |ui| {
-                    for g in &declared {
-                        let mut v = g.value;
-                        let label = ui.label(&g.name).on_hover_text(&g.help);
-                        let speed = v.abs().max(1e-3) * 0.01;
-                        let field = ui
-                            .add(
-                                egui::DragValue::new(&mut v)
-                                    .speed(speed)
-                                    .range(g.min..=g.max),
-                            )
-                            .labelled_by(label.id)
-                            .on_hover_text(&g.help);
-                        self.widgets
-                            .insert(format!("gain/{}/{}", kind.name(), g.name), field.rect);
-                        if field.changed() {
-                            edited = Some((g.name.clone(), v));
-                        }
-                        ui.end_row();
-                    }
-                });
-            if let Some((name, v)) = edited
-                && let Err(e) = self.session.set_declared_gain(kind, &name, v)
-            {
-                self.session.message = e;
-            }
-        }
-        // The baselines' gains (for every channel at once), open while that controller flies.
-        let flying = self.session.focused().kind;
-        for (kind, title, names) in [
-            (ControllerKind::Se3, "SE(3) gains", &Se3Gains::NAMES[..]),
-            (ControllerKind::Pid, "PID gains", &PidGains::NAMES[..]),
-        ] {
-            let controller = &self.session.focused().sim.controller;
-            let values: Vec<f64> = names
-                .iter()
-                .map(|n| controller.baseline_gain(kind, n).unwrap_or(0.0))
-                .collect();
-            let widgets = &mut self.widgets;
-            let edit = egui::CollapsingHeader::new(RichText::new(title).strong())
-                .id_salt(kind.name())
-                .open((kind == flying).then_some(true))
-                .show(ui, |ui| {
-                    gain_grid(
-                        ui,
-                        kind.name(),
-                        names,
-                        widgets,
-                        |n| {
-                            names
-                                .iter()
-                                .position(|m| *m == n)
-                                .map_or(0.0, |i| values[i])
-                        },
-                        |n| crate::help::baseline_gain(kind, n),
-                    )
-                })
-                .body_returned
-                .flatten();
-            if let Some((name, v)) = edit
-                && let Err(e) = self.session.set_baseline_gain(kind, name, v)
-            {
-                self.session.message = e;
-            }
-        }
-        if ui.button("reset gains to defaults").clicked() {
-            self.session.reset_gains();
-        }
-        ui.separator();
-        ui.horizontal(|ui| {
-            egui::ComboBox::from_label("inspect channel")
-                .selected_text(CHANNELS[self.controller_panel.view_channel])
-                .show_ui(ui, |ui| {
-                    for (c, name) in CHANNELS.iter().enumerate() {
-                        ui.selectable_value(&mut self.controller_panel.view_channel, c, *name);
-                    }
-                });
-        });
-        let state = &self.session.focused().state.controller;
-        if state.get::<RicState>().is_some() {
-            ui.label("RIC internal-loop compensation u_k");
-            let c = self.controller_panel.view_channel;
-            // Thinned as the live plots are (`decimate`).
-            let samples = self.session.focused_mut().history.samples.make_contiguous();
-            let width = ui.available_width();
-            let bucket = decimate::envelope_bucket(samples.len(), width);
-            let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
-            let scale = self
-                .controller_panel
-                .compensation_scale
-                .of(std::iter::once(points.as_slice()), [width, 160.0]);
-            let points =
-                decimate::simplify(&points, scale, decimate::tolerance(ui.pixels_per_point()));
-            let response = Plot::new("compensation")
-                .height(160.0)
-                .show(ui, |p| p.line(Line::new("u_k", PlotPoints::from(points))));
-            self.controller_panel
-                .compensation_scale
-                .remember(&response.transform);
-        } else if let Some(fuzzy) = state.get::<FuzzyState>() {
-            ui.label(format!(
-                "rule base of {} (rows: error, columns: change of error)",
-                CHANNELS[self.controller_panel.view_channel]
-            ));
-            heat_map(
-                ui,
-                &fuzzy.channels[self.controller_panel.view_channel].rules,
-                self.session.focused().sim.controller.fmrlc.gains
-                    [self.controller_panel.view_channel]
-                    .g_u,
-            );
-        }
+    }
+    if ui.button("reset gains to defaults").clicked() {
+        session.reset_gains();
+    }
+    ui.separator();
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_label("inspect channel")
+            .selected_text(CHANNELS[panel.view_channel])
+            .show_ui(ui, |ui| {
+                for (c, name) in CHANNELS.iter().enumerate() {
+                    ui.selectable_value(&mut panel.view_channel, c, *name);
+                }
+            });
+    });
+    let state = &session.focused().state.controller;
+    if state.get::<RicState>().is_some() {
+        ui.label("RIC internal-loop compensation u_k");
+        let c = panel.view_channel;
+        // Thinned as the live plots are (`decimate`).
+        let samples = session.focused_mut().history.samples.make_contiguous();
+        let width = ui.available_width();
+        let bucket = decimate::envelope_bucket(samples.len(), width);
+        let points = decimate::envelope(samples, |s| s.compensation[c], bucket);
+        let scale = panel
+            .compensation_scale
+            .of(std::iter::once(points.as_slice()), [width, 160.0]);
+        let points = decimate::simplify(&points, scale, decimate::tolerance(ui.pixels_per_point()));
+        let response = Plot::new("compensation")
+            .height(160.0)
+            .show(ui, |p| p.line(Line::new("u_k", PlotPoints::from(points))));
+        panel.compensation_scale.remember(&response.transform);
+    } else if let Some(fuzzy) = state.get::<FuzzyState>() {
+        ui.label(format!(
+            "rule base of {} (rows: error, columns: change of error)",
+            CHANNELS[panel.view_channel]
+        ));
+        heat_map(
+            ui,
+            &fuzzy.channels[panel.view_channel].rules,
+            session.focused().sim.controller.fmrlc.gains[panel.view_channel].g_u,
+        );
     }
 }

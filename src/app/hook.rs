@@ -99,7 +99,7 @@ impl QmsApp {
             "sweep": self.sweep_json(),
             "identification": self.identification_json(),
             "layout": self.layout_json(),
-            "plotted": self.plotted_labels(),
+            "plotted": self.plots.plotted_labels(),
             "frame_cpu_ms": self.frame_stats.cpu_s * 1000.0,
             "frame_interval_ms": self.frame_stats.interval_s * 1000.0,
             "frame_cpu_mean_ms": self.frame_cpu_mean_ms(),

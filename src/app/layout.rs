@@ -238,7 +238,15 @@ impl QmsApp {
             .show(ui, |ui| {
                 let panel = ui.max_rect();
                 let shown = side_scroll(ui, |ui| {
-                    ui.add_enabled_ui(editable, |ui| self.controller_panel(ui));
+                    ui.add_enabled_ui(editable, |ui| {
+                        controller_panel::controller_panel(
+                            ui,
+                            &mut self.controller_panel,
+                            &mut self.session,
+                            &mut self.view,
+                            &mut self.widgets,
+                        )
+                    });
                 });
                 self.widgets.insert("panel/controller".into(), panel);
                 self.widgets
@@ -247,7 +255,16 @@ impl QmsApp {
         egui::Panel::bottom("plots")
             .resizable(true)
             .default_size(230.0)
-            .show(ui, |ui| self.plots(ui));
+            .show(ui, |ui| {
+                let reviewing = self.reviewing();
+                plots::plots_panel(
+                    ui,
+                    &mut self.plots,
+                    &mut self.session,
+                    &mut self.widgets,
+                    reviewing,
+                )
+            });
         egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
     }
 
@@ -332,7 +349,13 @@ impl QmsApp {
                             view.height() - 2.0 * ui.style().spacing.window_margin.topf() - 2.0;
                         if drawer == Drawer::Plots {
                             ui.allocate_ui(egui::vec2(inner, height.min(420.0)), |ui| {
-                                self.plots(ui)
+                                plots::plots_panel(
+                                    ui,
+                                    &mut self.plots,
+                                    &mut self.session,
+                                    &mut self.widgets,
+                                    !editable,
+                                )
                             });
                             return;
                         }
@@ -343,7 +366,13 @@ impl QmsApp {
                             .show(ui, |ui| {
                                 ui.add_enabled_ui(editable, |ui| match drawer {
                                     Drawer::Simulation => self.controls(ui),
-                                    Drawer::Controller => self.controller_panel(ui),
+                                    Drawer::Controller => controller_panel::controller_panel(
+                                        ui,
+                                        &mut self.controller_panel,
+                                        &mut self.session,
+                                        &mut self.view,
+                                        &mut self.widgets,
+                                    ),
                                     Drawer::Plots => {}
                                     Drawer::Share => self.share_drawer(ui),
                                 });

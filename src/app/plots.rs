@@ -162,178 +162,178 @@ pub(super) const PLOT_VARS: [PlotVar; 29] = [
     },
 ];
 
-impl QmsApp {
-    pub(super) fn plots(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            if ui
-                .button(if self.plots.paused {
-                    "resume plots"
-                } else {
-                    "pause plots"
-                })
-                .clicked()
-            {
-                self.plots.paused = !self.plots.paused;
-                self.plots.frozen = self.plots.paused.then(|| {
-                    self.session
-                        .vehicles
-                        .iter()
-                        .map(|v| (v.kind, v.history.samples.iter().copied().collect()))
-                        .collect()
-                });
-            }
-            let mut window = self.session.focused().history.window_s;
-            if ui
-                .add(egui::Slider::new(&mut window, 5.0..=120.0).text("window (s)"))
-                .changed()
-            {
-                for v in &mut self.session.vehicles {
-                    v.history.window_s = window;
-                }
-            }
-            let shown = self.plots.vars.iter().filter(|on| **on).count();
-            // Open until a click outside it: several variables are ticked in a row.
-            let (menu, _) = egui::containers::menu::MenuButton::new(format!(
-                "variables ({shown} of {})…",
-                PLOT_VARS.len()
-            ))
-            .config(
-                egui::containers::menu::MenuConfig::new()
-                    .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside),
-            )
-            .ui(ui, |ui| self.variables_menu(ui));
-            let menu = menu.on_hover_text("the variables the plots show");
-            self.widgets.insert("plots/variables".into(), menu.rect);
-        });
-        let events: Vec<f64> = self
-            .session
-            .focused()
-            .state
-            .event_log
-            .iter()
-            .map(|e| e.time_s)
-            .collect();
-        let comparing = self.session.comparing();
-        let focused_kind = self.session.focused().kind;
-        // The instant the timeline shows (the plots end there), as a cursor.
-        let shown_s = self.review.is_some().then(|| self.session.time_s());
-        // The live histories are read in place (no per-frame copy); a paused plot shows its
-        // copy. One series per vehicle, in its controller's colour when comparing.
-        let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &self.plots.frozen {
-            Some(f) => f.iter().map(|(k, v)| (*k, v.as_slice())).collect(),
-            None => self
-                .session
-                .vehicles
-                .iter_mut()
-                .map(|v| (v.kind, &*v.history.samples.make_contiguous()))
-                .collect(),
-        };
-        // About a point per pixel of the plot's width: each run of `bucket` samples drawn as
-        // its lowest and highest (the line's envelope is kept, spikes included).
-        let longest = series.iter().map(|(_, s)| s.len()).max().unwrap_or(0);
-        let size = ui.available_size();
-        let bucket = envelope_bucket(longest, size.x);
-        let mut lines: Vec<PlotLine> = Vec::new();
-        for (k, v) in PLOT_VARS.iter().enumerate() {
-            if !self.plots.vars[k] {
-                continue;
-            }
-            for (kind, samples) in &series {
-                let (name, colour) = if comparing {
-                    let [r, g, b] = kind.colour_rgb();
-                    (
-                        format!("{} {}", v.label, kind.name().to_uppercase()),
-                        Some(Color32::from_rgb(r, g, b)),
-                    )
-                } else {
-                    (v.label.to_owned(), None)
-                };
-                let actual = envelope(samples, |s| (v.read)(s).1, bucket);
-                lines.push(PlotLine {
-                    name: name.clone(),
-                    colour,
-                    dashed: false,
-                    points: actual,
-                });
-                // The desired line once (the focused vehicle's), except for roll and pitch:
-                // each controller's X/Y laws ask for their own.
-                let own_desired = v.label.starts_with("phi") || v.label.starts_with("theta (");
-                let focused = *kind == focused_kind;
-                if samples.first().is_some_and(|s| (v.read)(s).0.is_some())
-                    && (focused || own_desired)
-                {
-                    let desired = envelope(
-                        samples,
-                        |s| (v.read)(s).0.unwrap_or(f64::NAN),
-                        bucket * DESIRED_THINNING,
-                    );
-                    let colour = colour.map(|c| c.gamma_multiply(0.6));
-                    lines.push(PlotLine {
-                        name: format!("{name} desired"),
-                        colour,
-                        dashed: true,
-                        points: desired,
-                    });
-                }
-            }
-        }
-        // Each line without the points that change it by less than a fraction of a pixel.
-        let scale = self
-            .plots
-            .scale
-            .of(lines.iter().map(|l| l.points.as_slice()), size.into());
-        let tolerance = decimate::tolerance(ui.pixels_per_point());
-        // Room above the data for the legend (top right, where the newest data would be).
-        let (lo, hi) = lines
-            .iter()
-            .flat_map(|l| l.points.iter().map(|p| p[1]))
-            .filter(|y| y.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
-                (lo.min(y), hi.max(y))
+/// The live plots, handed their state, the session they read (and whose plot window they
+/// set) and the widget registry; `reviewing`: a recorded instant is shown (a cursor there).
+pub(super) fn plots_panel(
+    ui: &mut egui::Ui,
+    plots: &mut PlotsState,
+    session: &mut Session,
+    widgets: &mut Widgets,
+    reviewing: bool,
+) {
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button(if plots.paused {
+                "resume plots"
+            } else {
+                "pause plots"
+            })
+            .clicked()
+        {
+            plots.paused = !plots.paused;
+            plots.frozen = plots.paused.then(|| {
+                session
+                    .vehicles
+                    .iter()
+                    .map(|v| (v.kind, v.history.samples.iter().copied().collect()))
+                    .collect()
             });
-        let entries =
-            lines.len() + usize::from(!events.is_empty()) + usize::from(shown_s.is_some());
-        let top = legend_headroom(lo, hi, entries, f64::from(size.y));
-        let mut plot = Plot::new("live plots")
-            .legend(Legend::default().position(egui_plot::Corner::RightTop))
-            .x_axis_label("time (s)");
-        if let Some(top) = top {
-            plot = plot.include_y(top);
         }
-        let response = plot.show(ui, |p| {
-            // Panned or zoomed by hand: never before t = 0 (the width kept).
-            let b = p.plot_bounds();
-            if !p.auto_bounds().x && b.min()[0] < 0.0 {
-                p.set_plot_bounds_x(0.0..=b.width());
+        let mut window = session.focused().history.window_s;
+        if ui
+            .add(egui::Slider::new(&mut window, 5.0..=120.0).text("window (s)"))
+            .changed()
+        {
+            for v in &mut session.vehicles {
+                v.history.window_s = window;
             }
-            for l in lines {
-                let points = simplify(&l.points, scale, tolerance);
-                let mut line = Line::new(l.name, PlotPoints::from(points));
-                if l.dashed {
-                    line = line.style(LineStyle::dashed_loose());
-                }
-                if let Some(c) = l.colour {
-                    line = line.color(c);
-                }
-                p.line(line);
-            }
-            for t in &events {
-                p.vline(VLine::new("payload event", *t));
-            }
-            if let Some(t) = shown_s {
-                p.vline(
-                    VLine::new("shown instant", t)
-                        .color(Color32::from_rgb(230, 140, 20))
-                        .width(2.0),
+        }
+        let shown = plots.vars.iter().filter(|on| **on).count();
+        // Open until a click outside it: several variables are ticked in a row.
+        let (menu, _) = egui::containers::menu::MenuButton::new(format!(
+            "variables ({shown} of {})…",
+            PLOT_VARS.len()
+        ))
+        .config(
+            egui::containers::menu::MenuConfig::new()
+                .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside),
+        )
+        .ui(ui, |ui| variables_menu(ui, plots, widgets));
+        let menu = menu.on_hover_text("the variables the plots show");
+        widgets.insert("plots/variables".into(), menu.rect);
+    });
+    let events: Vec<f64> = session
+        .focused()
+        .state
+        .event_log
+        .iter()
+        .map(|e| e.time_s)
+        .collect();
+    let comparing = session.comparing();
+    let focused_kind = session.focused().kind;
+    // The instant the timeline shows (the plots end there), as a cursor.
+    let shown_s = reviewing.then(|| session.time_s());
+    // The live histories are read in place (no per-frame copy); a paused plot shows its
+    // copy. One series per vehicle, in its controller's colour when comparing.
+    let series: Vec<(ControllerKind, &[crate::run::Sample])> = match &plots.frozen {
+        Some(f) => f.iter().map(|(k, v)| (*k, v.as_slice())).collect(),
+        None => session
+            .vehicles
+            .iter_mut()
+            .map(|v| (v.kind, &*v.history.samples.make_contiguous()))
+            .collect(),
+    };
+    // About a point per pixel of the plot's width: each run of `bucket` samples drawn as
+    // its lowest and highest (the line's envelope is kept, spikes included).
+    let longest = series.iter().map(|(_, s)| s.len()).max().unwrap_or(0);
+    let size = ui.available_size();
+    let bucket = envelope_bucket(longest, size.x);
+    let mut lines: Vec<PlotLine> = Vec::new();
+    for (k, v) in PLOT_VARS.iter().enumerate() {
+        if !plots.vars[k] {
+            continue;
+        }
+        for (kind, samples) in &series {
+            let (name, colour) = if comparing {
+                let [r, g, b] = kind.colour_rgb();
+                (
+                    format!("{} {}", v.label, kind.name().to_uppercase()),
+                    Some(Color32::from_rgb(r, g, b)),
+                )
+            } else {
+                (v.label.to_owned(), None)
+            };
+            let actual = envelope(samples, |s| (v.read)(s).1, bucket);
+            lines.push(PlotLine {
+                name: name.clone(),
+                colour,
+                dashed: false,
+                points: actual,
+            });
+            // The desired line once (the focused vehicle's), except for roll and pitch:
+            // each controller's X/Y laws ask for their own.
+            let own_desired = v.label.starts_with("phi") || v.label.starts_with("theta (");
+            let focused = *kind == focused_kind;
+            if samples.first().is_some_and(|s| (v.read)(s).0.is_some()) && (focused || own_desired)
+            {
+                let desired = envelope(
+                    samples,
+                    |s| (v.read)(s).0.unwrap_or(f64::NAN),
+                    bucket * DESIRED_THINNING,
                 );
+                let colour = colour.map(|c| c.gamma_multiply(0.6));
+                lines.push(PlotLine {
+                    name: format!("{name} desired"),
+                    colour,
+                    dashed: true,
+                    points: desired,
+                });
             }
-        });
-        self.plots.scale.remember(&response.transform);
-        let b = response.transform.bounds();
-        self.plots.time_range_s = Some([b.min()[0], b.max()[0]]);
-        self.widgets
-            .insert("plots/plot".into(), response.response.rect);
+        }
     }
+    // Each line without the points that change it by less than a fraction of a pixel.
+    let scale = plots
+        .scale
+        .of(lines.iter().map(|l| l.points.as_slice()), size.into());
+    let tolerance = decimate::tolerance(ui.pixels_per_point());
+    // Room above the data for the legend (top right, where the newest data would be).
+    let (lo, hi) = lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p[1]))
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        });
+    let entries = lines.len() + usize::from(!events.is_empty()) + usize::from(shown_s.is_some());
+    let top = legend_headroom(lo, hi, entries, f64::from(size.y));
+    let mut plot = Plot::new("live plots")
+        .legend(Legend::default().position(egui_plot::Corner::RightTop))
+        .x_axis_label("time (s)");
+    if let Some(top) = top {
+        plot = plot.include_y(top);
+    }
+    let response = plot.show(ui, |p| {
+        // Panned or zoomed by hand: never before t = 0 (the width kept).
+        let b = p.plot_bounds();
+        if !p.auto_bounds().x && b.min()[0] < 0.0 {
+            p.set_plot_bounds_x(0.0..=b.width());
+        }
+        for l in lines {
+            let points = simplify(&l.points, scale, tolerance);
+            let mut line = Line::new(l.name, PlotPoints::from(points));
+            if l.dashed {
+                line = line.style(LineStyle::dashed_loose());
+            }
+            if let Some(c) = l.colour {
+                line = line.color(c);
+            }
+            p.line(line);
+        }
+        for t in &events {
+            p.vline(VLine::new("payload event", *t));
+        }
+        if let Some(t) = shown_s {
+            p.vline(
+                VLine::new("shown instant", t)
+                    .color(Color32::from_rgb(230, 140, 20))
+                    .width(2.0),
+            );
+        }
+    });
+    plots.scale.remember(&response.transform);
+    let b = response.transform.bounds();
+    plots.time_range_s = Some([b.min()[0], b.max()[0]]);
+    widgets.insert("plots/plot".into(), response.response.rect);
 }
 
 /// Height of a legend entry and the legend's margins, points (egui's default text style).
@@ -370,28 +370,27 @@ const VAR_GROUPS: [(&str, std::ops::Range<usize>); 4] = [
     ("payload, disturbances, sensors", 21..29),
 ];
 
-impl QmsApp {
-    /// The variables menu: a checkbox per variable, in groups, and "none".
-    fn variables_menu(&mut self, ui: &mut egui::Ui) {
-        for (heading, range) in VAR_GROUPS {
-            ui.label(RichText::new(heading).strong());
-            for k in range {
-                let on = ui.checkbox(&mut self.plots.vars[k], PLOT_VARS[k].label);
-                self.widgets
-                    .insert(format!("plots/var/{}", PLOT_VARS[k].label), on.rect);
-            }
-            ui.separator();
+/// The variables menu: a checkbox per variable, in groups, and "none".
+fn variables_menu(ui: &mut egui::Ui, plots: &mut PlotsState, widgets: &mut Widgets) {
+    for (heading, range) in VAR_GROUPS {
+        ui.label(RichText::new(heading).strong());
+        for k in range {
+            let on = ui.checkbox(&mut plots.vars[k], PLOT_VARS[k].label);
+            widgets.insert(format!("plots/var/{}", PLOT_VARS[k].label), on.rect);
         }
-        if ui.button("none").clicked() {
-            self.plots.vars = [false; PLOT_VARS.len()];
-        }
+        ui.separator();
     }
+    if ui.button("none").clicked() {
+        plots.vars = [false; PLOT_VARS.len()];
+    }
+}
 
+impl PlotsState {
     /// The labels of the variables the plots show, in the menu's order.
     pub(super) fn plotted_labels(&self) -> Vec<&'static str> {
         PLOT_VARS
             .iter()
-            .zip(self.plots.vars)
+            .zip(self.vars)
             .filter_map(|(v, on)| on.then_some(v.label))
             .collect()
     }

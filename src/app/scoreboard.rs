@@ -3,8 +3,9 @@
 //! ([`crate::interactive::Vehicle::window_metrics`]); the best of each row highlighted; copy
 //! as Markdown.
 
-use super::QmsApp;
+use super::Widgets;
 use super::compare::{colour32, label};
+use crate::interactive::Session;
 use crate::plant::SimStatus;
 use crate::run::RunMetrics;
 use eframe::egui::{self, Color32, RichText};
@@ -115,134 +116,131 @@ fn status_text(s: &SimStatus) -> String {
     }
 }
 
-impl QmsApp {
-    /// The columns of the compared vehicles now.
-    pub fn scoreboard_columns(&self) -> Vec<Column> {
-        self.session
-            .vehicles
-            .iter()
-            .map(|v| {
-                let a = v.sim.ee_actual(&v.state).position;
-                let d = v.sim.ee_desired(&v.state).position;
-                let e = (0..3)
-                    .map(|k| (a[k] - d[k]) * (a[k] - d[k]))
-                    .sum::<f64>()
-                    .sqrt();
-                Column {
-                    kind: v.kind,
-                    ee_error_now_m: e,
-                    metrics: v.window_metrics(),
-                }
-            })
-            .collect()
-    }
-
-    /// The scoreboard as a Markdown table.
-    pub fn scoreboard_markdown(columns: &[Column], window_s: f64) -> String {
-        let mut out = format!("Over the last {window_s:.0} s.\n\n| |");
-        for c in columns {
-            out += &format!(" {} |", label(c.kind));
-        }
-        out += "\n|---|";
-        out += &"---|".repeat(columns.len());
-        out.push('\n');
-        for row in &ROWS {
-            out += &format!("| {} |", row.name);
-            for c in columns {
-                out += &match (row.read)(c) {
-                    Some(v) => format!(" {} |", super::format::fixed(v, row.digits)),
-                    None => " - |".into(),
-                };
+/// The columns of the compared vehicles now.
+pub fn columns(session: &Session) -> Vec<Column> {
+    session
+        .vehicles
+        .iter()
+        .map(|v| {
+            let a = v.sim.ee_actual(&v.state).position;
+            let d = v.sim.ee_desired(&v.state).position;
+            let e = (0..3)
+                .map(|k| (a[k] - d[k]) * (a[k] - d[k]))
+                .sum::<f64>()
+                .sqrt();
+            Column {
+                kind: v.kind,
+                ee_error_now_m: e,
+                metrics: v.window_metrics(),
             }
-            out.push('\n');
-        }
-        out += "| status |";
+        })
+        .collect()
+}
+
+/// The scoreboard as a Markdown table.
+pub fn markdown(columns: &[Column], window_s: f64) -> String {
+    let mut out = format!("Over the last {window_s:.0} s.\n\n| |");
+    for c in columns {
+        out += &format!(" {} |", label(c.kind));
+    }
+    out += "\n|---|";
+    out += &"---|".repeat(columns.len());
+    out.push('\n');
+    for row in &ROWS {
+        out += &format!("| {} |", row.name);
         for c in columns {
-            out += &format!(" {} |", status_text(&c.metrics.status));
+            out += &match (row.read)(c) {
+                Some(v) => format!(" {} |", super::format::fixed(v, row.digits)),
+                None => " - |".into(),
+            };
         }
         out.push('\n');
-        out
     }
+    out += "| status |";
+    for c in columns {
+        out += &format!(" {} |", status_text(&c.metrics.status));
+    }
+    out.push('\n');
+    out
+}
 
-    /// The scoreboard (compare mode only).
-    pub(super) fn scoreboard(&mut self, ui: &mut egui::Ui) {
-        if !self.session.comparing() {
-            return;
-        }
-        let columns = self.scoreboard_columns();
-        let window = self.session.focused().history.window_s;
-        ui.label(RichText::new(format!("Scoreboard (last {window:.0} s)")).strong())
-            .on_hover_text("over the plot window; peaks and recoveries after the last pick and place in it (5 s windows, 1 cm band); best of each row highlighted");
-        egui::Grid::new("scoreboard")
-            .striped(true)
-            .num_columns(columns.len() + 1)
-            .show(ui, |ui| {
-                ui.label("");
-                for c in &columns {
-                    ui.label(
-                        RichText::new(label(c.kind))
-                            .color(colour32(c.kind))
-                            .strong(),
-                    );
-                }
-                ui.end_row();
-                for row in &ROWS {
-                    ui.label(row.name);
-                    let values: Vec<Option<f64>> = columns.iter().map(|c| (row.read)(c)).collect();
-                    let best = values
-                        .iter()
-                        .flatten()
-                        .copied()
-                        .fold(None, |b: Option<f64>, v| {
-                            Some(b.map_or(v, |b| {
-                                if row.lower_is_better {
-                                    b.min(v)
-                                } else {
-                                    b.max(v)
-                                }
-                            }))
-                        });
-                    for v in &values {
-                        match v {
-                            Some(v) => {
-                                let text = RichText::new(super::format::fixed(*v, row.digits));
-                                let is_best = columns.len() > 1 && Some(*v) == best;
-                                ui.label(if is_best {
-                                    // Readable on the dark and the light theme.
-                                    text.strong()
-                                        .underline()
-                                        .color(Color32::from_rgb(40, 170, 80))
-                                } else {
-                                    text
-                                });
+/// The scoreboard (compare mode only).
+pub(super) fn scoreboard(ui: &mut egui::Ui, session: &mut Session, widgets: &mut Widgets) {
+    if !session.comparing() {
+        return;
+    }
+    let columns = columns(session);
+    let window = session.focused().history.window_s;
+    ui.label(RichText::new(format!("Scoreboard (last {window:.0} s)")).strong())
+        .on_hover_text("over the plot window; peaks and recoveries after the last pick and place in it (5 s windows, 1 cm band); best of each row highlighted");
+    egui::Grid::new("scoreboard")
+        .striped(true)
+        .num_columns(columns.len() + 1)
+        .show(ui, |ui| {
+            ui.label("");
+            for c in &columns {
+                ui.label(
+                    RichText::new(label(c.kind))
+                        .color(colour32(c.kind))
+                        .strong(),
+                );
+            }
+            ui.end_row();
+            for row in &ROWS {
+                ui.label(row.name);
+                let values: Vec<Option<f64>> = columns.iter().map(|c| (row.read)(c)).collect();
+                let best = values
+                    .iter()
+                    .flatten()
+                    .copied()
+                    .fold(None, |b: Option<f64>, v| {
+                        Some(b.map_or(v, |b| {
+                            if row.lower_is_better {
+                                b.min(v)
+                            } else {
+                                b.max(v)
                             }
-                            None => {
-                                ui.label("-");
-                            }
+                        }))
+                    });
+                for v in &values {
+                    match v {
+                        Some(v) => {
+                            let text = RichText::new(super::format::fixed(*v, row.digits));
+                            let is_best = columns.len() > 1 && Some(*v) == best;
+                            ui.label(if is_best {
+                                // Readable on the dark and the light theme.
+                                text.strong()
+                                    .underline()
+                                    .color(Color32::from_rgb(40, 170, 80))
+                            } else {
+                                text
+                            });
+                        }
+                        None => {
+                            ui.label("-");
                         }
                     }
-                    ui.end_row();
-                }
-                ui.label("status");
-                for c in &columns {
-                    let running = c.metrics.status.is_running();
-                    let text = RichText::new(if running { "flying" } else { "stopped" }).color(
-                        if running {
-                            Color32::from_rgb(20, 140, 60)
-                        } else {
-                            Color32::RED
-                        },
-                    );
-                    ui.label(text).on_hover_text(status_text(&c.metrics.status));
                 }
                 ui.end_row();
-            });
-        let r = ui.button("copy as Markdown");
-        self.widgets.insert("scoreboard/copy".into(), r.rect);
-        if r.clicked() {
-            let md = Self::scoreboard_markdown(&columns, window);
-            ui.ctx().copy_text(md);
-            self.session.message = "scoreboard copied as Markdown".into();
-        }
+            }
+            ui.label("status");
+            for c in &columns {
+                let running = c.metrics.status.is_running();
+                let text =
+                    RichText::new(if running { "flying" } else { "stopped" }).color(if running {
+                        Color32::from_rgb(20, 140, 60)
+                    } else {
+                        Color32::RED
+                    });
+                ui.label(text).on_hover_text(status_text(&c.metrics.status));
+            }
+            ui.end_row();
+        });
+    let r = ui.button("copy as Markdown");
+    widgets.insert("scoreboard/copy".into(), r.rect);
+    if r.clicked() {
+        let md = markdown(&columns, window);
+        ui.ctx().copy_text(md);
+        session.message = "scoreboard copied as Markdown".into();
     }
 }
