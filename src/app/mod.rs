@@ -269,7 +269,13 @@ impl QmsApp {
         }
         self.keys(ui);
         self.panels(ui);
-        self.robustness_window(&ui.ctx().clone());
+        self.robustness.window(
+            &ui.ctx().clone(),
+            &mut self.session,
+            &mut self.widgets,
+            self.disturbances_panel.wind_heading_deg,
+            self.frame_stats.interval_s,
+        );
         self.identification_window(&ui.ctx().clone(), dt);
         self.opening_window(&ui.ctx().clone());
         self.notice_window(&ui.ctx().clone());

@@ -6,7 +6,7 @@
 //! Clicking a point loads that setting's first run into the main view. The sweep itself is the
 //! core's (the same rows `qms sweep` writes).
 
-use super::QmsApp;
+use super::{QmsApp, Widgets};
 use crate::control::ControllerKind;
 use crate::interactive::Session;
 use crate::sweep::live::LiveSweep;
@@ -166,27 +166,42 @@ impl QmsApp {
         let heading = self.disturbances_panel.wind_heading_deg;
         self.robustness.start(&self.session, heading);
     }
+}
 
+impl RobustnessPanel {
     /// The window, when open; the sweep advances every frame whether or not it is shown.
-    pub(super) fn robustness_window(&mut self, ctx: &egui::Context) {
-        self.robustness.poll(self.frame_stats.interval_s);
-        if self.robustness.running() {
+    pub(super) fn window(
+        &mut self,
+        ctx: &egui::Context,
+        session: &mut Session,
+        widgets: &mut Widgets,
+        wind_heading_deg: f64,
+        frame_interval_s: f64,
+    ) {
+        self.poll(frame_interval_s);
+        if self.running() {
             ctx.request_repaint();
         }
-        let mut open = self.robustness.open;
+        let mut open = self.open;
         egui::Window::new("Robustness sweep")
             .open(&mut open)
             .default_width(super::layout::window_width(ctx, 560.0))
             .max_width(super::layout::window_width(ctx, f32::INFINITY))
             .resizable(true)
-            .show(ctx, |ui| self.robustness_ui(ui));
-        self.robustness.open = open;
+            .show(ctx, |ui| self.ui(ui, session, widgets, wind_heading_deg));
+        self.open = open;
     }
 
-    fn robustness_ui(&mut self, ui: &mut egui::Ui) {
-        let running = self.robustness.running();
-        let scenario_s = self.session.scenario.file.duration_s;
-        let p = &mut self.robustness;
+    fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        session: &mut Session,
+        widgets: &mut Widgets,
+        wind_heading_deg: f64,
+    ) {
+        let running = self.running();
+        let scenario_s = session.scenario.file.duration_s;
+        let p = &mut *self;
         ui.add_enabled_ui(!running, |ui| {
             ui.horizontal_wrapped(|ui| {
                 let label = ui.label("sweep");
@@ -210,7 +225,7 @@ impl QmsApp {
                     let r = ui
                         .add(egui::DragValue::new(&mut p.range[k]).speed(0.01))
                         .labelled_by(label.id);
-                    self.widgets.insert(format!("robustness/{name}"), r.rect);
+                    widgets.insert(format!("robustness/{name}"), r.rect);
                 }
                 if AXES[p.axis].1 == "rotor_effectiveness" {
                     let label = ui.label("rotor");
@@ -238,41 +253,39 @@ impl QmsApp {
         ui.horizontal_wrapped(|ui| {
             if running {
                 let r = ui.button("cancel");
-                self.widgets.insert("robustness/cancel".into(), r.rect);
+                widgets.insert("robustness/cancel".into(), r.rect);
                 if r.clicked() {
-                    if let Some(l) = &mut self.robustness.live {
+                    if let Some(l) = &mut self.live {
                         l.cancel();
                     }
-                    self.robustness.message = "cancelled".into();
+                    self.message = "cancelled".into();
                 }
             } else {
                 let r = ui.button("run sweep").on_hover_text(
                     "run the loaded scenario (its file: live edits are not included) over the axis, in the background",
                 );
-                self.widgets.insert("robustness/run".into(), r.rect);
+                widgets.insert("robustness/run".into(), r.rect);
                 if r.clicked() {
-                    let heading = self.disturbances_panel.wind_heading_deg;
-                    self.robustness.start(&self.session, heading);
+                                        self.start(session, wind_heading_deg);
                 }
             }
-            if let Some(l) = &self.robustness.live {
+            if let Some(l) = &self.live {
                 let (done, total) = l.progress();
                 let r = ui.add(
                     egui::ProgressBar::new(done as f32 / total.max(1) as f32)
                         .text(format!("{done} / {total} runs")),
                 );
-                self.widgets.insert("robustness/progress".into(), r.rect);
+                widgets.insert("robustness/progress".into(), r.rect);
             }
         });
         let took = self
-            .robustness
             .took_ms
             .map(|t| format!(" (took {:.1} s)", t * 1e-3))
             .unwrap_or_default();
-        if !self.robustness.message.is_empty() || !took.is_empty() {
-            ui.label(format!("{}{took}", self.robustness.message));
+        if !self.message.is_empty() || !took.is_empty() {
+            ui.label(format!("{}{took}", self.message));
         }
-        let Some(live) = &self.robustness.live else {
+        let Some(live) = &self.live else {
             ui.label("Pick an axis and a range, then run: success rate and hold-phase error per controller appear as the runs finish. Click a point to fly that run.");
             return;
         };
@@ -333,7 +346,7 @@ impl QmsApp {
                     }
                     plot_ui.pointer_coordinate()
                 });
-            self.widgets.insert(plot_id.into(), r.response.rect);
+            widgets.insert(plot_id.into(), r.response.rect);
             if r.response.clicked()
                 && let Some(at) = r.inner
             {
@@ -341,13 +354,13 @@ impl QmsApp {
             }
         }
         if let Some((plot_id, at)) = clicked {
-            self.load_nearest_run(plot_id == "robustness/success", at.x, at.y);
+            self.load_nearest_run(session, plot_id == "robustness/success", at.x, at.y);
         }
     }
 
     /// Load the first run of the plotted point nearest to (x, y) into the main view.
-    fn load_nearest_run(&mut self, success_plot: bool, x: f64, y: f64) {
-        let Some(live) = &self.robustness.live else {
+    fn load_nearest_run(&self, session: &mut Session, success_plot: bool, x: f64, y: f64) {
+        let Some(live) = &self.live else {
             return;
         };
         let summary = live.summary();
@@ -407,12 +420,12 @@ impl QmsApp {
                     row.spec.seed,
                     row.outcome.name()
                 );
-                self.session = Session::new(scenario);
-                self.session.clock = Some(super::clock_ns);
-                self.session.switch_controller(kind);
-                self.session.message = what;
+                *session = Session::new(scenario);
+                session.clock = Some(super::clock_ns);
+                session.switch_controller(kind);
+                session.message = what;
             }
-            Err(e) => self.session.message = format!("`{}`: {}", e.field_path(), e.message),
+            Err(e) => session.message = format!("`{}`: {}", e.field_path(), e.message),
         }
     }
 }
