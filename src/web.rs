@@ -20,8 +20,10 @@ fn show_error(message: &str) {
 
 /// The page address's fragment when it may hold a share link (`#run=` in it), or its refusal
 /// by length alone: JavaScript gives the length without the text being copied into the wasm
-/// memory, which never shrinks, so a 50 MB address costs the page nothing. `None`: no
-/// fragment, or (`only_links`) one without `run=`.
+/// memory, which never shrinks, and a refused fragment is taken out of the address (eframe
+/// copies the address into its frame information at start and on every `hashchange`), so a
+/// link too long costs the page nothing and nothing of it stays. `None`: no fragment, or
+/// (`only_links`) one without `run=`.
 fn address_link(only_links: bool) -> Option<Result<String, crate::timeline::link::LinkError>> {
     let location = web_sys::window()?.location();
     let hash: js_sys::JsString = js_sys::Reflect::get(&location, &"hash".into())
@@ -33,6 +35,11 @@ fn address_link(only_links: bool) -> Option<Result<String, crate::timeline::link
         return None;
     }
     if let Err(e) = crate::timeline::link::check_address_length(units) {
+        // The address without its fragment (no `hashchange`, no reload).
+        let path = location.pathname().unwrap_or_default() + &location.search().unwrap_or_default();
+        if let Ok(history) = web_sys::window()?.history() {
+            let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&path));
+        }
         return Some(Err(e));
     }
     Some(Ok(String::from(hash)))
@@ -298,6 +305,8 @@ pub fn start() {
             show_no_graphics(&missing);
             return;
         }
+        // Before eframe reads the address.
+        let start_link = address_link(false);
         let runner = eframe::WebRunner::new();
         let started = runner
             .start(
@@ -319,7 +328,7 @@ pub fn start() {
                     }
                     // A share link: `#run=...` in the address (a bad one is refused with a
                     // notice; the default scenario stays).
-                    match address_link(false) {
+                    match start_link {
                         Some(Ok(link)) => {
                             let _ = app.open_link(&link);
                         }
