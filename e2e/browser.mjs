@@ -513,12 +513,17 @@ async function runBackend(backend, port) {
     check.that(/damaged|cut short/.test(s.notice) && s.scenario.startsWith("Khalifa"), `a damaged link is refused: "${s.notice}"`);
     await shot("link-refused");
     // A link far too long (Chromium's addresses stop at 2 MB; the app's links at 1 MB): refused
-    // by its length before its text reaches the wasm memory, which does not grow.
+    // by its length before its text reaches the wasm memory, and taken out of the address
+    // before eframe copies it. The memory grows by less than half the link (the running app's
+    // own growth over those frames: 0.5 MB measured here; the copies took 4.3 MB), and the
+    // address no longer holds it.
     const memBefore = s.wasm_memory_bytes;
-    await page.evaluate(() => { location.hash = "run=" + "A".repeat(1900000); });
+    const linkChars = 1900000;
+    await page.evaluate((n) => { location.hash = "run=" + "A".repeat(n); }, linkChars);
     s = await waitState("the too-long notice", (s) => s.notice && /characters long/.test(s.notice), 30);
     const grew = s.wasm_memory_bytes - memBefore;
-    check.that(memBefore > 0 && grew < 512 * 1024, `a 1.9 MB link is refused ("${s.notice.slice(0, 80)}..."); the wasm memory grew by ${grew} bytes (of ${memBefore})`);
+    const left = await page.evaluate(() => location.hash.length);
+    check.that(memBefore > 0 && grew < linkChars / 2 && left === 0, `a 1.9 MB link is refused ("${s.notice.slice(0, 80)}..."); the wasm memory grew by ${grew} bytes (of ${memBefore}); the address keeps ${left} characters of it`);
 
     // 13. The Robustness window's sweep in the page, time-sliced (wasm has no threads here):
     //     it advances in a share of each frame while the page keeps drawing.

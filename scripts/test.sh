@@ -18,8 +18,10 @@ need_cargo
 # interface, the geometric and PID controllers with their gain tables and panels, and the
 # registry of users' controllers, which took the wasm from 6,781,838 to 6,914,071 bytes; since then
 # 6,942,211 (the body-frame dynamics, the page's check for WebGPU and WebGL2 before the app starts,
-# the guide's link to the user guide; not broken down).
-WASM_BUDGET_KB=6784
+# the guide's link to the user guide; not broken down); 6784 before a long link's replay in
+# slices with its window, the phone tabs' tap tracker, the phone's one-row status line and the
+# address's length check (issue 26), which took it from 6,941,754 to 6,946,859 bytes.
+WASM_BUDGET_KB=6790
 
 step "toolchain: rustfmt and clippy components"
 rust_components
