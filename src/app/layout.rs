@@ -104,22 +104,28 @@ impl TapTracker {
     /// it, if any (the first).
     pub(super) fn frame(&mut self, ui: &egui::Ui) -> Option<(egui::Pos2, egui::Pos2)> {
         let layer = ui.layer_id();
-        let events = ui.input(|i| i.events.clone());
+        // The primary button's presses and releases only (the frame's other events stay).
+        let buttons: Vec<(egui::Pos2, bool)> = ui.input(|i| {
+            i.events
+                .iter()
+                .filter_map(|e| match e {
+                    egui::Event::PointerButton {
+                        pos,
+                        button: egui::PointerButton::Primary,
+                        pressed,
+                        ..
+                    } => Some((*pos, *pressed)),
+                    _ => None,
+                })
+                .collect()
+        });
         let mut tap = None;
-        for e in &events {
-            if let egui::Event::PointerButton {
-                pos,
-                button: egui::PointerButton::Primary,
-                pressed,
-                ..
-            } = e
-            {
-                if *pressed {
-                    let on_layer = ui.ctx().layer_id_at(*pos).is_none_or(|l| l == layer);
-                    self.press = on_layer.then_some(*pos);
-                } else if let Some(p) = self.press.take() {
-                    tap = tap.or(Some((p, *pos)));
-                }
+        for (pos, pressed) in buttons {
+            if pressed {
+                let on_layer = ui.ctx().layer_id_at(pos).is_none_or(|l| l == layer);
+                self.press = on_layer.then_some(pos);
+            } else if let Some(p) = self.press.take() {
+                tap = tap.or(Some((p, pos)));
             }
         }
         tap
