@@ -255,9 +255,7 @@ fn the_first_run_guide_is_remembered_once_closed_and_comes_back_with_help() {
     // A first start: nothing stored, the guide shows.
     assert_eq!(store.load(), Settings::default());
     let mut first = app();
-    first.settings = store.load();
-    first.settings_store = Some(store.clone());
-    first.guide_open = !first.settings.guide_dismissed;
+    first.guide = qms::app::guide::GuideState::from_store(Some(store.clone()));
     let mut h = harness(first);
     h.run();
     assert!(h.state().widgets.contains_key("guide/window"));
@@ -271,22 +269,21 @@ fn the_first_run_guide_is_remembered_once_closed_and_comes_back_with_help() {
     );
     h.get_by_label("got it").click();
     h.run();
-    assert!(!h.state().guide_open);
+    assert!(!h.state().guide.open);
     assert!(!h.state().widgets.contains_key("guide/window"));
     assert!(store.load().guide_dismissed, "remembered in {store:?}");
     // "?" brings it back; Esc closes it.
     h.get_by_label(" ? ").click();
     h.run();
-    assert!(h.state().guide_open);
+    assert!(h.state().guide.open);
     h.key_press(eframe::egui::Key::Escape);
     h.run();
-    assert!(!h.state().guide_open);
+    assert!(!h.state().guide.open);
     // A second start remembers.
     let mut second = app();
-    second.settings = store.load();
-    assert!(second.settings.guide_dismissed);
-    second.guide_open = !second.settings.guide_dismissed;
-    assert!(!second.guide_open);
+    second.guide = qms::app::guide::GuideState::from_store(Some(store.clone()));
+    assert!(second.guide.settings.guide_dismissed);
+    assert!(!second.guide.open);
     // A damaged settings file is the defaults, not an error in the way.
     std::fs::write(
         dir.join("qms").join("settings.toml"),

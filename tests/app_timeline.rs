@@ -129,7 +129,7 @@ fn a_copied_link_opens_in_another_app_at_the_same_instant_and_replays_headless()
     h.get_by_label("copy link").click();
     h.step();
     let a = h.state();
-    let url = a.last_link.clone().expect("a link was made");
+    let url = a.share.last_link.clone().expect("a link was made");
     assert!(url.starts_with("http://127.0.0.1:8080/#run="), "{url}");
     assert_eq!(a.state_json()["link"], url.as_str());
     eprintln!(
@@ -192,7 +192,7 @@ fn a_damaged_link_is_refused_with_a_notice_and_the_default_scenario_stays() {
     let mut h = scripted();
     h.get_by_label("copy link").click();
     h.step();
-    let url = h.state().last_link.clone().unwrap();
+    let url = h.state().share.last_link.clone().unwrap();
     let mut other = harness(app());
     other.run();
     let fresh = world(&other.state().session);
@@ -206,7 +206,12 @@ fn a_damaged_link_is_refused_with_a_notice_and_the_default_scenario_stays() {
         fresh,
         "a refused link changed the session"
     );
-    assert!(b.notice.as_deref().is_some_and(|n| n.contains("damaged")));
+    assert!(
+        b.share
+            .notice
+            .as_deref()
+            .is_some_and(|n| n.contains("damaged"))
+    );
     assert!(
         other
             .query_by_label_contains("This link was not opened")
@@ -214,7 +219,7 @@ fn a_damaged_link_is_refused_with_a_notice_and_the_default_scenario_stays() {
     );
     let dismiss = other.state().widgets["notice/dismiss"];
     click_at(&mut other, dismiss.center());
-    assert!(other.state().notice.is_none());
+    assert!(other.state().share.notice.is_none());
 }
 
 #[test]

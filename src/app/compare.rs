@@ -2,7 +2,7 @@
 //! the gains panel edits, the view's legend and click-to-focus.
 
 use super::view::ViewState;
-use super::{QmsApp, Widgets};
+use super::Widgets;
 use crate::control::ControllerKind;
 use crate::interactive::Session;
 use eframe::egui::{self, Color32, RichText};
@@ -25,78 +25,77 @@ pub fn label(kind: ControllerKind) -> &'static str {
     }
 }
 
-impl QmsApp {
-    /// The view's legend in compare mode: each controller's colour, the focused one marked,
-    /// a stopped one with its status (also written over the vehicle).
-    pub(super) fn compare_legend(&self, painter: &egui::Painter, rect: egui::Rect) {
-        if !self.session.comparing() {
-            return;
-        }
-        let mut y = rect.top() + 10.0;
-        for (i, v) in self.session.vehicles.iter().enumerate() {
-            let c = colour32(v.kind);
-            painter.rect_filled(
-                egui::Rect::from_min_size(
-                    egui::pos2(rect.left() + 10.0, y),
-                    egui::vec2(14.0, 14.0),
-                ),
-                2.0,
-                c,
-            );
-            let state = if v.running() { "" } else { " (stopped)" };
-            let focus = if i == self.session.focus {
-                "  <- editing"
-            } else {
-                ""
-            };
+/// The view's legend in compare mode: each controller's colour, the focused one marked,
+/// a stopped one with its status (also written over the vehicle, where `vehicle_screens`
+/// says it was drawn).
+pub(super) fn compare_legend(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    session: &Session,
+    vehicle_screens: &[Option<egui::Pos2>],
+) {
+    if !session.comparing() {
+        return;
+    }
+    let mut y = rect.top() + 10.0;
+    for (i, v) in session.vehicles.iter().enumerate() {
+        let c = colour32(v.kind);
+        painter.rect_filled(
+            egui::Rect::from_min_size(egui::pos2(rect.left() + 10.0, y), egui::vec2(14.0, 14.0)),
+            2.0,
+            c,
+        );
+        let state = if v.running() { "" } else { " (stopped)" };
+        let focus = if i == session.focus {
+            "  <- editing"
+        } else {
+            ""
+        };
+        painter.text(
+            egui::pos2(rect.left() + 30.0, y + 7.0),
+            egui::Align2::LEFT_CENTER,
+            format!("{}{state}{focus}", label(v.kind)),
+            egui::FontId::proportional(14.0),
+            c,
+        );
+        y += 20.0;
+    }
+    // A stopped vehicle says so where it lies.
+    for (v, at) in session.vehicles.iter().zip(vehicle_screens) {
+        if let (false, Some(at)) = (v.running(), at) {
             painter.text(
-                egui::pos2(rect.left() + 30.0, y + 7.0),
-                egui::Align2::LEFT_CENTER,
-                format!("{}{state}{focus}", label(v.kind)),
-                egui::FontId::proportional(14.0),
-                c,
+                *at + egui::vec2(0.0, -18.0),
+                egui::Align2::CENTER_BOTTOM,
+                format!("{} stopped", label(v.kind)),
+                egui::FontId::proportional(13.0),
+                Color32::RED,
             );
-            y += 20.0;
-        }
-        // A stopped vehicle says so where it lies.
-        for (v, at) in self
-            .session
-            .vehicles
-            .iter()
-            .zip(&self.drawn.vehicle_screens)
-        {
-            if let (false, Some(at)) = (v.running(), at) {
-                painter.text(
-                    *at + egui::vec2(0.0, -18.0),
-                    egui::Align2::CENTER_BOTTOM,
-                    format!("{} stopped", label(v.kind)),
-                    egui::FontId::proportional(13.0),
-                    Color32::RED,
-                );
-            }
         }
     }
+}
 
-    /// A click in the view on a vehicle (near its body) focuses it.
-    pub(super) fn focus_by_click(&mut self, response: &egui::Response) {
-        if !self.session.comparing() || !response.clicked() {
-            return;
-        }
-        let Some(pos) = response.interact_pointer_pos() else {
-            return;
-        };
-        let hit = self
-            .drawn
-            .vehicle_screens
-            .iter()
-            .enumerate()
-            .filter_map(|(i, p)| p.map(|p| (i, p.distance(pos))))
-            .filter(|(_, d)| *d < 30.0)
-            .min_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some((i, _)) = hit {
-            self.session.focus_on(i);
-            self.session.message = format!("editing {}", label(self.session.focused().kind));
-        }
+/// A click in the view on a vehicle (near where `vehicle_screens` says its body was drawn)
+/// focuses it.
+pub(super) fn focus_by_click(
+    response: &egui::Response,
+    session: &mut Session,
+    vehicle_screens: &[Option<egui::Pos2>],
+) {
+    if !session.comparing() || !response.clicked() {
+        return;
+    }
+    let Some(pos) = response.interact_pointer_pos() else {
+        return;
+    };
+    let hit = vehicle_screens
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| p.map(|p| (i, p.distance(pos))))
+        .filter(|(_, d)| *d < 30.0)
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    if let Some((i, _)) = hit {
+        session.focus_on(i);
+        session.message = format!("editing {}", label(session.focused().kind));
     }
 }
 

@@ -140,31 +140,7 @@ impl QmsApp {
     /// scenario).
     #[cfg(target_arch = "wasm32")]
     pub(super) fn browser_pick(&self, kind: &'static str, ext: &'static str) {
-        self.browser_pick_into(self.upload.clone(), kind, ext);
-    }
-
-    /// The browser's file picker for `kind` files (`ext`), the file's name and text put in
-    /// `inbox` on a later frame.
-    #[cfg(target_arch = "wasm32")]
-    pub(super) fn browser_pick_into(
-        &self,
-        inbox: super::Inbox,
-        kind: &'static str,
-        ext: &'static str,
-    ) {
-        wasm_bindgen_futures::spawn_local(async move {
-            if let Some(file) = rfd::AsyncFileDialog::new()
-                .add_filter(kind, &[ext])
-                .pick_file()
-                .await
-            {
-                let bytes = file.read().await;
-                *inbox.borrow_mut() = Some((
-                    file.file_name(),
-                    String::from_utf8_lossy(&bytes).into_owned(),
-                ));
-            }
-        });
+        browser_pick_into(self.upload.clone(), kind, ext);
     }
 
     pub(super) fn save_scenario(&mut self) {
@@ -215,4 +191,23 @@ impl QmsApp {
         let csv = crate::run::samples_to_csv(&self.session.focused().history.samples);
         self.session.message = save_text(&self.paths.export, &csv);
     }
+}
+
+/// The browser's file picker for `kind` files (`ext`), the file's name and text put in
+/// `inbox` on a later frame.
+#[cfg(target_arch = "wasm32")]
+pub(super) fn browser_pick_into(inbox: super::Inbox, kind: &'static str, ext: &'static str) {
+    wasm_bindgen_futures::spawn_local(async move {
+        if let Some(file) = rfd::AsyncFileDialog::new()
+            .add_filter(kind, &[ext])
+            .pick_file()
+            .await
+        {
+            let bytes = file.read().await;
+            *inbox.borrow_mut() = Some((
+                file.file_name(),
+                String::from_utf8_lossy(&bytes).into_owned(),
+            ));
+        }
+    });
 }

@@ -127,8 +127,8 @@ impl QmsApp {
             }).collect::<Vec<_>>(),
         });
         state["timeline"] = self.timeline_json();
-        state["link"] = json!(self.last_link);
-        state["notice"] = json!(self.notice);
+        state["link"] = json!(self.share.last_link);
+        state["notice"] = json!(self.share.notice);
         state["opening"] = self.opening.as_ref().map_or(Value::Null, |o| {
             let (done_s, end_s) = o.progress_s();
             json!({ "done_s": done_s, "end_s": end_s })
@@ -209,8 +209,8 @@ impl QmsApp {
             "touch_seen": self.layout.touch_seen,
             "move_target": self.layout.touch_target,
             "guide": {
-                "open": self.guide_open,
-                "dismissed": self.settings.guide_dismissed,
+                "open": self.guide.open,
+                "dismissed": self.guide.settings.guide_dismissed,
             },
             "camera": {
                 "target_m": self.view.camera.target,

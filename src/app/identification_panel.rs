@@ -70,6 +70,9 @@ pub struct IdentificationPanel {
     /// What went wrong, or what was done.
     pub message: String,
     blade_phase_rad: f64,
+    /// A rotor data file picked in the browser, waiting for the next frame.
+    #[cfg(target_arch = "wasm32")]
+    upload: super::Inbox,
 }
 
 impl Default for IdentificationPanel {
@@ -85,6 +88,8 @@ impl Default for IdentificationPanel {
             result: None,
             message: String::new(),
             blade_phase_rad: 0.0,
+            #[cfg(target_arch = "wasm32")]
+            upload: Default::default(),
         }
     }
 }
@@ -214,6 +219,19 @@ impl IdentificationPanel {
     }
 }
 
+/// What the window reads and acts on besides its own state: the session (the plant's rotors,
+/// the mixer), the widget registry, and whether the screen is narrow.
+pub(super) struct Cx<'a> {
+    /// The session whose plant the stand copies and whose mixer "apply" sets.
+    pub session: &'a mut crate::interactive::Session,
+    /// The widgets' rectangles for the tests.
+    pub widgets: &'a mut super::Widgets,
+    /// A phone's layout (one setting a row).
+    pub narrow: bool,
+    /// A recorded instant is shown: the mixer is not changed then.
+    pub reviewing: bool,
+}
+
 impl QmsApp {
     /// Open the Identification window with its default experiment run and fitted (`qms
     /// --identification`, `?identification`).
@@ -223,24 +241,29 @@ impl QmsApp {
         self.identification.start(&params);
         self.identification.finish();
     }
+}
 
+impl IdentificationPanel {
     /// The window, when open; the stand advances every frame while it runs.
-    pub(super) fn identification_window(&mut self, ctx: &egui::Context, dt_s: f64) {
-        let p = &mut self.identification;
+    pub(super) fn window(&mut self, ctx: &egui::Context, dt_s: f64, cx: &mut Cx<'_>) {
+        let p = &mut *self;
         if p.running() {
             p.advance(dt_s * p.speed_up);
             ctx.request_repaint();
         }
         #[cfg(target_arch = "wasm32")]
-        if let Some((name, text)) = self.identification_upload.borrow_mut().take() {
-            self.identification.load_csv_text(&name, text.as_bytes());
+        {
+            let picked = self.upload.borrow_mut().take();
+            if let Some((name, text)) = picked {
+                self.load_csv_text(&name, text.as_bytes());
+            }
         }
-        let mut open = self.identification.open;
+        let mut open = self.open;
         egui::Window::new("Identification")
             .open(&mut open)
             .default_width(super::layout::window_width(ctx, 620.0))
             .max_width(super::layout::window_width(ctx, f32::INFINITY))
-            .default_pos(if self.layout.narrow {
+            .default_pos(if cx.narrow {
                 egui::pos2(8.0, 40.0)
             } else {
                 egui::pos2(320.0, 40.0)
@@ -248,70 +271,70 @@ impl QmsApp {
             .default_height(780.0)
             .resizable(true)
             .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.identification_ui(ui));
+                egui::ScrollArea::vertical().show(ui, |ui| self.identification_ui(ui, cx));
             });
-        self.identification.open = open;
+        self.open = open;
     }
 
-    fn identification_ui(&mut self, ui: &mut egui::Ui) {
+    fn identification_ui(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
         ui.label(
             "The paper's section 4: one rotor on a force/torque sensor, stepped through speeds; \
              F = KF W^2 and M = KM W^2 fitted by least squares.",
         );
-        let running = self.identification.running();
-        ui.add_enabled_ui(!running, |ui| self.stand_settings(ui));
+        let running = self.running();
+        ui.add_enabled_ui(!running, |ui| self.stand_settings(ui, cx));
         ui.horizontal_wrapped(|ui| {
             let run = ui
                 .add_enabled(!running, egui::Button::new("run the test stand"))
                 .on_hover_text("step the rotor through the speeds and read the sensor; the fit follows at the end");
-            self.widgets.insert("ident/run".into(), run.rect);
+            cx.widgets.insert("ident/run".into(), run.rect);
             if run.clicked() {
-                let params = self.session.focused().sim.plant.params().clone();
-                self.identification.start(&params);
+                let params = cx.session.focused().sim.plant.params().clone();
+                self.start(&params);
             }
             let finish = ui
                 .add_enabled(running, egui::Button::new("to the end"))
                 .on_hover_text("run the rest of the experiment at once");
-            self.widgets.insert("ident/finish".into(), finish.rect);
+            cx.widgets.insert("ident/finish".into(), finish.rect);
             if finish.clicked() {
-                self.identification.finish();
+                self.finish();
             }
             ui.label("speed-up");
             ui.add(
-                egui::DragValue::new(&mut self.identification.speed_up)
+                egui::DragValue::new(&mut self.speed_up)
                     .range(1.0..=100.0)
                     .suffix(" x"),
             )
             .on_hover_text("stand seconds per real second, 1 to 100");
         });
-        self.csv_row(ui);
-        if !self.identification.message.is_empty() {
-            ui.label(&self.identification.message);
+        self.csv_row(ui, cx);
+        if !self.message.is_empty() {
+            ui.label(&self.message);
         }
         ui.separator();
         // The stand and its readings side by side, or one under the other when narrow.
         if ui.available_width() < 200.0 + 16.0 + 300.0 {
-            self.stand_drawing(ui);
-            self.readings_plots(ui);
+            self.stand_drawing(ui, cx);
+            self.readings_plots(ui, cx);
         } else {
             ui.horizontal(|ui| {
-                self.stand_drawing(ui);
-                ui.vertical(|ui| self.readings_plots(ui));
+                self.stand_drawing(ui, cx);
+                ui.vertical(|ui| self.readings_plots(ui, cx));
             });
         }
-        if self.identification.result.is_some() {
+        if self.result.is_some() {
             ui.separator();
-            self.fit_results(ui);
+            self.fit_results(ui, cx);
             ui.separator();
-            self.apply_to_mixer(ui);
+            self.apply_to_mixer(ui, cx);
             ui.separator();
-            self.fit_plots(ui);
+            self.fit_plots(ui, cx);
         }
     }
 
-    fn stand_settings(&mut self, ui: &mut egui::Ui) {
-        let narrow = self.layout.narrow;
-        let p = &mut self.identification;
+    fn stand_settings(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
+        let narrow = cx.narrow;
+        let p = &mut *self;
         // Two settings a row, one on a phone.
         let pair_done = |ui: &mut egui::Ui| {
             if narrow {
@@ -392,44 +415,44 @@ impl QmsApp {
             });
     }
 
-    fn csv_row(&mut self, ui: &mut egui::Ui) {
+    fn csv_row(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
         ui.horizontal_wrapped(|ui| {
             #[cfg(not(target_arch = "wasm32"))]
             {
                 let label = ui.label("measured CSV");
-                ui.text_edit_singleline(&mut self.identification.csv_path)
+                ui.text_edit_singleline(&mut self.csv_path)
                     .labelled_by(label.id)
                     .on_hover_text("a file of speed_rad_s, thrust_n, moment_nm rows (qms identify writes rotorN_points.csv)");
             }
             let load = ui
                 .button("load measured CSV…")
                 .on_hover_text("fit your own stand's data (columns speed_rad_s, thrust_n, moment_nm) as the chosen rotor's");
-            self.widgets.insert("ident/load".into(), load.rect);
+            cx.widgets.insert("ident/load".into(), load.rect);
             if load.clicked() {
                 #[cfg(not(target_arch = "wasm32"))]
                 {
-                    let path = self.identification.csv_path.clone();
+                    let path = self.csv_path.clone();
                     match std::fs::read(&path) {
-                        Ok(bytes) => self.identification.load_csv_text(&path, &bytes),
+                        Ok(bytes) => self.load_csv_text(&path, &bytes),
                         Err(e) => {
-                            self.identification.message = format!("{path}: cannot read the file: {e}")
+                            self.message = format!("{path}: cannot read the file: {e}")
                         }
                     }
                 }
                 #[cfg(target_arch = "wasm32")]
-                self.browser_pick_into(self.identification_upload.clone(), "rotor data", "csv");
+                super::files::browser_pick_into(self.upload.clone(), "rotor data", "csv");
             }
         });
     }
 
     /// The stand drawn: the rotor on its post over the sensor, the blades turning, the
     /// thrust as an arrow.
-    fn stand_drawing(&mut self, ui: &mut egui::Ui) {
+    fn stand_drawing(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(200.0, 230.0), egui::Sense::hover());
-        self.widgets.insert("ident/stand".into(), rect);
+        cx.widgets.insert("ident/stand".into(), rect);
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 4.0, Color32::from_rgb(236, 240, 246));
-        let p = &self.identification;
+        let p = &self;
         let (speed, thrust, moment, time) = match &p.run {
             Some(r) => {
                 let last = r.state.samples.last();
@@ -476,7 +499,7 @@ impl QmsApp {
             egui::vec2(70.0, 9.0),
             disc,
         ));
-        let phase = self.identification.blade_phase_rad as f32;
+        let phase = self.blade_phase_rad as f32;
         let half = 70.0 * phase.cos();
         painter.line_segment(
             [
@@ -515,8 +538,8 @@ impl QmsApp {
     }
 
     /// The sensor's readings against time, as they come.
-    fn readings_plots(&mut self, ui: &mut egui::Ui) {
-        let Some(run) = &self.identification.run else {
+    fn readings_plots(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
+        let Some(run) = &self.run else {
             ui.label(
                 RichText::new("run the test stand to see the sensor's readings")
                     .color(Color32::GRAY),
@@ -545,7 +568,7 @@ impl QmsApp {
             .show(ui, |plot| {
                 plot.line(Line::new("thrust (N)", PlotPoints::from(thrust)));
             });
-        self.widgets
+        cx.widgets
             .insert("ident/plot/thrust".into(), r.response.rect);
         Plot::new("ident/moment")
             .height(105.0)
@@ -561,13 +584,13 @@ impl QmsApp {
             });
     }
 
-    fn fit_results(&mut self, ui: &mut egui::Ui) {
-        let Some(res) = &self.identification.result else {
+    fn fit_results(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
+        let Some(res) = &self.result else {
             return;
         };
         let r = &res.report;
         ui.label(RichText::new(format!("Fit: {} ({} points)", res.source, r.points)).strong());
-        let narrow = self.layout.narrow;
+        let narrow = cx.narrow;
         let value = |est: f64, truth: Option<f64>| -> [String; 2] {
             match truth {
                 Some(t) => [
@@ -627,13 +650,13 @@ impl QmsApp {
                 ui.end_row();
             }
         });
-        self.widgets
+        cx.widgets
             .insert("ident/fit_table".into(), table.response.rect);
     }
 
     /// The data and the fitted lines against W^2, and the residuals.
-    fn fit_plots(&mut self, ui: &mut egui::Ui) {
-        let Some(res) = &self.identification.result else {
+    fn fit_plots(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
+        let Some(res) = &self.result else {
             return;
         };
         let x: Vec<f64> = res
@@ -677,7 +700,7 @@ impl QmsApp {
                         PlotPoints::from(vec![[0.0, 0.0], [x_max, kf * x_max]]),
                     ));
                 });
-            self.widgets
+            cx.widgets
                 .insert("ident/plot/fit".into(), fit_plot.response.rect);
             Plot::new("ident/fit/moment")
                 .height(150.0)
@@ -715,47 +738,47 @@ impl QmsApp {
         });
     }
 
-    fn apply_to_mixer(&mut self, ui: &mut egui::Ui) {
-        let Some(rotor) = self.identification.result.as_ref().map(|r| r.rotor) else {
+    fn apply_to_mixer(&mut self, ui: &mut egui::Ui, cx: &mut Cx<'_>) {
+        let Some(rotor) = self.result.as_ref().map(|r| r.rotor) else {
             return;
         };
-        let editable = !self.reviewing();
+        let editable = !cx.reviewing;
         ui.label(RichText::new("The controller's mixer (eq. 43)").strong());
         ui.horizontal_wrapped(|ui| {
             ui.add_enabled_ui(editable, |ui| {
-                let now = self.session.mixer_coefficients();
+                let now = cx.session.mixer_coefficients();
                 let one = ui
                     .button(format!("apply to rotor {rotor} of the mixer"))
                     .on_hover_text("the controllers' mixer assumes these KF and KM for this rotor from now on; the plant keeps its own (journaled: a link replays it)");
-                self.widgets.insert("ident/apply".into(), one.rect);
+                cx.widgets.insert("ident/apply".into(), one.rect);
                 let all = ui
                     .button("apply to all four rotors")
                     .on_hover_text("the same KF and KM for every rotor (one rotor measured, the others assumed alike)");
-                self.widgets.insert("ident/apply_all".into(), all.rect);
+                cx.widgets.insert("ident/apply_all".into(), all.rect);
                 let back = ui
                     .button("back to the scenario's coefficients")
                     .on_hover_text("the mixer assumes the scenario's rotor model again");
-                self.widgets.insert("ident/restore".into(), back.rect);
+                cx.widgets.insert("ident/restore".into(), back.rect);
                 let chosen = if one.clicked() {
-                    Some(self.identification.applied(now, false))
+                    Some(self.applied(now, false))
                 } else if all.clicked() {
-                    Some(self.identification.applied(now, true))
+                    Some(self.applied(now, true))
                 } else if back.clicked() {
                     Some(None)
                 } else {
                     None
                 };
                 if let Some(model) = chosen {
-                    let result = self.session.set_mixer(model);
-                    self.identification.message = match result {
-                        Ok(()) => self.session.message.clone(),
+                    let result = cx.session.set_mixer(model);
+                    self.message = match result {
+                        Ok(()) => cx.session.message.clone(),
                         Err(e) => e,
                     };
                 }
             });
         });
-        let (kf, km) = self.session.mixer_coefficients();
-        let plant = &self.session.focused().sim.plant.rotors;
+        let (kf, km) = cx.session.mixer_coefficients();
+        let plant = &cx.session.focused().sim.plant.rotors;
         let table = egui::Grid::new("ident/mixer")
             .num_columns(3)
             .striped(true)
@@ -774,7 +797,7 @@ impl QmsApp {
                     ui.end_row();
                 }
             });
-        self.widgets
+        cx.widgets
             .insert("ident/mixer_table".into(), table.response.rect);
     }
 }

@@ -212,7 +212,7 @@ impl QmsApp {
                 &self.frame_stats,
                 &mut self.session,
                 &mut self.widgets,
-                &mut self.guide_open,
+                &mut self.guide.open,
                 live_time_s,
                 compact,
             )
@@ -392,7 +392,7 @@ impl QmsApp {
     /// The Share drawer: what the timeline's second row holds on a wide screen.
     fn share_drawer(&mut self, ui: &mut egui::Ui) {
         ui.heading("Share");
-        ui.horizontal_wrapped(|ui| self.share_buttons(ui));
+        ui.horizontal_wrapped(|ui| self.share_row(ui));
         ui.separator();
         ui.label(RichText::new(self.timeline_summary()).small());
     }

@@ -17,7 +17,7 @@ mod disturbances_panel;
 mod files;
 pub mod fonts;
 mod format;
-mod guide;
+pub mod guide;
 mod hook;
 pub mod identification_panel;
 pub mod layout;
@@ -30,7 +30,7 @@ pub use crate::render::{camera, scene};
 pub mod robustness;
 mod scoreboard;
 pub mod settings;
-mod share;
+pub mod share;
 mod status;
 pub mod timeline_bar;
 mod view;
@@ -92,18 +92,12 @@ pub struct QmsApp {
     pub review: Option<timeline_bar::Review>,
     /// A recorded run being opened (replayed over the frames), if any.
     opening: Option<opening::Opening>,
-    /// The last share link made.
-    pub last_link: Option<String>,
-    /// A notice over the view (a link refused), until dismissed.
-    pub notice: Option<String>,
+    /// The share row's state: the last link made, the notice of a refused one.
+    pub share: share::ShareState,
     /// Pictures and video.
     pub pictures: picture::Pictures,
-    /// Whether the first-run guide (the help) is shown.
-    pub guide_open: bool,
-    /// What the app remembers between runs.
-    pub settings: settings::Settings,
-    /// Where it keeps them (none: nowhere, as in the headless tests).
-    pub settings_store: Option<settings::Store>,
+    /// The first-run guide (the help): open or not, and what the app remembers of it.
+    pub guide: guide::GuideState,
     /// The Identification window (the virtual test stand, fits, apply to the mixer).
     pub identification: identification_panel::IdentificationPanel,
     /// A scenario file picked in the browser, waiting for the next frame.
@@ -113,9 +107,6 @@ pub struct QmsApp {
     /// waiting for the next frame.
     #[cfg(target_arch = "wasm32")]
     pub pasted_links: LinkInbox,
-    /// A rotor data file picked in the browser for the Identification window.
-    #[cfg(target_arch = "wasm32")]
-    identification_upload: Inbox,
 }
 
 /// The rectangles of the widgets the end-to-end tests press, by name, from the last frame.
@@ -167,11 +158,7 @@ impl QmsApp {
         });
         let mut app = Self::with_session(Session::new(Scenario::paper()), renderer_info.is_some());
         app.renderer_info = renderer_info;
-        app.settings_store = settings::Store::default_location();
-        if let Some(store) = &app.settings_store {
-            app.settings = store.load();
-        }
-        app.guide_open = !app.settings.guide_dismissed;
+        app.guide = guide::GuideState::from_store(settings::Store::default_location());
         app
     }
 
@@ -201,19 +188,14 @@ impl QmsApp {
             timeline,
             review: None,
             opening: None,
-            last_link: None,
-            notice: None,
+            share: Default::default(),
             pictures: Default::default(),
-            guide_open: false,
-            settings: Default::default(),
-            settings_store: None,
+            guide: Default::default(),
             identification: Default::default(),
             #[cfg(target_arch = "wasm32")]
             upload: Default::default(),
             #[cfg(target_arch = "wasm32")]
             pasted_links: Default::default(),
-            #[cfg(target_arch = "wasm32")]
-            identification_upload: Default::default(),
         }
     }
 
@@ -224,7 +206,11 @@ impl QmsApp {
             let pasted = self.pasted_links.borrow_mut().take();
             match pasted {
                 Some(Ok(link))
-                    if self.last_link.as_deref().and_then(|l| l.split('#').nth(1))
+                    if self
+                        .share
+                        .last_link
+                        .as_deref()
+                        .and_then(|l| l.split('#').nth(1))
                         != Some(link.trim_start_matches('#')) =>
                 {
                     let _ = self.open_link(&link);
@@ -276,32 +262,49 @@ impl QmsApp {
             self.disturbances_panel.wind_heading_deg,
             self.frame_stats.interval_s,
         );
-        self.identification_window(&ui.ctx().clone(), dt);
-        self.opening_window(&ui.ctx().clone());
-        self.notice_window(&ui.ctx().clone());
-        self.guide_window(&ui.ctx().clone());
-        self.poll_pictures(&ui.ctx().clone());
+        self.identification.window(
+            ui.ctx(),
+            dt,
+            &mut identification_panel::Cx {
+                session: &mut self.session,
+                widgets: &mut self.widgets,
+                narrow: self.layout.narrow,
+                reviewing: self.review.is_some(),
+            },
+        );
+        if let Some(opening) = &self.opening
+            && opening::opening_window(ui.ctx(), opening, &mut self.widgets)
+        {
+            self.session.message = format!("opening {} cancelled", opening.what);
+            self.opening = None;
+        }
+        if share::notice_window(ui.ctx(), &self.share, &mut self.widgets) {
+            self.share.notice = None;
+        }
+        match guide::guide_window(ui.ctx(), &self.guide, &mut self.widgets) {
+            Some(guide::GuideAction::RunPaper) => self.run_paper_scenario(),
+            Some(guide::GuideAction::TryFmrlc) => {
+                self.session.switch_controller(ControllerKind::Fmrlc)
+            }
+            Some(guide::GuideAction::Dismiss) => self.dismiss_guide(),
+            None => {}
+        }
+        self.pictures.poll(
+            ui.ctx(),
+            &mut self.session,
+            self.drawn.view_rect,
+            self.pixels_per_point,
+        );
         if self.session.playing && self.session.focused().state.plant.status.is_running() {
             ui.ctx().request_repaint();
         }
     }
 
-    /// The notice (a link refused), until dismissed.
-    fn notice_window(&mut self, ctx: &egui::Context) {
-        let Some(text) = self.notice.clone() else {
-            return;
-        };
-        egui::Window::new("Link not opened")
-            .collapsible(false)
-            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
-            .show(ctx, |ui| {
-                ui.label(RichText::new(text).color(Color32::from_rgb(180, 30, 30)));
-                let ok = ui.button("dismiss");
-                self.widgets.insert("notice/dismiss".into(), ok.rect);
-                if ok.clicked() {
-                    self.notice = None;
-                }
-            });
+    /// Close the guide and remember it (it is not shown at the next start).
+    pub fn dismiss_guide(&mut self) {
+        if let Err(e) = self.guide.dismiss() {
+            self.session.message = format!("the guide will show again: {e}");
+        }
     }
 
     fn keys(&mut self, ui: &mut egui::Ui) {
@@ -313,10 +316,10 @@ impl QmsApp {
             )
         });
         if f1 {
-            self.open_guide();
+            self.guide.open = true;
         }
         if escape {
-            if self.guide_open {
+            if self.guide.open {
                 self.dismiss_guide();
             } else {
                 self.layout.drawer = None;
@@ -332,7 +335,7 @@ impl QmsApp {
             )
         });
         if help {
-            self.open_guide();
+            self.guide.open = true;
         }
         if frame {
             self.view.frame_pending = true;

@@ -25,7 +25,7 @@ pub struct Opening {
     /// The recorded camera.
     view: Option<View>,
     /// What is opened ("a link", the file's name), for the messages.
-    what: String,
+    pub(super) what: String,
 }
 
 impl Opening {
@@ -77,7 +77,7 @@ impl QmsApp {
             return;
         };
         if let Err(e) = self.install(opening) {
-            self.notice = Some(format!(
+            self.share.notice = Some(format!(
                 "This recorded run was not opened: {e}. The session is as it was."
             ));
             self.session.message = format!("not opened: {e}");
@@ -113,40 +113,38 @@ impl QmsApp {
         );
         Ok(())
     }
+}
 
-    /// The opening's window: how far the replay is, and a cancel.
-    pub(super) fn opening_window(&mut self, ctx: &egui::Context) {
-        let Some(opening) = &self.opening else {
-            return;
-        };
-        let (done_s, end_s) = opening.progress_s();
-        let what = opening.what.clone();
-        let mut cancel = false;
-        egui::Window::new("Opening a recorded run")
-            .collapsible(false)
-            .resizable(false)
-            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
-            .show(ctx, |ui| {
-                ui.label(format!(
-                    "Replaying {what}: {} of {} s of flight",
-                    whole(done_s),
-                    whole(end_s)
-                ));
-                let bar = ui.add(
-                    egui::ProgressBar::new((done_s / end_s.max(1e-9)).clamp(0.0, 1.0) as f32)
-                        .desired_width(280.0)
-                        .show_percentage(),
-                );
-                self.widgets.insert("opening/progress".into(), bar.rect);
-                let c = ui
-                    .button("cancel")
-                    .on_hover_text("stop opening it; the session stays as it is");
-                self.widgets.insert("opening/cancel".into(), c.rect);
-                cancel = c.clicked();
-            });
-        if cancel {
-            self.opening = None;
-            self.session.message = format!("opening {what} cancelled");
-        }
-    }
+/// The opening's window: how far the replay is, and a cancel; whether it was cancelled.
+pub(super) fn opening_window(
+    ctx: &egui::Context,
+    opening: &Opening,
+    widgets: &mut Widgets,
+) -> bool {
+    let (done_s, end_s) = opening.progress_s();
+    let what = opening.what.clone();
+    let mut cancel = false;
+    egui::Window::new("Opening a recorded run")
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
+        .show(ctx, |ui| {
+            ui.label(format!(
+                "Replaying {what}: {} of {} s of flight",
+                whole(done_s),
+                whole(end_s)
+            ));
+            let bar = ui.add(
+                egui::ProgressBar::new((done_s / end_s.max(1e-9)).clamp(0.0, 1.0) as f32)
+                    .desired_width(280.0)
+                    .show_percentage(),
+            );
+            widgets.insert("opening/progress".into(), bar.rect);
+            let c = ui
+                .button("cancel")
+                .on_hover_text("stop opening it; the session stays as it is");
+            widgets.insert("opening/cancel".into(), c.rect);
+            cancel = c.clicked();
+        });
+    cancel
 }

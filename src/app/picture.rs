@@ -92,10 +92,10 @@ fn save_png(path: &str, image: &egui::ColorImage) -> String {
     }
 }
 
-impl QmsApp {
-    fn request_picture(&mut self, ctx: &egui::Context, purpose: Purpose) {
-        let slot = self.pictures.arrived.clone();
-        self.pictures.waiting += 1;
+impl Pictures {
+    fn request(&mut self, ctx: &egui::Context, purpose: Purpose) {
+        let slot = self.arrived.clone();
+        self.waiting += 1;
         ctx.request_screenshot(move |image| {
             slot.lock()
                 .unwrap_or_else(|e| e.into_inner())
@@ -104,14 +104,19 @@ impl QmsApp {
         ctx.request_repaint();
     }
 
-    /// The picture and video buttons.
-    pub(super) fn picture_buttons(&mut self, ui: &mut egui::Ui) {
+    /// The picture and video buttons (what they did said in the session's message).
+    pub(super) fn buttons(
+        &mut self,
+        ui: &mut egui::Ui,
+        session: &mut Session,
+        widgets: &mut Widgets,
+    ) {
         let picture = ui
             .button("save picture")
             .on_hover_text("the 3D view as PNG");
-        self.widgets.insert("picture/save".into(), picture.rect);
+        widgets.insert("picture/save".into(), picture.rect);
         if picture.clicked() {
-            self.request_picture(&ui.ctx().clone(), Purpose::Picture);
+            self.request(&ui.ctx().clone(), Purpose::Picture);
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
@@ -119,9 +124,9 @@ impl QmsApp {
                 "the plot window's samples as the figures `qms run` writes (PNG and SVG)",
             );
             if plots.clicked() {
-                self.session.message = self.save_plots();
+                session.message = save_plots(session);
             }
-            let recording = self.pictures.sequence.is_some();
+            let recording = self.sequence.is_some();
             let label = if recording {
                 "stop frames"
             } else {
@@ -130,19 +135,19 @@ impl QmsApp {
             let frames = ui.button(label).on_hover_text(
                 "a numbered PNG sequence of the view, one per 1/fps of simulated time, in qms-frames/ (ffmpeg makes a video of it: see the README)",
             );
-            self.widgets.insert("picture/frames".into(), frames.rect);
-            if self.pictures.fps <= 0.0 {
-                self.pictures.fps = 30.0;
+            widgets.insert("picture/frames".into(), frames.rect);
+            if self.fps <= 0.0 {
+                self.fps = 30.0;
             }
             ui.add(
-                egui::DragValue::new(&mut self.pictures.fps)
+                egui::DragValue::new(&mut self.fps)
                     .range(1.0..=120.0)
                     .suffix(" fps"),
             );
             if frames.clicked() {
                 if recording {
-                    let s = self.pictures.sequence.take();
-                    self.session.message = format!(
+                    let s = self.sequence.take();
+                    session.message = format!(
                         "wrote {} frames to {}",
                         s.as_ref().map_or(0, |s| s.next),
                         s.as_ref()
@@ -152,22 +157,22 @@ impl QmsApp {
                     let dir = std::path::PathBuf::from("qms-frames");
                     match std::fs::create_dir_all(&dir) {
                         Ok(()) => {
-                            self.pictures.sequence = Some(Sequence {
+                            self.sequence = Some(Sequence {
                                 dir,
-                                fps: self.pictures.fps,
+                                fps: self.fps,
                                 next: 0,
-                                next_time_s: self.session.time_s(),
+                                next_time_s: session.time_s(),
                             });
-                            self.session.message = "recording frames to qms-frames/".into();
+                            session.message = "recording frames to qms-frames/".into();
                         }
-                        Err(e) => self.session.message = format!("qms-frames: {e}"),
+                        Err(e) => session.message = format!("qms-frames: {e}"),
                     }
                 }
             }
         }
         #[cfg(target_arch = "wasm32")]
         {
-            let recording = self.pictures.video.as_ref().is_some_and(|v| v.recording());
+            let recording = self.video.as_ref().is_some_and(|v| v.recording());
             let label = if recording {
                 "stop video"
             } else {
@@ -176,63 +181,65 @@ impl QmsApp {
             let video = ui
                 .button(label)
                 .on_hover_text("the canvas recorded as WebM (downloaded when stopped)");
-            self.widgets.insert("picture/video".into(), video.rect);
+            widgets.insert("picture/video".into(), video.rect);
             if video.clicked() {
                 if recording {
-                    if let Some(v) = &self.pictures.video {
+                    if let Some(v) = &self.video {
                         v.stop();
                     }
-                    self.session.message = "video stopped: downloading qms-video.webm".into();
+                    session.message = "video stopped: downloading qms-video.webm".into();
                 } else {
                     match super::browser::VideoRecorder::start(30.0) {
                         Ok(v) => {
-                            self.pictures.video = Some(v);
-                            self.session.message = "recording video".into();
+                            self.video = Some(v);
+                            session.message = "recording video".into();
                         }
-                        Err(e) => self.session.message = format!("video: {e}"),
+                        Err(e) => session.message = format!("video: {e}"),
                     }
                 }
             }
         }
     }
 
-    /// Once a frame: ask for a sequence's frames when due, write the screenshots arrived.
-    pub(super) fn poll_pictures(&mut self, ctx: &egui::Context) {
+    /// Once a frame: ask for a sequence's frames when due, write the screenshots arrived
+    /// (cropped to the view's rectangle, in points at `pixels_per_point`).
+    pub(super) fn poll(
+        &mut self,
+        ctx: &egui::Context,
+        session: &mut Session,
+        view_rect: Option<egui::Rect>,
+        pixels_per_point: f32,
+    ) {
         #[cfg(not(target_arch = "wasm32"))]
-        if let Some(s) = &mut self.pictures.sequence {
-            let now = self.session.time_s();
-            if now + 1e-9 >= s.next_time_s && self.pictures.waiting == 0 {
+        if let Some(s) = &mut self.sequence {
+            let now = session.time_s();
+            if now + 1e-9 >= s.next_time_s && self.waiting == 0 {
                 let n = s.next;
                 s.next += 1;
                 s.next_time_s += 1.0 / s.fps;
-                self.request_picture(ctx, Purpose::Frame(n));
+                self.request(ctx, Purpose::Frame(n));
             }
         }
-        if self.pictures.waiting > 0 {
+        if self.waiting > 0 {
             ctx.request_repaint();
         }
-        let arrived: Vec<_> = std::mem::take(
-            &mut *self
-                .pictures
-                .arrived
-                .lock()
-                .unwrap_or_else(|e| e.into_inner()),
-        );
+        let arrived: Vec<_> =
+            std::mem::take(&mut *self.arrived.lock().unwrap_or_else(|e| e.into_inner()));
         for (purpose, image) in arrived {
-            self.pictures.waiting = self.pictures.waiting.saturating_sub(1);
-            let view = match self.drawn.view_rect {
-                Some(r) => image.region(&r, Some(self.pixels_per_point)),
+            self.waiting = self.waiting.saturating_sub(1);
+            let view = match view_rect {
+                Some(r) => image.region(&r, Some(pixels_per_point)),
                 None => (*image).clone(),
             };
             let said = {
                 match purpose {
                     Purpose::Picture => {
-                        let name = format!("qms-view-{:.2}s.png", self.session.time_s());
+                        let name = format!("qms-view-{:.2}s.png", session.time_s());
                         save_png(&name, &view)
                     }
                     Purpose::Frame(n) => {
                         #[cfg(not(target_arch = "wasm32"))]
-                        let dir = self.pictures.sequence.as_ref().map_or_else(
+                        let dir = self.sequence.as_ref().map_or_else(
                             || std::path::PathBuf::from("qms-frames"),
                             |s| s.dir.clone(),
                         );
@@ -244,39 +251,39 @@ impl QmsApp {
                 }
             };
             if purpose == Purpose::Picture {
-                self.session.message = said.clone();
+                session.message = said.clone();
             }
-            self.pictures.last = Some(said);
+            self.last = Some(said);
         }
         #[cfg(target_arch = "wasm32")]
-        if let Some(v) = &self.pictures.video
+        if let Some(v) = &self.video
             && let Some(said) = v.finished()
         {
-            self.pictures.last = Some(said);
+            self.last = Some(said);
         }
     }
+}
 
-    /// The plot window's samples as the figures `qms run` writes (native).
-    #[cfg(not(target_arch = "wasm32"))]
-    fn save_plots(&self) -> String {
-        let samples = &self.session.focused().history.samples;
-        if samples.len() < 2 {
-            return "no samples to plot yet".into();
-        }
-        let name = format!(
-            "{} (the plot window, t = {:.1} to {:.1} s)",
-            self.session.scenario.file.name,
-            samples.front().map_or(0.0, |s| s.time_s),
-            samples.back().map_or(0.0, |s| s.time_s)
-        );
-        crate::figures::write_sample_figures(
-            std::path::Path::new("qms-plots"),
-            &name,
-            self.session.focused().kind,
-            samples.iter(),
-            &self.session.focused().state.event_log,
-            self.session.focused().sim.disturbances.is_some(),
-        )
-        .unwrap_or_else(|e| format!("qms-plots: {e}"))
+/// The plot window's samples as the figures `qms run` writes (native).
+#[cfg(not(target_arch = "wasm32"))]
+fn save_plots(session: &Session) -> String {
+    let samples = &session.focused().history.samples;
+    if samples.len() < 2 {
+        return "no samples to plot yet".into();
     }
+    let name = format!(
+        "{} (the plot window, t = {:.1} to {:.1} s)",
+        session.scenario.file.name,
+        samples.front().map_or(0.0, |s| s.time_s),
+        samples.back().map_or(0.0, |s| s.time_s)
+    );
+    crate::figures::write_sample_figures(
+        std::path::Path::new("qms-plots"),
+        &name,
+        session.focused().kind,
+        samples.iter(),
+        &session.focused().state.event_log,
+        session.focused().sim.disturbances.is_some(),
+    )
+    .unwrap_or_else(|e| format!("qms-plots: {e}"))
 }

@@ -7,6 +7,96 @@ use super::*;
 use crate::timeline::link;
 use crate::timeline::recording::{Recording, View};
 
+/// The share row's own state: the last link made, and the notice of a link refused.
+#[derive(Debug, Default)]
+pub struct ShareState {
+    /// The last share link made.
+    pub last_link: Option<String>,
+    /// A notice over the view (a link or recording refused), until dismissed.
+    pub notice: Option<String>,
+}
+
+/// What a button of the share row asks the app for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShareAction {
+    /// Copy a link to the run at the instant shown.
+    CopyLink,
+    /// Save the run as a recording file.
+    SaveRecording,
+    /// Open a recording file.
+    OpenRecording,
+    /// Export the recorded run as CSV.
+    ExportRun,
+}
+
+/// The share row's buttons (copy link, save and open a recording, export the run); the
+/// action asked for.
+pub(super) fn share_buttons(ui: &mut egui::Ui, widgets: &mut Widgets) -> Option<ShareAction> {
+    let mut action = None;
+    let copy = ui
+        .button("copy link")
+        .on_hover_text("a link that reproduces this run and opens at the shown instant (scenario, inputs, gains, disturbances, camera)");
+    widgets.insert("share/copy_link".into(), copy.rect);
+    if copy.clicked() {
+        action = Some(ShareAction::CopyLink);
+    }
+    let save = ui
+        .button("save recording")
+        .on_hover_text("the run as a file (*.qms.json) to open again later");
+    widgets.insert("share/save_recording".into(), save.rect);
+    if save.clicked() {
+        action = Some(ShareAction::SaveRecording);
+    }
+    let open = ui.button("open recording");
+    widgets.insert("share/open_recording".into(), open.rect);
+    if open.clicked() {
+        action = Some(ShareAction::OpenRecording);
+    }
+    let export = ui.button("export the run (CSV)").on_hover_text(
+        "every sample from the start to the shown instant (what `qms run --link` writes)",
+    );
+    widgets.insert("share/export_run".into(), export.rect);
+    if export.clicked() {
+        action = Some(ShareAction::ExportRun);
+    }
+    action
+}
+
+/// The last link copied, to select and copy again.
+pub(super) fn last_link_field(ui: &mut egui::Ui, share: &ShareState) {
+    if let Some(url) = &share.last_link {
+        let mut shown = url.clone();
+        ui.add(
+            egui::TextEdit::singleline(&mut shown)
+                .desired_width(220.0)
+                .hint_text("link"),
+        )
+        .on_hover_text("the last link copied (select it to copy it again)");
+    }
+}
+
+/// The notice (a link refused), until dismissed; whether it was dismissed.
+pub(super) fn notice_window(
+    ctx: &egui::Context,
+    share: &ShareState,
+    widgets: &mut Widgets,
+) -> bool {
+    let Some(text) = &share.notice else {
+        return false;
+    };
+    let mut dismissed = false;
+    egui::Window::new("Link not opened")
+        .collapsible(false)
+        .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
+        .show(ctx, |ui| {
+            ui.label(RichText::new(text).color(Color32::from_rgb(180, 30, 30)));
+            let ok = ui.button("dismiss");
+            widgets.insert("notice/dismiss".into(), ok.rect);
+            dismissed = ok.clicked();
+        });
+    dismissed
+}
+
 impl QmsApp {
     /// The camera as a recording's view.
     fn recorded_view(&self) -> View {
@@ -55,7 +145,7 @@ impl QmsApp {
 
     /// A link refused (`why`): the notice says so, the session stays as it is.
     pub fn refuse_link(&mut self, why: &str) {
-        self.notice = Some(format!(
+        self.share.notice = Some(format!(
             "This link was not opened: {why}. The default scenario is shown."
         ));
         self.session.message = format!("link refused: {why}");
@@ -71,59 +161,42 @@ impl QmsApp {
         }
     }
 
-    /// The buttons of the timeline's second row.
-    pub(super) fn share_buttons(&mut self, ui: &mut egui::Ui) {
-        let copy = ui
-            .button("copy link")
-            .on_hover_text("a link that reproduces this run and opens at the shown instant (scenario, inputs, gains, disturbances, camera)");
-        self.widgets.insert("share/copy_link".into(), copy.rect);
-        if copy.clicked() {
-            let url = self.share_link();
-            ui.ctx().copy_text(url.clone());
-            self.session.message = format!("link copied ({} characters)", url.len());
-            self.last_link = Some(url);
+    /// The share row: its buttons, the pictures' and the last link; what was asked for done.
+    pub(super) fn share_row(&mut self, ui: &mut egui::Ui) {
+        let action = share_buttons(ui, &mut self.widgets);
+        ui.separator();
+        self.pictures
+            .buttons(ui, &mut self.session, &mut self.widgets);
+        last_link_field(ui, &self.share);
+        if let Some(action) = action {
+            self.share_action(ui.ctx(), action);
         }
-        let save = ui
-            .button("save recording")
-            .on_hover_text("the run as a file (*.qms.json) to open again later");
-        self.widgets
-            .insert("share/save_recording".into(), save.rect);
-        if save.clicked() {
-            match files::dialog_save_path(&self.paths.recording, "QMS recording", "json") {
-                Some(p) => {
-                    self.paths.recording = p;
-                    let text = self.recording().to_json();
-                    self.session.message = files::save_text(&self.paths.recording, &text);
-                }
-                None => self.session.message = files::NO_DIALOG.into(),
+    }
+
+    /// Carry out what the share row's buttons asked for.
+    pub(super) fn share_action(&mut self, ctx: &egui::Context, action: ShareAction) {
+        match action {
+            ShareAction::CopyLink => {
+                let url = self.share_link();
+                ctx.copy_text(url.clone());
+                self.session.message = format!("link copied ({} characters)", url.len());
+                self.share.last_link = Some(url);
             }
-        }
-        let open = ui.button("open recording");
-        self.widgets
-            .insert("share/open_recording".into(), open.rect);
-        if open.clicked() {
-            self.open_recording_dialog();
-        }
-        let export = ui.button("export the run (CSV)").on_hover_text(
-            "every sample from the start to the shown instant (what `qms run --link` writes)",
-        );
-        self.widgets.insert("share/export_run".into(), export.rect);
-        if export.clicked() {
-            match self.recording().run_csv() {
+            ShareAction::SaveRecording => {
+                match files::dialog_save_path(&self.paths.recording, "QMS recording", "json") {
+                    Some(p) => {
+                        self.paths.recording = p;
+                        let text = self.recording().to_json();
+                        self.session.message = files::save_text(&self.paths.recording, &text);
+                    }
+                    None => self.session.message = files::NO_DIALOG.into(),
+                }
+            }
+            ShareAction::OpenRecording => self.open_recording_dialog(),
+            ShareAction::ExportRun => match self.recording().run_csv() {
                 Ok(csv) => self.session.message = files::save_text("link.csv", &csv),
                 Err(e) => self.session.message = e.to_string(),
-            }
-        }
-        ui.separator();
-        self.picture_buttons(ui);
-        if let Some(url) = &self.last_link {
-            let mut shown = url.clone();
-            ui.add(
-                egui::TextEdit::singleline(&mut shown)
-                    .desired_width(220.0)
-                    .hint_text("link"),
-            )
-            .on_hover_text("the last link copied (select it to copy it again)");
+            },
         }
     }
 

@@ -259,7 +259,7 @@ impl QmsApp {
             ui.horizontal_wrapped(|ui| {
                 ui.label(RichText::new(self.timeline_summary()).small());
                 ui.separator();
-                self.share_buttons(ui);
+                self.share_row(ui);
             });
         }
     }

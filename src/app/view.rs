@@ -150,7 +150,7 @@ impl QmsApp {
                     .map(on_screen)
             })
             .collect();
-        self.focus_by_click(&response);
+        compare::focus_by_click(&response, &mut self.session, &self.drawn.vehicle_screens);
         // A recorded instant shown is looked at, not changed.
         let reviewing = self.reviewing();
         let pushing = !reviewing && self.push_by_mouse(ui, &response, rect, size);
@@ -269,7 +269,7 @@ impl QmsApp {
             );
         }
         self.disturbance_overlays(&painter, rect, size);
-        self.compare_legend(&painter, rect);
+        compare::compare_legend(&painter, rect, &self.session, &self.drawn.vehicle_screens);
         let hint = if self.layout.narrow || self.layout.touch_seen {
             "one finger: orbit   two: pan   pinch: zoom   ?: help"
         } else {

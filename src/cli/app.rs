@@ -50,7 +50,7 @@ pub(super) fn run_app(
             if let Some(recording) = &open
                 && let Err(e) = app.open_recording(recording, "the recorded run")
             {
-                app.notice = Some(format!("The recording was not opened: {e}"));
+                app.share.notice = Some(format!("The recording was not opened: {e}"));
             }
             Ok(Box::new(app))
         }),
