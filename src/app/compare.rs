@@ -1,8 +1,8 @@
 //! Compare mode's controls: the compare switch with a check box per controller, which vehicle
 //! the gains panel edits, the view's legend and click-to-focus.
 
-use super::view::ViewState;
 use super::Widgets;
+use super::view::ViewState;
 use crate::control::ControllerKind;
 use crate::interactive::Session;
 use eframe::egui::{self, Color32, RichText};

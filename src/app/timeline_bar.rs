@@ -31,7 +31,7 @@ const BACK_TO_LIVE: &str = "back to live";
 /// The shortest the bar is drawn, points.
 const MIN_BAR_WIDTH: f32 = 120.0;
 
-/// The width of what follows the bar ([`QmsApp::after_bar`]) in `ui`'s fonts and spacing,
+/// The width of what follows the bar ([`after_bar`]) in `ui`'s fonts and spacing,
 /// with the gap before it and a margin after it, points.
 fn after_bar_width(ui: &egui::Ui, time_text: &str, reviewing: bool) -> f32 {
     let text = |t: &str, style: egui::TextStyle| {
@@ -124,27 +124,101 @@ impl QmsApp {
         }
     }
 
-    /// The timeline bar.
+    /// The timeline bar, and on a wide screen the share row under it; what the bar asks
+    /// for done.
     pub(super) fn timeline_bar(&mut self, ui: &mut egui::Ui) {
+        let live = self.live();
+        let bar = Bar {
+            range_steps: self.timeline.range_steps(live),
+            dt_s: live.focused().sim.plant_dt_s,
+            shown_step: self.session.steps(),
+            markers: self.timeline.markers(live),
+        };
+        match bar.ui(ui, self.review.as_mut(), &mut self.widgets) {
+            Some(TimelineAction::Show(step)) => self.show_step(step),
+            Some(TimelineAction::Resume) => self.resume_here(),
+            Some(TimelineAction::BackToLive) => self.back_to_live(),
+            None => {}
+        }
+        // On a narrow screen the summary and the share buttons are in the Share drawer.
+        if !self.layout.narrow {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(RichText::new(self.timeline_summary()).small());
+                ui.separator();
+                self.share_row(ui);
+            });
+        }
+    }
+
+    /// What the timeline keeps, in a line.
+    pub(super) fn timeline_summary(&self) -> String {
         let live = self.live();
         let (a, b) = self.timeline.range_steps(live);
         let dt = live.focused().sim.plant_dt_s;
-        let shown = self.session.steps();
-        let markers = self.timeline.markers(live);
+        let kept = self.timeline.bytes(live);
+        let per_minute = kept as f64 / ((b - a).max(1) as f64 * dt / 60.0);
+        format!(
+            "recorded {:.1} to {:.1} s: {} snapshots, {:.2} MB ({:.2} MB per simulated minute; a snapshot a second for 5 min, one per 10 s back to 30 min)",
+            a as f64 * dt,
+            b as f64 * dt,
+            self.timeline.snapshots(),
+            kept as f64 / 1e6,
+            per_minute / 1e6
+        )
+    }
+}
+
+/// What the bar asks the app for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum TimelineAction {
+    /// Show the recorded instant at this step.
+    Show(u64),
+    /// Continue the live run from the instant shown.
+    Resume,
+    /// Back to the live run.
+    BackToLive,
+}
+
+/// What the bar shows: the recorded range, the instant shown, the markers.
+struct Bar {
+    /// The recorded range, plant steps.
+    range_steps: (u64, u64),
+    /// The plant step, s.
+    dt_s: f64,
+    /// The step shown.
+    shown_step: u64,
+    /// Picks, places, the stop, the inputs.
+    markers: Vec<crate::timeline::Marker>,
+}
+
+impl Bar {
+    /// The bar: play and its speed while reviewing, the range with its markers and the
+    /// instant shown, the time and the review's buttons; the action asked for.
+    fn ui(
+        &self,
+        ui: &mut egui::Ui,
+        mut review: Option<&mut Review>,
+        widgets: &mut Widgets,
+    ) -> Option<TimelineAction> {
+        let (a, b) = self.range_steps;
+        let dt = self.dt_s;
+        let shown = self.shown_step;
+        let markers = &self.markers;
+        let reviewing = review.is_some();
+        let mut action = None;
         let second_row = ui.horizontal(|ui| {
-            let reviewing = self.review.is_some();
             if reviewing {
-                let playing = self.review.as_ref().is_some_and(|r| r.playing);
+                let playing = review.as_ref().is_some_and(|r| r.playing);
                 let play = ui
                     .button(if playing { "pause" } else { "play" })
                     .on_hover_text("play the recorded run from the shown instant");
-                self.widgets.insert("timeline/play".into(), play.rect);
+                widgets.insert("timeline/play".into(), play.rect);
                 if play.clicked()
-                    && let Some(r) = &mut self.review
+                    && let Some(r) = review.as_deref_mut()
                 {
                     r.playing = !r.playing;
                 }
-                if let Some(r) = &mut self.review {
+                if let Some(r) = review {
                     egui::ComboBox::from_id_salt("timeline_speed")
                         .selected_text(format!("{}x", r.speed))
                         .width(56.0)
@@ -176,7 +250,7 @@ impl QmsApp {
             .max(MIN_BAR_WIDTH);
             let (rect, response) =
                 ui.allocate_exact_size(egui::vec2(width, 22.0), egui::Sense::click_and_drag());
-            self.widgets.insert("timeline/bar".into(), rect);
+            widgets.insert("timeline/bar".into(), rect);
             let x_of = |step: u64| {
                 let f = if b > a {
                     (step - a.min(step)) as f32 / (b - a) as f32
@@ -188,7 +262,7 @@ impl QmsApp {
             let painter = ui.painter_at(rect);
             painter.rect_filled(rect, 3.0, Color32::from_gray(222));
             let mid = rect.center().y;
-            for m in &markers {
+            for m in markers {
                 let step = (m.time_s / dt).round() as u64;
                 let x = x_of(step);
                 let color = match m.kind {
@@ -226,7 +300,7 @@ impl QmsApp {
             {
                 let step = step_at(p.x);
                 if step != shown || !reviewing {
-                    self.show_step(step);
+                    action = Some(TimelineAction::Show(step));
                 }
             }
             let response = response.on_hover_ui_at_pointer(|ui| {
@@ -246,58 +320,39 @@ impl QmsApp {
             });
             let _ = response;
             if !own_row {
-                self.after_bar(ui, &time_text, reviewing);
+                after_bar(ui, &time_text, reviewing, widgets, &mut action);
             }
             own_row.then_some(time_text)
         });
         if let Some(time_text) = second_row.inner {
-            let reviewing = self.review.is_some();
-            ui.horizontal(|ui| self.after_bar(ui, &time_text, reviewing));
+            ui.horizontal(|ui| after_bar(ui, &time_text, reviewing, widgets, &mut action));
         }
-        // On a narrow screen the summary and the share buttons are in the Share drawer.
-        if !self.layout.narrow {
-            ui.horizontal_wrapped(|ui| {
-                ui.label(RichText::new(self.timeline_summary()).small());
-                ui.separator();
-                self.share_row(ui);
-            });
-        }
+        action
     }
+}
 
-    /// What follows the bar: the time, and while reviewing "resume from here" and "back to
-    /// live" (their width: [`after_bar_width`]).
-    fn after_bar(&mut self, ui: &mut egui::Ui, time_text: &str, reviewing: bool) {
-        ui.label(time_text);
-        if reviewing {
-            let resume = ui.button(RESUME).on_hover_text(
-                "continue the live run from this instant (the recorded future is dropped)",
-            );
-            self.widgets.insert("timeline/resume".into(), resume.rect);
-            if resume.clicked() {
-                self.resume_here();
-            }
-            let back = ui.button(BACK_TO_LIVE);
-            self.widgets.insert("timeline/live".into(), back.rect);
-            if back.clicked() {
-                self.back_to_live();
-            }
+/// What follows the bar: the time, and while reviewing "resume from here" and "back to
+/// live" (their width: [`after_bar_width`]).
+fn after_bar(
+    ui: &mut egui::Ui,
+    time_text: &str,
+    reviewing: bool,
+    widgets: &mut Widgets,
+    action: &mut Option<TimelineAction>,
+) {
+    ui.label(time_text);
+    if reviewing {
+        let resume = ui.button(RESUME).on_hover_text(
+            "continue the live run from this instant (the recorded future is dropped)",
+        );
+        widgets.insert("timeline/resume".into(), resume.rect);
+        if resume.clicked() {
+            *action = Some(TimelineAction::Resume);
         }
-    }
-
-    /// What the timeline keeps, in a line.
-    pub(super) fn timeline_summary(&self) -> String {
-        let live = self.live();
-        let (a, b) = self.timeline.range_steps(live);
-        let dt = live.focused().sim.plant_dt_s;
-        let kept = self.timeline.bytes(live);
-        let per_minute = kept as f64 / ((b - a).max(1) as f64 * dt / 60.0);
-        format!(
-            "recorded {:.1} to {:.1} s: {} snapshots, {:.2} MB ({:.2} MB per simulated minute; a snapshot a second for 5 min, one per 10 s back to 30 min)",
-            a as f64 * dt,
-            b as f64 * dt,
-            self.timeline.snapshots(),
-            kept as f64 / 1e6,
-            per_minute / 1e6
-        )
+        let back = ui.button(BACK_TO_LIVE);
+        widgets.insert("timeline/live".into(), back.rect);
+        if back.clicked() {
+            *action = Some(TimelineAction::BackToLive);
+        }
     }
 }
