@@ -160,6 +160,21 @@ pub(super) fn window_width(ctx: &egui::Context, wanted: f32) -> f32 {
 }
 
 impl QmsApp {
+    /// The 3D view handed what it reads and changes.
+    fn view_3d(&mut self) -> view::View3d<'_> {
+        view::View3d {
+            session: &mut self.session,
+            view: &mut self.view,
+            drawn: &mut self.drawn,
+            widgets: &mut self.widgets,
+            has_renderer: self.has_renderer,
+            reviewing: self.review.is_some(),
+            touch_seen: self.layout.touch_seen,
+            touch_target: self.layout.touch_target,
+            narrow: self.layout.narrow,
+        }
+    }
+
     /// The panels of this frame, for the screen's width.
     pub(super) fn panels(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
@@ -271,7 +286,7 @@ impl QmsApp {
                     reviewing,
                 )
             });
-        egui::CentralPanel::default().show(ui, |ui| self.view_3d(ui));
+        egui::CentralPanel::default().show(ui, |ui| self.view_3d().ui(ui));
     }
 
     fn narrow_panels(&mut self, ui: &mut egui::Ui) {
@@ -281,7 +296,7 @@ impl QmsApp {
         // The view from edge to edge: no margin around it.
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).inner_margin(0.0))
-            .show(ui, |ui| self.view_3d(ui));
+            .show(ui, |ui| self.view_3d().ui(ui));
         if let (Some(drawer), Some(view)) = (self.layout.drawer, self.drawn.view_rect) {
             self.drawer_area(&ui.ctx().clone(), drawer, view);
         }

@@ -5,7 +5,7 @@
 //! overlays: the wind arrow at the vehicle and the push arrow from the grabbed point to the
 //! cursor.
 
-use super::QmsApp;
+use super::view::View3d;
 use crate::disturbance::{PushPoint, spring};
 use eframe::egui::{self, Color32, Stroke};
 use nalgebra::Vector3;
@@ -22,7 +22,7 @@ pub struct Grab {
     plane_point: Vector3<f64>,
 }
 
-impl QmsApp {
+impl View3d<'_> {
     /// Handle the Ctrl-drag push; returns whether the pointer is busy with it (so it does not
     /// orbit the camera too).
     pub(super) fn push_by_mouse(

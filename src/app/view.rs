@@ -55,10 +55,34 @@ pub struct Drawn {
     pub scene_instances: usize,
 }
 
-impl QmsApp {
+/// What the 3D view reads and changes for a frame: the session, the view's own state, where
+/// it draws things, the widget registry, and what it is told of the app (a renderer, a
+/// recorded instant shown, the layout's touch and narrow modes).
+pub(super) struct View3d<'a> {
+    /// The session shown (its target moved by dragging the marker, pushed by Ctrl-drag).
+    pub session: &'a mut Session,
+    /// The camera and what the pointer holds.
+    pub view: &'a mut ViewState,
+    /// Where things were drawn, written every frame.
+    pub drawn: &'a mut Drawn,
+    /// The widgets' rectangles for the tests.
+    pub widgets: &'a mut Widgets,
+    /// Whether a GPU renderer draws the scene (headless tests have none).
+    pub has_renderer: bool,
+    /// A recorded instant is shown: looked at, not changed.
+    pub reviewing: bool,
+    /// A touch screen was seen (a larger marker to grab, the touch hint).
+    pub touch_seen: bool,
+    /// The "move target" mode: any drag moves the target.
+    pub touch_target: bool,
+    /// A phone's layout (the touch hint).
+    pub narrow: bool,
+}
+
+impl View3d<'_> {
     /// Where vehicle `i` is drawn relative to where it flies (compare mode's lanes), m.
     pub(super) fn lane_m(&self, i: usize) -> [f64; 3] {
-        let o = scene::lane_offset_m(&self.session, &self.view.visuals, i);
+        let o = scene::lane_offset_m(self.session, &self.view.visuals, i);
         [o.x, o.y, o.z]
     }
 
@@ -93,7 +117,8 @@ impl QmsApp {
         points
     }
 
-    pub(super) fn view_3d(&mut self, ui: &mut egui::Ui) {
+    /// The view for a frame: input first, then the scene and its overlays.
+    pub(super) fn ui(&mut self, ui: &mut egui::Ui) {
         let (rect, response) =
             ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
         self.drawn.view_rect = Some(rect);
@@ -150,9 +175,9 @@ impl QmsApp {
                     .map(on_screen)
             })
             .collect();
-        compare::focus_by_click(&response, &mut self.session, &self.drawn.vehicle_screens);
+        compare::focus_by_click(&response, self.session, &self.drawn.vehicle_screens);
         // A recorded instant shown is looked at, not changed.
-        let reviewing = self.reviewing();
+        let reviewing = self.reviewing;
         let pushing = !reviewing && self.push_by_mouse(ui, &response, rect, size);
         // Start dragging the target when the press lands on its marker.
         // Hit-test where the button went down, not where the pointer is once the drag is
@@ -163,7 +188,7 @@ impl QmsApp {
         // Two fingers: pan (their common motion) and zoom (their spread, below); no orbit.
         let multi = ui.input(|i| i.multi_touch());
         // A finger is wider than a mouse pointer: a larger marker to hit.
-        let grab_radius = if self.layout.touch_seen { 32.0 } else { 18.0 };
+        let grab_radius = if self.touch_seen { 32.0 } else { 18.0 };
         if response.drag_started_by(egui::PointerButton::Primary)
             && !pushing
             && !reviewing
@@ -171,8 +196,7 @@ impl QmsApp {
             && let (Some(pos), Some(marker)) = (press, self.drawn.target_screen)
         {
             // In "move target" mode any drag in the view moves the target.
-            self.view.dragging_target =
-                self.layout.touch_target || pos.distance(marker) < grab_radius;
+            self.view.dragging_target = self.touch_target || pos.distance(marker) < grab_radius;
         }
         let shift = ui.input(|i| i.modifiers.shift);
         if let Some(touch) = multi {
@@ -223,7 +247,7 @@ impl QmsApp {
                 .zoom(f64::from(zoom) * (f64::from(scroll) * 0.002).exp());
         }
         let frame = build_scene(
-            &self.session,
+            self.session,
             &self.view.camera,
             size[0] / size[1],
             &self.view.visuals,
@@ -269,8 +293,8 @@ impl QmsApp {
             );
         }
         self.disturbance_overlays(&painter, rect, size);
-        compare::compare_legend(&painter, rect, &self.session, &self.drawn.vehicle_screens);
-        let hint = if self.layout.narrow || self.layout.touch_seen {
+        compare::compare_legend(&painter, rect, self.session, &self.drawn.vehicle_screens);
+        let hint = if self.narrow || self.touch_seen {
             "one finger: orbit   two: pan   pinch: zoom   ?: help"
         } else {
             "drag: orbit   right-drag: pan   wheel: zoom   drag the marker: move the target (Shift: vertical)   Ctrl+drag the vehicle: push   P: pick   L: place   Space: pause   ?: help"
