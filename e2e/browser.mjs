@@ -128,12 +128,17 @@ class Check {
     this.backend = backend;
     this.failures = [];
     this.measured = {};
+    this.t0 = Date.now();
+  }
+  // Each line with the seconds since this run began: where the run's time goes.
+  at() {
+    return `${((Date.now() - this.t0) / 1000).toFixed(0).padStart(3)} s`;
   }
   info(what) {
-    console.log(`  [${this.backend}] info ${what}`);
+    console.log(`  [${this.backend} ${this.at()}] info ${what}`);
   }
   that(ok, what) {
-    console.log(`  [${this.backend}] ${ok ? "ok  " : "FAIL"} ${what}`);
+    console.log(`  [${this.backend} ${this.at()}] ${ok ? "ok  " : "FAIL"} ${what}`);
     if (!ok) this.failures.push(what);
     return ok;
   }

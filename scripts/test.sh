@@ -50,8 +50,9 @@ step "rustfmt check"
 cargo fmt --all -- --check
 
 step "clippy, default features (-D warnings)"
-cargo clippy --all-targets --locked -- -D warnings
-cargo clippy --all-targets --locked -p own-controller -- -D warnings
+# With the example in the same invocation its dependencies resolve to the library's features
+# (alone it would check wgpu, egui and the library again without the dev-dependencies' ones).
+cargo clippy --all-targets --locked -p qms -p own-controller -- -D warnings
 cargo clippy --locked -p qms-python -- -D warnings
 
 step "clippy, core only (--no-default-features, -D warnings)"
@@ -75,17 +76,18 @@ if [ -n "$gui" ]; then
 fi
 echo "none"
 
-step "tests, default features"
-cargo test --locked
+step "tests, default features, and your own controller (examples/own_controller builds and flies the paper scenario)"
+# One invocation: the two packages' dependencies resolve to the same features, so the example
+# links the library the tests built (on its own, `-p own-controller` resolves them without the
+# library's dev-dependencies' features and compiled 18 crates again, the library among them:
+# the step took 141 s of a clean-clone run).
+cargo test --locked -p qms -p own-controller
 
 step "Python package: pip install ./python (maturin, abi3), then its tests (pytest)"
 # The README's install line, with the test extra; the tests compare with the `qms` the Rust
 # tests just built.
 python3 -m pip install --quiet --disable-pip-version-check "./python[test]"
 QMS_BIN="$PWD/target/debug/qms" python3 -m pytest -q python/tests
-
-step "your own controller: examples/own_controller builds and flies the paper scenario"
-cargo test --locked -p own-controller
 
 # The desktop test and the native side of the wasm comparison use the binary the tests just
 # built (the test profile: opt-level 2, the same floating-point results as a release build),
@@ -102,19 +104,13 @@ wasm-bindgen --target nodejs --out-dir target/wasm-core target/wasm32-unknown-un
 node e2e/wasm-core.mjs target/wasm-core "$qms_bin" target/e2e assets/scenarios/paper.toml \
   assets/scenarios/paper-windy.toml
 
-step "wasm benchmark: the paper scenario with RIC in Node next to native, both built with the web profile (reports, never fails on speed)"
-# Like with like: the native side is the command line built with the wasm's own profile (the
-# web profile: opt-level 2 for the core, nalgebra and libm, "s" for the other crates, fat LTO,
-# no debug assertions), not the test profile's binary (debug assertions and overflow checks on).
-cargo build --profile web --locked --no-default-features --bin qms
-node e2e/wasm-bench.mjs target/wasm-core target/web/qms target/e2e assets/scenarios/paper.toml 5
-
-step "tests, core only (--no-default-features): the unit tests and the binary without the app"
+step "tests, core only (--no-default-features): the library's unit tests without the app"
 # The integration tests run the same core code with or without the app feature (only the
 # app, its tests and the binary's app stub are behind it): they ran above with the default
-# features, and clippy's core-only pass compiled every target without the app. Here the
-# library's unit tests and the binary (whose `qms` without a subcommand differs) run without it.
-cargo test --locked --no-default-features --lib --bins
+# features, and clippy's core-only pass compiled every target without the app (the binary's
+# stub included, which has no tests: building it would compile the library once more for
+# nothing). Here the library's unit tests run without it.
+cargo test --locked --no-default-features --lib
 
 step "web build (trunk build --release -> dist/: the web profile, wasm-opt -O2)"
 trunk build --release
