@@ -220,7 +220,8 @@ impl IdentificationPanel {
 }
 
 /// What the window reads and acts on besides its own state: the session (the plant's rotors,
-/// the mixer), the widget registry, and whether the screen is narrow.
+/// the mixer), the widget registry, whether the screen is narrow and whether a recorded
+/// instant is shown.
 pub(super) struct Cx<'a> {
     /// The session whose plant the stand copies and whose mixer "apply" sets.
     pub session: &'a mut crate::interactive::Session,

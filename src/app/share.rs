@@ -161,16 +161,18 @@ impl QmsApp {
         }
     }
 
-    /// The share row: its buttons, the pictures' and the last link; what was asked for done.
+    /// The share row: its buttons (what they ask for done at once), the pictures' and the
+    /// last link.
     pub(super) fn share_row(&mut self, ui: &mut egui::Ui) {
-        let action = share_buttons(ui, &mut self.widgets);
+        // Carried out before the rest of the row is drawn, so a link copied shows in the
+        // same frame, as when the buttons acted on the app directly.
+        if let Some(action) = share_buttons(ui, &mut self.widgets) {
+            self.share_action(ui.ctx(), action);
+        }
         ui.separator();
         self.pictures
             .buttons(ui, &mut self.session, &mut self.widgets);
         last_link_field(ui, &self.share);
-        if let Some(action) = action {
-            self.share_action(ui.ctx(), action);
-        }
     }
 
     /// Carry out what the share row's buttons asked for.
