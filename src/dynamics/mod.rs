@@ -116,6 +116,8 @@ pub struct Multibody {
     pub geometry: ArmGeometry,
     /// Quadrotor plus link 0, body coordinates.
     base_inertia: Inertia,
+    /// The same by its non-zero entries.
+    base_body: BaseBody,
     /// Link 1 in its joint frame (x along the link).
     link1_inertia: Inertia,
     /// Link 2 (without payload) in its joint frame.
@@ -133,6 +135,39 @@ pub struct Multibody {
     tree2_origin: Vec3,
     /// g, m/s^2.
     gravity_m_s2: f64,
+}
+
+/// The base (the quadrotor with link 0) by the entries of its inertia about the body origin
+/// that are not zero: its principal axes are the body's and its centre of mass is on the z
+/// axis (link 0 hangs along -z), so `h = (0, 0, hz)` and `ibar` is diagonal.
+#[derive(Clone, Copy, Debug)]
+struct BaseBody {
+    m: f64,
+    hz: f64,
+    ixx: f64,
+    iyy: f64,
+    izz: f64,
+}
+
+impl BaseBody {
+    fn new(i: &Inertia) -> Self {
+        let b = &i.ibar;
+        debug_assert!(
+            i.h.x == 0.0
+                && i.h.y == 0.0
+                && b[(0, 1)] == 0.0
+                && b[(0, 2)] == 0.0
+                && b[(1, 2)] == 0.0,
+            "the base's centre of mass is on the body's z axis and its axes are principal"
+        );
+        Self {
+            m: i.m,
+            hz: i.h.z,
+            ixx: b[(0, 0)],
+            iyy: b[(1, 1)],
+            izz: b[(2, 2)],
+        }
+    }
 }
 
 /// The composite-rigid-body terms of `M_u`, kept in block form
@@ -338,9 +373,11 @@ impl Multibody {
             )),
         );
         let link0 = rod_along(a.link0_mass_kg, -Vec3::z(), a.link0_length_m);
+        let base_inertia = quad + link0;
         Self {
             geometry: ArmGeometry::from(a),
-            base_inertia: quad + link0,
+            base_inertia,
+            base_body: BaseBody::new(&base_inertia),
             link1_inertia: rod_along(a.link1_mass_kg, Vec3::x(), a.link1_length_m),
             link2_inertia: rod_along(a.link2_mass_kg, Vec3::x(), a.link2_length_m),
             link1_rod: Rod::uniform(a.link1_mass_kg, a.link1_length_m),

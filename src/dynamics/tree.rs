@@ -131,28 +131,6 @@ pub(super) struct Joint1 {
 }
 
 impl Joint1 {
-    /// `v + S1 rate`.
-    #[inline(always)]
-    pub fn add_to(&self, mut v: Motion, rate: f64) -> Motion {
-        v.ang.x += rate;
-        v.lin.y -= self.l0 * rate;
-        v
-    }
-
-    /// `v x S1 rate` = `((0, w_z, -w_y); (l0 w_z, v_z, -l0 w_x - v_y)) rate`.
-    #[inline(always)]
-    pub fn cross(&self, v: &Motion, rate: f64) -> Motion {
-        let (w, l) = (&v.ang, &v.lin);
-        Motion {
-            ang: Vec3::new(0.0, w.z * rate, -(w.y * rate)),
-            lin: Vec3::new(
-                self.l0 * w.z * rate,
-                l.z * rate,
-                -(self.l0 * w.x + l.y) * rate,
-            ),
-        }
-    }
-
     /// `S1 . f`.
     #[inline(always)]
     pub fn dot(&self, f: &Force) -> f64 {
@@ -184,30 +162,6 @@ pub(super) struct Joint2 {
 }
 
 impl Joint2 {
-    /// `v + S2 rate`.
-    #[inline(always)]
-    pub fn add_to(&self, mut v: Motion, rate: f64) -> Motion {
-        v.ang.y += self.zy * rate;
-        v.ang.z += self.zz * rate;
-        v.lin.x += self.sigma * rate;
-        v
-    }
-
-    /// `v x S2 rate`: `(w x z2; w x (sigma, 0, 0) + v x z2) rate`.
-    #[inline(always)]
-    pub fn cross(&self, v: &Motion, rate: f64) -> Motion {
-        let (w, l) = (&v.ang, &v.lin);
-        let (zy, zz, sigma) = (self.zy, self.zz, self.sigma);
-        Motion {
-            ang: Vec3::new(w.y * zz - w.z * zy, -(w.x * zz), w.x * zy) * rate,
-            lin: Vec3::new(
-                l.y * zz - l.z * zy,
-                w.z * sigma - l.x * zz,
-                l.x * zy - w.y * sigma,
-            ) * rate,
-        }
-    }
-
     /// `S2 . f`.
     #[inline(always)]
     pub fn dot(&self, f: &Force) -> f64 {
@@ -241,6 +195,16 @@ pub(super) struct Placement {
     pub i1: Inertia,
     /// Link 2's with the payload.
     pub i2: Inertia,
+    /// Link 1's axis `d1 = (0, -c1, -s1)`.
+    pub d1: Vec3,
+    /// Joint 2's axis `z2 = (0, -s1, c1)`.
+    pub z2: Vec3,
+    /// Link 2's axis `d2 = s2 e_x + c2 d1`.
+    pub d2: Vec3,
+    /// Link 1 as a rod.
+    pub rod1: Rod,
+    /// Link 2 with the payload at its tip.
+    pub rod2: Rod,
 }
 
 impl Multibody {
@@ -253,6 +217,7 @@ impl Multibody {
         let (s2, c2) = math::sin_cos(theta[1]);
         let p2 = Vec3::new(0.0, -l1 * c1, -l0 - l1 * s1);
         let d2 = Vec3::new(s2, -c1 * c2, -s1 * c2);
+        let rod2 = self.link2_rod.with_tip_mass(payload_kg, l2);
         Placement {
             s1: Joint1 { l0 },
             s2: Joint2 {
@@ -261,10 +226,12 @@ impl Multibody {
                 sigma: -(l1 + l0 * s1),
             },
             i1: self.link1_rod.inertia_in_yz_plane(-l0, -c1, -s1),
-            i2: self
-                .link2_rod
-                .with_tip_mass(payload_kg, l2)
-                .inertia(&p2, &d2),
+            i2: rod2.inertia(&p2, &d2),
+            d1: Vec3::new(0.0, -c1, -s1),
+            z2: Vec3::new(0.0, -s1, c1),
+            d2,
+            rod1: self.link1_rod,
+            rod2,
         }
     }
 
@@ -285,40 +252,61 @@ impl Multibody {
         }
     }
 
-    /// `C_u` (Coriolis, centrifugal and gravity) in {B} by the recursive Newton-Euler
-    /// algorithm with zero accelerations and the base accelerating at `-g`; `v0` the body's
-    /// spatial velocity in {B}.
+    /// The velocity-product part of `C_u` (Coriolis and centrifugal, no gravity) in {B}:
+    /// Newton-Euler on the rods' points, with every acceleration zero but those the velocities
+    /// make. `v0` is the body's spatial velocity in {B}.
+    ///
+    /// A point `x` of the base moves with `a_O + omega x (omega x x)`, `a_O = omega x v` the
+    /// body origin's acceleration. A rod's points `p + s d` move with `a_p + s k`, `a_p` its
+    /// start's acceleration and `k` the second derivative of its axis `d` (`k = alpha x d +
+    /// w x (w x d)` for a rod turning at `w` with angular acceleration `alpha`). Its inertial
+    /// force is `F = m a_p + mu k` and its moment about its start `L = d x (mu a_p + j k)`.
+    /// The base's: `F0 = m0 a_O + omega x (omega x h0)` and
+    /// `N0 = h0 x a_O + omega x (ibar0 omega)`. Summed into the body's rows (the moments about
+    /// the body origin), and about each joint's axis for its row.
     #[inline(always)]
-    pub(super) fn bias_body(
+    pub(super) fn velocity_bias_body(
         &self,
-        world_from_body: &Mat3,
         p: &Placement,
         v0: &Motion,
         dtheta: [f64; 2],
     ) -> [f64; 8] {
-        let r = world_from_body;
-        // R^T (0, 0, g): the body's bottom row.
-        let a0 = Vec3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)]) * self.gravity_m_s2;
-        let v1 = p.s1.add_to(*v0, dtheta[0]);
-        let v2 = p.s2.add_to(v1, dtheta[1]);
-        let a1 = p.s1.cross(&v1, dtheta[0]).plus_linear(&a0);
-        let a2 = a1 + p.s2.cross(&v2, dtheta[1]);
-        let f0 =
-            self.base_inertia.mul_linear(&a0) + v0.cross_force(&self.base_inertia.mul_motion(v0));
-        let f1 = p.i1.mul_motion(&a1) + v1.cross_force(&p.i1.mul_motion(&v1));
-        let f2 = p.i2.mul_motion(&a2) + v2.cross_force(&p.i2.mul_motion(&v2));
-        let f1 = f1 + f2;
-        let f0 = f0 + f1;
-        [
-            f0.lin.x,
-            f0.lin.y,
-            f0.lin.z,
-            f0.ang.x,
-            f0.ang.y,
-            f0.ang.z,
-            p.s1.dot(&f1),
-            p.s2.dot(&f2),
-        ]
+        let (w, v) = (&v0.ang, &v0.lin);
+        let b = &self.base_body;
+        let (l0, l1) = (self.geometry.l0_m, self.geometry.l1_m);
+        let a_o = w.cross(v);
+        // The base, its centre of mass on the z axis: h0 = (0, 0, hz).
+        let w_x_h0 = Vec3::new(w.y * b.hz, -(w.x * b.hz), 0.0);
+        let f0 = a_o * b.m + w.cross(&w_x_h0);
+        let i0_w = Vec3::new(b.ixx * w.x, b.iyy * w.y, b.izz * w.z);
+        let n0 = Vec3::new(-(b.hz * a_o.y), b.hz * a_o.x, 0.0) + w.cross(&i0_w);
+        // Joint 1 at p1 = (0, 0, -l0), fixed in the base: omega x p1 = l0 (-w_y, w_x, 0).
+        let w_x_p1 = Vec3::new(-(l0 * w.y), l0 * w.x, 0.0);
+        let a_p1 = a_o + w.cross(&w_x_p1);
+        // Link 1 turns at w1 = omega + dtheta1 e_x; alpha1 = omega x (dtheta1 e_x).
+        let d1 = &p.d1;
+        let w1 = Vec3::new(w.x + dtheta[0], w.y, w.z);
+        let alpha1 = Vec3::new(0.0, w.z * dtheta[0], -(w.y * dtheta[0]));
+        let k1 = alpha1.cross(d1) + w1.cross(&w1.cross(d1));
+        let f1 = a_p1 * p.rod1.m + k1 * p.rod1.mu;
+        let l1_moment = d1.cross(&(a_p1 * p.rod1.mu + k1 * p.rod1.j));
+        // Joint 2 at p2 = p1 + l1 d1, about z2 (turning with link 1); link 2 turns at
+        // w2 = w1 + dtheta2 z2 with alpha2 = alpha1 + w1 x (dtheta2 z2).
+        let a_p2 = a_p1 + k1 * l1;
+        let z2_rate = p.z2 * dtheta[1];
+        let w2 = w1 + z2_rate;
+        let alpha2 = alpha1 + w1.cross(&z2_rate);
+        let d2 = &p.d2;
+        let k2 = alpha2.cross(d2) + w2.cross(&w2.cross(d2));
+        let f2 = a_p2 * p.rod2.m + k2 * p.rod2.mu;
+        let l2_moment = d2.cross(&(a_p2 * p.rod2.mu + k2 * p.rod2.j));
+        // The arm's moment about joint 1 (link 2's force acts at p2 = p1 + l1 d1).
+        let t = l1_moment + l2_moment + d1.cross(&f2) * l1;
+        let f_arm = f1 + f2;
+        let f = f0 + f_arm;
+        // p1 x F = l0 (F_y, -F_x, 0).
+        let n = n0 + Vec3::new(l0 * f_arm.y, -(l0 * f_arm.x), 0.0) + t;
+        [f.x, f.y, f.z, n.x, n.y, n.z, t.x, p.z2.dot(&l2_moment)]
     }
 
     /// `M_u du = (w; tau) - C_u` in {B}: the accelerations in `u` order from the body's
@@ -337,7 +325,7 @@ impl Multibody {
     ) -> Option<[f64; 8]> {
         let p = self.placement(theta, payload_kg);
         let m = self.crba_body(&p);
-        let c = self.bias_body(world_from_body, &p, v0, dtheta);
+        let c = self.velocity_bias_body(&p, v0, dtheta);
         let w = body_wrench(v0, world_from_body);
         let rhs = [
             w.lin.x - c[0],
@@ -349,6 +337,15 @@ impl Multibody {
             joint_torques_nm[0] - c[6],
             joint_torques_nm[1] - c[7],
         ];
-        m.solve(&rhs)
+        let mut du = m.solve(&rhs)?;
+        // Gravity is the base accelerating at -g: `C_u`'s gravity part is `M_u (a_g; 0; 0)`
+        // with `a_g = R^T (0, 0, g)` (the rotation's bottom row), so it comes off the
+        // body's linear acceleration after the solve.
+        let r = world_from_body;
+        let g = self.gravity_m_s2;
+        du[0] -= r[(2, 0)] * g;
+        du[1] -= r[(2, 1)] * g;
+        du[2] -= r[(2, 2)] * g;
+        Some(du)
     }
 }
