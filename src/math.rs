@@ -25,6 +25,45 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
 
+/// The sine and cosine of angles near one whose sine and cosine are known: a plant step's four
+/// RK4 stages evaluate the dynamics at angles within a step's motion of the step's start, so
+/// the sines and cosines come from the start's by the angle-addition formulas,
+/// `sin(x0 + d) = sin(x0) cos(d) + cos(x0) sin(d)`, with `sin(d)` and `cos(d)` by their
+/// Taylor series (to `d^7` and `d^6`: the first terms left out are below 3e-17 for
+/// `|d| <= 1/32`). Pure `+ - *`, so every target computes the same bits; within 2 ulp of
+/// `libm`. Farther than 1/32 rad from the start it is [`sin_cos`] itself.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SinCosNear {
+    x0: f64,
+    s0: f64,
+    c0: f64,
+}
+
+impl SinCosNear {
+    /// How far from the start the series serve, rad.
+    pub const REACH_RAD: f64 = 0.03125;
+
+    /// The start `x0` (its sine and cosine by [`sin_cos`]).
+    #[inline]
+    pub fn new(x0: f64) -> Self {
+        let (s0, c0) = sin_cos(x0);
+        Self { x0, s0, c0 }
+    }
+
+    /// `(sin(x), cos(x))`.
+    #[inline(always)]
+    pub fn at(&self, x: f64) -> (f64, f64) {
+        let d = x - self.x0;
+        if !(d.abs() <= Self::REACH_RAD) {
+            return sin_cos(x);
+        }
+        let d2 = d * d;
+        let cd = 1.0 + d2 * (-1.0 / 2.0 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0)));
+        let sd = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5_040.0))));
+        (self.s0 * cd + self.c0 * sd, self.c0 * cd - self.s0 * sd)
+    }
+}
+
 /// `tan(x)`.
 #[inline]
 pub fn tan(x: f64) -> f64 {
@@ -131,6 +170,35 @@ pub fn expm<const N: usize>(a: &[[f64; N]; N]) -> [[f64; N]; N] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sines_near_a_start_agree_with_libm_to_two_ulp() {
+        // Starts over many turns, offsets across the series' reach and past it.
+        let mut worst = 0.0f64;
+        for i in 0..2_000 {
+            let x0 = -300.0 + 0.3001 * f64::from(i);
+            let near = SinCosNear::new(x0);
+            assert_eq!(near.at(x0), sin_cos(x0), "exact at the start");
+            for k in -40..=40 {
+                let d =
+                    SinCosNear::REACH_RAD * f64::from(k) / 40.0 * (1.0 + 1e-3 * f64::from(i % 7));
+                let x = x0 + d;
+                let (s, c) = near.at(x);
+                let (ls, lc) = sin_cos(x);
+                if d.abs() > SinCosNear::REACH_RAD {
+                    assert_eq!((s, c), (ls, lc), "beyond the reach it is libm's");
+                    continue;
+                }
+                // In units of the last place of a number of magnitude 1 (2^-52).
+                let ulp = f64::EPSILON;
+                worst = worst.max((s - ls).abs() / ulp).max((c - lc).abs() / ulp);
+            }
+        }
+        assert!(worst <= 2.0, "worst difference {worst} ulp");
+        assert!(worst > 0.0, "the series are not libm's own bits");
+        let (s, c) = SinCosNear::new(1.0).at(f64::NAN);
+        assert!(s.is_nan() && c.is_nan(), "NaN in, NaN out");
+    }
 
     #[test]
     fn expm_of_a_rotation_generator_and_against_nalgebra() {

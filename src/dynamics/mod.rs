@@ -25,6 +25,7 @@ pub use links::Frame0InBody;
 
 use crate::frames::{EULER_SINGULARITY_COS, EulerTrig, Mat3, Vec3, rot_x};
 use crate::kinematics::{ArmGeometry, Q, idx};
+use crate::math;
 use crate::params::Params;
 use crate::spatial::{Force, Inertia, Motion};
 use nalgebra::{SMatrix, SVector};
@@ -51,6 +52,62 @@ impl GeneralizedInputs {
         Self {
             body_wrench: Force::zero(),
             joint_torques_nm: [0.0; 2],
+        }
+    }
+}
+
+/// The sines and cosines of a state's five angles: the Euler angles and the two joints'.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AngleTrig {
+    /// Of `phi`, `theta`, `psi`.
+    pub euler: EulerTrig,
+    /// `(sin, cos)` of `theta1` and `theta2`.
+    pub joints: [(f64, f64); 2],
+}
+
+impl AngleTrig {
+    /// Of `q`'s angles.
+    #[inline]
+    pub fn of(q: &Q) -> Self {
+        Self {
+            euler: EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]),
+            joints: [math::sin_cos(q[idx::THETA1]), math::sin_cos(q[idx::THETA2])],
+        }
+    }
+}
+
+/// [`AngleTrig`] of states near one state (a plant step's RK4 stages near the step's start),
+/// by [`math::SinCosNear`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AngleTrigNear([math::SinCosNear; 5]);
+
+impl AngleTrigNear {
+    /// Near `q`.
+    #[inline]
+    pub fn new(q: &Q) -> Self {
+        Self(
+            [idx::PHI, idx::THETA, idx::PSI, idx::THETA1, idx::THETA2]
+                .map(|i| math::SinCosNear::new(q[i])),
+        )
+    }
+
+    /// Of `q`'s angles.
+    #[inline(always)]
+    pub fn at(&self, q: &Q) -> AngleTrig {
+        let [phi, theta, psi, t1, t2] = &self.0;
+        let (sf, cf) = phi.at(q[idx::PHI]);
+        let (st, ct) = theta.at(q[idx::THETA]);
+        let (sp, cp) = psi.at(q[idx::PSI]);
+        AngleTrig {
+            euler: EulerTrig {
+                sf,
+                cf,
+                st,
+                ct,
+                sp,
+                cp,
+            },
+            joints: [t1.at(q[idx::THETA1]), t2.at(q[idx::THETA2])],
         }
     }
 }
@@ -454,22 +511,44 @@ impl Multibody {
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {
-        let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
-        if trig.ct.abs() < EULER_SINGULARITY_COS {
+        self.forward_dynamics_trig(
+            q,
+            dq,
+            &AngleTrig::of(q),
+            body_wrench,
+            joint_torques_nm,
+            payload_kg,
+        )
+    }
+
+    /// [`Multibody::forward_dynamics_with_motion`] with the sines and cosines of `q`'s angles
+    /// given (a plant step computes them near the step's start: [`AngleTrigNear`]).
+    #[inline]
+    pub fn forward_dynamics_trig(
+        &self,
+        q: &Q,
+        dq: &Q,
+        trig: &AngleTrig,
+        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        joint_torques_nm: [f64; 2],
+        payload_kg: f64,
+    ) -> Result<Q, DynamicsError> {
+        let euler = &trig.euler;
+        if euler.ct.abs() < EULER_SINGULARITY_COS {
             return Err(DynamicsError::EulerSingularity {
                 theta_rad: q[idx::THETA],
             });
         }
-        let r = trig.world_from_body();
+        let r = euler.world_from_body();
         let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
         let v0 = Motion {
-            ang: trig.body_rate(&deta),
+            ang: euler.body_rate(&deta),
             lin: r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z])),
         };
         let du = self
             .solve_body(
                 &r,
-                [q[idx::THETA1], q[idx::THETA2]],
+                trig.joints,
                 &v0,
                 [dq[idx::THETA1], dq[idx::THETA2]],
                 body_wrench,
@@ -480,7 +559,7 @@ impl Multibody {
         let dv = Vec3::new(du[0], du[1], du[2]);
         let domega = Vec3::new(du[3], du[4], du[5]);
         let dd_pos = r * (dv + v0.ang.cross(&v0.lin));
-        let dd_eta = trig.euler_acceleration(&deta, &domega);
+        let dd_eta = euler.euler_acceleration(&deta, &domega);
         Ok([
             dd_pos.x, dd_pos.y, dd_pos.z, dd_eta.x, dd_eta.y, dd_eta.z, du[6], du[7],
         ])
@@ -507,7 +586,7 @@ impl Multibody {
         };
         self.solve_body(
             world_from_body,
-            theta,
+            theta.map(math::sin_cos),
             &v0,
             [u[6], u[7]],
             body_wrench,

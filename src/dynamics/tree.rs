@@ -210,11 +210,15 @@ pub(super) struct Placement {
 impl Multibody {
     /// The joint axes and the links' inertias in {B} at joint angles `theta`, with
     /// `payload_kg` at the gripper.
-    #[inline(always)]
     pub(super) fn placement(&self, theta: [f64; 2], payload_kg: f64) -> Placement {
+        self.placement_trig(theta.map(math::sin_cos), payload_kg)
+    }
+
+    /// [`Multibody::placement`] from the joint angles' `(sin, cos)`.
+    #[inline(always)]
+    pub(super) fn placement_trig(&self, joints: [(f64, f64); 2], payload_kg: f64) -> Placement {
         let (l0, l1, l2) = (self.geometry.l0_m, self.geometry.l1_m, self.geometry.l2_m);
-        let (s1, c1) = math::sin_cos(theta[0]);
-        let (s2, c2) = math::sin_cos(theta[1]);
+        let [(s1, c1), (s2, c2)] = joints;
         let p2 = Vec3::new(0.0, -l1 * c1, -l0 - l1 * s1);
         let d2 = Vec3::new(s2, -c1 * c2, -s1 * c2);
         let rod2 = self.link2_rod.with_tip_mass(payload_kg, l2);
@@ -310,20 +314,20 @@ impl Multibody {
     }
 
     /// `M_u du = (w; tau) - C_u` in {B}: the accelerations in `u` order from the body's
-    /// rotation, the joint angles and `v0 = (omega_B; v_B)`, `dtheta`.
+    /// rotation, the joint angles' `(sin, cos)` and `v0 = (omega_B; v_B)`, `dtheta`.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub(super) fn solve_body(
         &self,
         world_from_body: &Mat3,
-        theta: [f64; 2],
+        joints: [(f64, f64); 2],
         v0: &Motion,
         dtheta: [f64; 2],
         body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Option<[f64; 8]> {
-        let p = self.placement(theta, payload_kg);
+        let p = self.placement_trig(joints, payload_kg);
         let m = self.crba_body(&p);
         let c = self.velocity_bias_body(&p, v0, dtheta);
         let w = body_wrench(v0, world_from_body);

@@ -10,7 +10,7 @@ pub mod drag;
 
 pub use drag::DragModel;
 
-use crate::dynamics::{DynamicsError, Multibody};
+use crate::dynamics::{AngleTrig, AngleTrigNear, DynamicsError, Multibody};
 use crate::frames::{Mat3, Pose, Vec3};
 use crate::input::InputError;
 use crate::integrator::rk4_step;
@@ -340,6 +340,7 @@ impl Plant {
         self.accelerations_held(
             q,
             dq,
+            &AngleTrig::of(q),
             (rotor_speeds_rad_s, &rotors),
             joint_torques_nm,
             payload_kg,
@@ -347,23 +348,27 @@ impl Plant {
         )
     }
 
-    /// [`Plant::accelerations_in`] with the rotors' speeds and their
-    /// [`RotorModel::held`] thrust and moments (computed once for a step's four stages).
+    /// [`Plant::accelerations_in`] with the sines and cosines of `q`'s angles and the rotors'
+    /// speeds and their [`RotorModel::held`] thrust and moments (computed once for a step's
+    /// four stages).
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn accelerations_held(
         &self,
         q: &Q,
         dq: &Q,
+        trig: &AngleTrig,
         (rotor_speeds_rad_s, rotors): (&[f64; 4], &HeldRotors),
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
         air: &Air,
     ) -> Result<Q, DynamicsError> {
         if self.drag.is_none() && air.is_calm() {
-            return self.multibody.forward_dynamics_with(
+            return self.multibody.forward_dynamics_trig(
                 q,
                 dq,
-                |omega_b| rotors.body_wrench(omega_b),
+                trig,
+                |v, _| rotors.body_wrench(&v.ang),
                 joint_torques_nm,
                 payload_kg,
             );
@@ -371,17 +376,17 @@ impl Plant {
         let (joint_torques, ee_wrench) = if air.push_ee_force_world_n == [0.0; 3] {
             ([0.0; 2], None)
         } else {
-            let r =
-                crate::frames::world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+            let r = trig.euler.world_from_body();
             self.ee_push(&r, [q[idx::THETA1], q[idx::THETA2]], air)
         };
         let joint_torques = [
             joint_torques_nm[0] + joint_torques[0],
             joint_torques_nm[1] + joint_torques[1],
         ];
-        self.multibody.forward_dynamics_with_motion(
+        self.multibody.forward_dynamics_trig(
             q,
             dq,
+            trig,
             |v, world_from_body| {
                 self.wrench_in(
                     (rotor_speeds_rad_s, rotors),
@@ -609,6 +614,8 @@ impl Plant {
         }
         let payload = state.payload_kg;
         let cmd = input.rotor_speed_commands_rad_s;
+        // The stages' angles are within a step's motion of its start's.
+        let near = AngleTrigNear::new(&state.q);
         let result = match &self.lag {
             // The rotors at their commands: a state of q and dq only (the rotor speeds'
             // derivative would be zero: the same numbers, four fewer per stage).
@@ -623,6 +630,7 @@ impl Plant {
                     let ddq = self.accelerations_held(
                         q,
                         dq,
+                        &near.at(q),
                         (&cmd, &rotors),
                         input.joint_torques_nm,
                         payload,
@@ -649,8 +657,16 @@ impl Plant {
                     let q: &Q = s[..8].try_into().expect("8 coordinates");
                     let dq: &Q = s[8..16].try_into().expect("8 rates");
                     let w: [f64; 4] = s[16..].try_into().expect("4 rotor speeds");
-                    let ddq =
-                        self.accelerations_in(q, dq, &w, input.joint_torques_nm, payload, air)?;
+                    let rotors = self.rotors.held(&w, &air.rotor_effectiveness);
+                    let ddq = self.accelerations_held(
+                        q,
+                        dq,
+                        &near.at(q),
+                        (&w, &rotors),
+                        input.joint_torques_nm,
+                        payload,
+                        air,
+                    )?;
                     let mut d = [0.0; 20];
                     d[..8].copy_from_slice(dq);
                     d[8..16].copy_from_slice(&ddq);
