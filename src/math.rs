@@ -54,6 +54,10 @@ impl SinCosNear {
     #[inline(always)]
     pub fn at(&self, x: f64) -> (f64, f64) {
         let d = x - self.x0;
+        if d == 0.0 {
+            // The start itself (a step's first stage).
+            return (self.s0, self.c0);
+        }
         if !(d.abs() <= Self::REACH_RAD) {
             return sin_cos(x);
         }

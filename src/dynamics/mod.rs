@@ -345,7 +345,7 @@ impl RigidSolve {
 impl Crba {
     /// `M_u x = r` by the Schur complement of the 2x2 joint block; `None` unless `M_u` is
     /// positive definite. `r` and `x` in `u` order (lin, ang, joint 1, joint 2).
-    #[inline]
+    #[inline(always)]
     fn solve(&self, r: &[f64; 8]) -> Option<[f64; 8]> {
         let a = RigidSolve::new(&self.ic0)?;
         let r_lin = Vec3::new(r[0], r[1], r[2]);
