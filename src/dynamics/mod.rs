@@ -8,11 +8,12 @@
 //!   and the angular velocity both in body coordinates, related to `dq` by
 //!   `u = S(q) dq`, `S = blockdiag(R^T, Jv, I_2)`.
 //! - `M_u(q) du/dt + C_u(q, u) = tau_u` with `M_u` from the composite-rigid-body algorithm and
-//!   `C_u` (Coriolis, centrifugal and gravity) from the recursive Newton-Euler algorithm with
-//!   gravity entered as a fictitious base acceleration, both with every quantity in the body's
-//!   coordinates ([`tree`]; [`links`] has the same recursions link frame by link frame, for the
-//!   bodies' poses and as the tests' reference); solved for `du/dt` through the Schur
-//!   complement of the 2 x 2 joint block (`M_u` is positive definite).
+//!   `C_u`'s Coriolis and centrifugal part from Newton-Euler on the links' points, both with
+//!   every quantity in the body's coordinates ([`tree`]; [`links`] has the spatial recursions
+//!   link frame by link frame, for the bodies' poses and as the tests' reference); solved for
+//!   `du/dt` through the Schur complement of the 2 x 2 joint block (`M_u` is positive definite).
+//!   Gravity is the base accelerating at `-g`, `C_u`'s gravity part `M_u (a_g; 0; 0)`: it comes
+//!   off the body's linear acceleration after the solve.
 //! - Back to `q`: `ddX = R (dv_B + omega_B x v_B)` and
 //!   `d2(eta2) = Jv^-1 (domega_B - dJv d(eta2))`.
 //!

@@ -16,11 +16,12 @@
 //!   about `z2 = (0, -s1, c1)`: `S2 = (z2; p2 x z2) = (z2; (-(l1 + l0 s1), 0, 0))`;
 //! - link 2 (and the payload at its tip) points along `d2 = s2 e_x + c2 d1`.
 //!
-//! Velocities `v1 = v0 + S1 dtheta1`, `v2 = v1 + S2 dtheta2`; velocity-product accelerations
-//! `v_i x S_i dtheta_i`; the base accelerating at `-g` in place of gravity (Featherstone,
-//! "Rigid Body Dynamics Algorithms", sections 5.3 and 6.2, written in one frame). The
-//! equations are those of [`super::links`] expressed in other coordinates: the two agree to
-//! rounding (`tests::the_body_frame_dynamics_equal_the_link_frame_ones`).
+//! The mass matrix's blocks are the composite-rigid-body algorithm's (Featherstone, "Rigid Body
+//! Dynamics Algorithms", section 6.2, written in one frame). The velocity-product forces are
+//! Newton-Euler on the rods' points ([`Multibody::velocity_bias_body`]) and gravity comes off the
+//! body's acceleration after the solve. The equations are those of [`super::links`] expressed
+//! in other coordinates: the two agree to rounding
+//! (`tests::the_body_frame_dynamics_equal_the_link_frame_ones_in_the_euler_chart`, `_on_so3`).
 
 use super::{Crba, Multibody};
 use crate::frames::{Mat3, Vec3};
