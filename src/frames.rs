@@ -100,9 +100,16 @@ impl EulerTrig {
     /// The sines and cosines of (phi, theta, psi).
     #[inline]
     pub fn new(phi_rad: f64, theta_rad: f64, psi_rad: f64) -> Self {
-        let (sf, cf) = math::sin_cos(phi_rad);
-        let (st, ct) = math::sin_cos(theta_rad);
-        let (sp, cp) = math::sin_cos(psi_rad);
+        Self::from_sin_cos([
+            math::sin_cos(phi_rad),
+            math::sin_cos(theta_rad),
+            math::sin_cos(psi_rad),
+        ])
+    }
+
+    /// From the `(sin, cos)` of phi, theta and psi.
+    #[inline(always)]
+    pub fn from_sin_cos([(sf, cf), (st, ct), (sp, cp)]: [(f64, f64); 3]) -> Self {
         Self {
             sf,
             cf,

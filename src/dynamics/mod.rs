@@ -96,18 +96,12 @@ impl AngleTrigNear {
     #[inline(always)]
     pub fn at(&self, q: &Q) -> AngleTrig {
         let [phi, theta, psi, t1, t2] = &self.0;
-        let (sf, cf) = phi.at(q[idx::PHI]);
-        let (st, ct) = theta.at(q[idx::THETA]);
-        let (sp, cp) = psi.at(q[idx::PSI]);
         AngleTrig {
-            euler: EulerTrig {
-                sf,
-                cf,
-                st,
-                ct,
-                sp,
-                cp,
-            },
+            euler: EulerTrig::from_sin_cos([
+                phi.at(q[idx::PHI]),
+                theta.at(q[idx::THETA]),
+                psi.at(q[idx::PSI]),
+            ]),
             joints: [t1.at(q[idx::THETA1]), t2.at(q[idx::THETA2])],
         }
     }
