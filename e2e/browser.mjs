@@ -188,6 +188,17 @@ async function runBackend(backend, port) {
       await sleep(150);
       await page.mouse.up();
     };
+    // A widget's rectangle once two reads 400 ms apart agree (a section that opens, a panel
+    // that scrolls, move their widgets over a few frames).
+    const settledWidget = async (widget) => {
+      for (let i = 0; i < 20; i++) {
+        const a = (await state()).widgets[widget];
+        await sleep(400);
+        const b = (await state()).widgets[widget];
+        if (Array.isArray(a) && Array.isArray(b) && a.every((x, k) => Math.abs(x - b[k]) < 0.5)) return b;
+      }
+      throw new Error(`no settled widget ${widget} after 20 reads`);
+    };
     // Type a value into a number field: a click turns it into a text edit; select all, type, Enter.
     const typeInto = async (widget, text) => {
       await click(widget);
@@ -308,13 +319,25 @@ async function runBackend(backend, port) {
     //    with Ctrl + drag (a spring to the cursor while held), let go, close the panel.
     await click("disturbance/header");
     s = await waitState("the Disturbances panel", (s) => Array.isArray(s.widgets["disturbance/wind_speed"]), 10);
-    const slider = s.widgets["disturbance/wind_speed"];
-    await page.mouse.move(slider[0] + 0.3 * (slider[2] - slider[0]), (slider[1] + slider[3]) / 2);
-    await sleep(350);
-    await page.mouse.down();
-    await sleep(150);
-    await page.mouse.up();
-    s = await waitState("the wind", (s) => Math.hypot(...s.disturbances.wind_mean_m_s) > 1, 10);
+    // The section opens over a few frames (and the side panel may scroll as it grows): press
+    // the slider where two reads 400 ms apart agree, and again if a frame lost the press (CI's
+    // WebGPU run once lost it at 3.5 fps); the presses after the first are reported.
+    const windBlows = (s) => Math.hypot(...s.disturbances.wind_mean_m_s) > 1;
+    for (let press = 1; press <= 3 && !windBlows(s); press++) {
+      const slider = await settledWidget("disturbance/wind_speed");
+      await page.mouse.move(slider[0] + 0.3 * (slider[2] - slider[0]), (slider[1] + slider[3]) / 2);
+      await sleep(350);
+      await page.mouse.down();
+      await sleep(150);
+      await page.mouse.up();
+      try {
+        s = await waitState("the wind", windBlows, press < 3 ? 4 : 10);
+        if (press > 1) check.info(`the wind slider took ${press} presses`);
+      } catch (e) {
+        if (press === 3) throw e;
+        s = await state();
+      }
+    }
     const windSpeed = Math.hypot(...s.disturbances.wind_mean_m_s);
     check.that(s.disturbances.drag, `wind slider: ${windSpeed.toFixed(1)} m/s mean wind, drag on`);
     const tWind = s.time_s;
