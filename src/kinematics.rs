@@ -44,10 +44,46 @@ pub fn body_from_frame0_rotation() -> Mat3 {
 
 /// The standard DH transform `Rz(theta) Tz(d) Tx(a) Rx(alpha)`.
 pub fn dh(theta_rad: f64, d_m: f64, a_m: f64, alpha_rad: f64) -> Pose {
-    let rz = rot_z(theta_rad);
+    dh_of(math::sin_cos(theta_rad), d_m, a_m, &rot_x(alpha_rad))
+}
+
+/// [`dh`] from `theta`'s (sine, cosine) and `Rx(alpha)`: the forward kinematics takes each
+/// joint's sine and cosine once and the links' constant twists from [`Twists`].
+#[inline]
+fn dh_of((s, c): (f64, f64), d_m: f64, a_m: f64, rx_alpha: &Mat3) -> Pose {
+    Pose::new(rot_z_of(s, c) * rx_alpha, Vec3::new(a_m * c, a_m * s, d_m))
+}
+
+/// `Rz` of an angle given by its sine and cosine (as [`rot_z`] builds it).
+#[inline]
+fn rot_z_of(s: f64, c: f64) -> Mat3 {
+    Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// The rotations of the DH table's constant angles, computed once (`Rx(+pi/2)` of link 1,
+/// `Rx(0)` of link 2, the home rotation's transpose), exactly as [`rot_x`] and
+/// [`ArmGeometry::home_rotation`] compute them each time.
+struct Twists {
+    rx_link1: Mat3,
+    rx_link2: Mat3,
+    ee_from_home: Mat3,
+}
+
+fn twists() -> &'static Twists {
+    static TWISTS: std::sync::LazyLock<Twists> = std::sync::LazyLock::new(|| Twists {
+        rx_link1: rot_x(FRAC_PI_2),
+        rx_link2: rot_x(0.0),
+        ee_from_home: ArmGeometry::home_rotation().transpose(),
+    });
+    &TWISTS
+}
+
+/// `A_B^I` (eq. 11): the body's pose in the world.
+#[inline]
+fn world_from_body_pose(q: &Q) -> Pose {
     Pose::new(
-        rz * rot_x(alpha_rad),
-        Vec3::new(a_m * math::cos(theta_rad), a_m * math::sin(theta_rad), d_m),
+        world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]),
+        Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]),
     )
 }
 
@@ -119,15 +155,17 @@ impl ArmGeometry {
 
     /// `T_2^I = A_B^I A_0^B A_1^0 A_2^1` (eq. 12) and the intermediate frames.
     pub fn link_poses(&self, q: &Q) -> LinkPoses {
-        let world_from_body = Pose::new(
-            world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]),
-            Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]),
-        );
+        let world_from_body = world_from_body_pose(q);
         let world_from_frame0 = world_from_body * self.body_from_frame0();
-        let world_from_link1 = world_from_frame0 * Pose::new(rot_z(q[idx::THETA1]), Vec3::zeros());
-        let world_from_frame1 = world_from_frame0 * self.frame0_from_frame1(q[idx::THETA1]);
-        let world_from_link2 = world_from_frame1 * Pose::new(rot_z(q[idx::THETA2]), Vec3::zeros());
-        let world_from_ee = world_from_frame1 * self.frame1_from_frame2(q[idx::THETA2]);
+        let joint1 = math::sin_cos(q[idx::THETA1]);
+        let joint2 = math::sin_cos(q[idx::THETA2]);
+        let world_from_link1 =
+            world_from_frame0 * Pose::new(rot_z_of(joint1.0, joint1.1), Vec3::zeros());
+        let world_from_frame1 =
+            world_from_frame0 * dh_of(joint1, 0.0, self.l1_m, &twists().rx_link1);
+        let world_from_link2 =
+            world_from_frame1 * Pose::new(rot_z_of(joint2.0, joint2.1), Vec3::zeros());
+        let world_from_ee = world_from_frame1 * dh_of(joint2, 0.0, self.l2_m, &twists().rx_link2);
         LinkPoses {
             world_from_body,
             world_from_frame0,
@@ -166,9 +204,23 @@ impl ArmGeometry {
         )
     }
 
-    /// Forward kinematics (eqs. 11-13), full (phi, theta included).
+    /// Forward kinematics (eqs. 11-13), full (phi, theta included): the end-effector frame of
+    /// [`ArmGeometry::link_poses`], the same arithmetic without the other frames.
     pub fn forward(&self, q: &Q) -> EePose {
-        EePose::from_rotation(self.link_poses(q).world_from_ee)
+        let world_from_frame0 = world_from_body_pose(q) * self.body_from_frame0();
+        let frame0_from_frame1 = dh_of(
+            math::sin_cos(q[idx::THETA1]),
+            0.0,
+            self.l1_m,
+            &twists().rx_link1,
+        );
+        let frame1_from_ee = dh_of(
+            math::sin_cos(q[idx::THETA2]),
+            0.0,
+            self.l2_m,
+            &twists().rx_link2,
+        );
+        EePose::from_rotation(world_from_frame0 * frame0_from_frame1 * frame1_from_ee)
     }
 
     /// The end-effector rotation at the hanging home pose (psi = 0, theta1 = pi/2, theta2 = 0).
@@ -233,7 +285,7 @@ pub fn gripper_rpy_from_rotation(r_ee: &Mat3) -> [f64; 3] {
     // G = R_ee R_home^T = Rz(yaw) Rx(roll) Ry(pitch):
     // G32 = sin(roll), G31 = -cos(roll) sin(pitch), G33 = cos(roll) cos(pitch),
     // G12 = -sin(yaw) cos(roll), G22 = cos(yaw) cos(roll).
-    let g = r_ee * ArmGeometry::home_rotation().transpose();
+    let g = r_ee * twists().ee_from_home;
     let s_roll = g[(2, 1)].clamp(-1.0, 1.0);
     let roll = math::asin(s_roll);
     if 1.0 - s_roll.abs() < 1e-12 {
@@ -493,6 +545,58 @@ mod tests {
         assert!((ee.position[1]).abs() < 1e-15);
         assert!((ee.position[2] - (1.0 - 0.185)).abs() < 1e-15);
         assert!(ee.gripper_rpy.iter().all(|a| a.abs() < 1e-12));
+    }
+
+    /// The forward kinematics takes each joint's sine and cosine once and the DH table's
+    /// constant twists computed once: the same bits as the frame product of eq. (12) built
+    /// from [`dh`] and [`rot_x`] each time.
+    #[test]
+    fn forward_is_the_frame_product_bit_for_bit() {
+        let g = ArmGeometry::default();
+        for i in 0..2_000 {
+            // Angles across [-4, 4] rad (every quadrant, both signs), positions across 4 m.
+            let q: Q = std::array::from_fn(|k| 4.0 * math::sin(1.7 * i as f64 + 0.9 * k as f64));
+            let frame0 = Pose::new(
+                world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]),
+                Vec3::new(q[idx::X], q[idx::Y], q[idx::Z]),
+            ) * g.body_from_frame0();
+            // The DH transform as written out: Rz(theta) Rx(alpha), (a cos theta, a sin theta, d).
+            let dh_written = |theta: f64, a: f64, alpha: f64| {
+                Pose::new(
+                    rot_z(theta) * rot_x(alpha),
+                    Vec3::new(a * math::cos(theta), a * math::sin(theta), 0.0),
+                )
+            };
+            let frame1 = frame0 * dh_written(q[idx::THETA1], g.l1_m, FRAC_PI_2);
+            let ee = frame1 * dh_written(q[idx::THETA2], g.l2_m, 0.0);
+            assert_eq!(
+                g.frame0_from_frame1(q[idx::THETA1]),
+                dh_written(q[idx::THETA1], g.l1_m, FRAC_PI_2)
+            );
+            let poses = g.link_poses(&q);
+            assert_eq!(poses.world_from_frame1, frame1, "q = {q:?}");
+            assert_eq!(poses.world_from_ee, ee, "q = {q:?}");
+            assert_eq!(
+                poses.world_from_link1,
+                frame0 * Pose::new(rot_z(q[idx::THETA1]), Vec3::zeros())
+            );
+            let pose = g.forward(&q);
+            assert_eq!(pose, EePose::from_rotation(ee), "q = {q:?}");
+            let home_t = ArmGeometry::home_rotation().transpose();
+            assert_eq!(
+                gripper_rpy_from_rotation(&ee.rotation),
+                {
+                    let g = ee.rotation * home_t;
+                    let s_roll = g[(2, 1)].clamp(-1.0, 1.0);
+                    [
+                        math::asin(s_roll),
+                        math::atan2(-g[(2, 0)], g[(2, 2)]),
+                        math::atan2(-g[(0, 1)], g[(1, 1)]),
+                    ]
+                },
+                "q = {q:?}"
+            );
+        }
     }
 
     #[test]
