@@ -86,10 +86,20 @@ impl AngleTrigNear {
     /// Near `q`.
     #[inline]
     pub fn new(q: &Q) -> Self {
-        Self(
-            [idx::PHI, idx::THETA, idx::PSI, idx::THETA1, idx::THETA2]
-                .map(|i| math::SinCosNear::new(q[i])),
-        )
+        let near = |i: usize| math::SinCosNear::new(q[i]);
+        Self([
+            near(idx::PHI),
+            near(idx::THETA),
+            near(idx::PSI),
+            near(idx::THETA1),
+            near(idx::THETA2),
+        ])
+    }
+
+    /// The cosine of the start's pitch `theta`.
+    #[inline]
+    pub fn cos_theta(&self) -> f64 {
+        self.0[1].start().1
     }
 
     /// Of `q`'s angles.

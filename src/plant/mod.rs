@@ -599,7 +599,10 @@ impl Plant {
             return ActuatorSaturation::default();
         }
         let (input, sat) = self.saturate(input);
-        if state.so3.is_some() || math::cos(state.q[idx::THETA]).abs() < SO3_ENTER_COS {
+        // The stages' angles are within a step's motion of its start's: their sines and
+        // cosines come from the start's (whose cosine of theta also decides the chart).
+        let near = AngleTrigNear::new(&state.q);
+        if state.so3.is_some() || near.cos_theta().abs() < SO3_ENTER_COS {
             // Tilted far: the attitude on SO(3) (no Euler singularity on the way over).
             if let Err(e) = self.step_so3(state, &input, air, dt_s) {
                 state.status = SimStatus::Diverged {
@@ -614,8 +617,6 @@ impl Plant {
         }
         let payload = state.payload_kg;
         let cmd = input.rotor_speed_commands_rad_s;
-        // The stages' angles are within a step's motion of its start's.
-        let near = AngleTrigNear::new(&state.q);
         let result = match &self.lag {
             // The rotors at their commands: a state of q and dq only (the rotor speeds'
             // derivative would be zero: the same numbers, four fewer per stage).
