@@ -18,6 +18,7 @@ use super::attitude::{attitude_error, attitude_for_force, body_rates_rad_s, thru
 use super::{
     Command, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, acceleration_of,
 };
+use crate::dynamics::AngleTrig;
 use crate::frames::{Vec3, world_from_body_rotation};
 use crate::kinematics::idx;
 use serde::{Deserialize, Serialize};
@@ -248,7 +249,9 @@ impl ControlLaw for Pid<'_> {
         let m = j * alpha + rates.cross(&(j * rates));
         let moments_nm = [m.x, m.y, m.z];
         // Joints.
-        let mass_matrix = input.model.mass_matrix(q, input.payload_kg);
+        let joint_rows = input
+            .model
+            .mass_matrix_joint_rows(&AngleTrig::of(q), input.payload_kg);
         let mut joint_torques_nm = [0.0; 2];
         for k in 0..2 {
             let c = idx::THETA1 + k;
@@ -262,7 +265,7 @@ impl ControlLaw for Pid<'_> {
                 g.joint_integral_limit_rad_s2,
             );
             let v = g.joint_k_p * e + i + g.joint_k_d * (sp[4 + k].vel - dq[c]);
-            joint_torques_nm[k] = mass_matrix[(c, c)] * v;
+            joint_torques_nm[k] = joint_rows[k][c] * v;
         }
         s.last_velocity_error_m_s = e_v;
         s.last_rates_rad_s = [rates.x, rates.y, rates.z];
@@ -312,10 +315,12 @@ impl ControlLaw for Pid<'_> {
                 g.vel_integral_limit_m_s2,
             );
         }
-        let m = input.model.mass_matrix(input.q, input.payload_kg);
+        let rows = input
+            .model
+            .mass_matrix_joint_rows(&AngleTrig::of(input.q), input.payload_kg);
         for k in 0..2 {
             let c = idx::THETA1 + k;
-            let gap = (previous.joint_torques_nm[k] - out.channel_u[c]) / m[(c, c)];
+            let gap = (previous.joint_torques_nm[k] - out.channel_u[c]) / rows[k][c];
             preload(
                 &mut s.joint_integral_rad_s[k],
                 gap,

@@ -21,6 +21,7 @@ use super::attitude::{AttitudeLoop, attitude_for_force, thrust_vector_step};
 use super::{
     Command, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, acceleration_of,
 };
+use crate::dynamics::AngleTrig;
 use crate::frames::{Vec3, world_from_body_rotation};
 use crate::kinematics::idx;
 use serde::{Deserialize, Serialize};
@@ -231,12 +232,14 @@ impl ControlLaw for Se3<'_> {
             }
         }
         if g.arm_k_i > 0.0 {
-            let m = input.model.mass_matrix(input.q, input.payload_kg);
+            let rows = input
+                .model
+                .mass_matrix_joint_rows(&AngleTrig::of(input.q), input.payload_kg);
             let lim = g.arm_integral_limit_rad_s2 / g.arm_k_i;
             for k in 0..2 {
                 let c = idx::THETA1 + k;
                 let gap = previous.joint_torques_nm[k] - out.channel_u[c];
-                let i = s.joint_integral_rad_s[k] + gap / (m[(c, c)] * g.arm_k_i);
+                let i = s.joint_integral_rad_s[k] + gap / (rows[k][c] * g.arm_k_i);
                 s.joint_integral_rad_s[k] = i.clamp(-lim, lim);
             }
         }

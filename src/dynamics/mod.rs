@@ -639,6 +639,32 @@ impl Multibody {
         s.transpose() * self.crba_body(&placement).assemble() * s
     }
 
+    /// The joints' rows of the generalized mass matrix `M(q)` (rows theta1 and theta2; `M` is
+    /// symmetric, so also its columns), the same numbers as [`Multibody::mass_matrix`]'s rows
+    /// without the rest of it. With `M = S^T M_u S`, `S = blockdiag(R^T, Jv, I_2)`, a joint's
+    /// row of `M_u` is its column `b_j` (as a force on the body) and its row of `D`, so row `j`
+    /// of `M` is `(R b_j.lin, Jv^T b_j.ang, d_j1, d_j2)`. The controllers' computed torque and
+    /// joint scaling take it at every control step.
+    pub fn mass_matrix_joint_rows(&self, trig: &AngleTrig, payload_kg: f64) -> [[f64; 8]; 2] {
+        let crba = self.crba_body(&self.placement_trig(trig.joints, payload_kg));
+        let r = trig.euler.world_from_body();
+        let jv = trig.euler.jv();
+        // In the order the full product sums them (index by index), so the same bits.
+        let row = |b: &Force, d: [f64; 2]| {
+            let lin: [f64; 3] = std::array::from_fn(|k| {
+                r[(k, 0)] * b.lin.x + r[(k, 1)] * b.lin.y + r[(k, 2)] * b.lin.z
+            });
+            let ang: [f64; 3] = std::array::from_fn(|c| {
+                b.ang.x * jv[(0, c)] + b.ang.y * jv[(1, c)] + b.ang.z * jv[(2, c)]
+            });
+            [lin[0], lin[1], lin[2], ang[0], ang[1], ang[2], d[0], d[1]]
+        };
+        [
+            row(&crba.b1, [crba.d11, crba.d12]),
+            row(&crba.b2, [crba.d12, crba.d22]),
+        ]
+    }
+
     /// Generalized momentum `M(q) dq`.
     pub fn generalized_momentum(&self, q: &Q, dq: &Q, payload_kg: f64) -> Vec8 {
         self.mass_matrix(q, payload_kg) * Vec8::from(*dq)
@@ -774,6 +800,27 @@ mod tests {
             let k = mb.kin_u(&r, joints, &u, kg);
             let reference = mb.solve_links(&k, [u[6], u[7]], |_, _| w, tau).unwrap();
             assert_agree(&new, &reference, "du");
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+
+        /// The joints' rows alone are the full mass matrix's rows, number for number.
+        #[test]
+        fn the_joint_rows_are_the_mass_matrix_rows(
+            q in prop::array::uniform8(-3.0f64..3.0),
+            kg in payload(),
+        ) {
+            let mb = Multibody::new(&Params::default());
+            let m = mb.mass_matrix(&q, kg);
+            let rows = mb.mass_matrix_joint_rows(&AngleTrig::of(&q), kg);
+            for (k, row) in rows.iter().enumerate() {
+                for (c, x) in row.iter().enumerate() {
+                    // `==`: the same number (a zero may differ in its sign only).
+                    prop_assert!(*x == m[(idx::THETA1 + k, c)], "row {k}, column {c}: {x:e} against {:e}", m[(idx::THETA1 + k, c)]);
+                }
+            }
         }
     }
 
