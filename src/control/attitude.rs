@@ -44,15 +44,6 @@ pub fn attitude_error(rotation: &Mat3, desired: &Mat3) -> Vec3 {
     0.5 * vee(&(desired.transpose() * rotation - rotation.transpose() * desired))
 }
 
-/// The body rates of `q`, `dq` (`docs/model.md`, the Euler-rate map), rad/s.
-pub fn body_rates_rad_s(q: &Q, dq: &Q) -> Vec3 {
-    EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]).body_rate(&Vec3::new(
-        dq[idx::PHI],
-        dq[idx::THETA],
-        dq[idx::PSI],
-    ))
-}
-
 impl AttitudeLoop {
     /// Body moments toward `desired` (rotation matrix) with desired body rates
     /// `desired_rates` (body coordinates of the desired frame), N m.
@@ -64,8 +55,9 @@ impl AttitudeLoop {
         desired_rates: &Vec3,
         model: &Multibody,
     ) -> [f64; 3] {
-        let r = world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
-        let w = body_rates_rad_s(q, dq);
+        let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        let r = trig.world_from_body();
+        let w = trig.body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
         let e_r = attitude_error(&r, desired);
         let e_w = w - r.transpose() * desired * desired_rates;
         let j = model.body_inertia_kg_m2();

@@ -14,12 +14,12 @@
 //!
 //! Integrals freeze while their actuators saturate. Gains are per unit mass and inertia.
 
-use super::attitude::{attitude_error, attitude_for_force, body_rates_rad_s, thrust_vector_step};
+use super::attitude::{attitude_error, attitude_for_force, thrust_vector_step};
 use super::{
     Command, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, acceleration_of,
 };
 use crate::dynamics::AngleTrig;
-use crate::frames::{Vec3, world_from_body_rotation};
+use crate::frames::Vec3;
 use crate::kinematics::idx;
 use serde::{Deserialize, Serialize};
 
@@ -221,10 +221,15 @@ impl ControlLaw for Pid<'_> {
         let force = mass_kg * Vec3::new(acc[0], acc[1], acc[2] + input.cascade.gravity_m_s2);
         let (desired, tilt_limited) =
             attitude_for_force(&force, sp[3].pos, input.cascade.max_tilt_rad);
-        let rotation = world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        // The angles' sines and cosines once, for the rotation, the body rates and the joints'
+        // inertia.
+        let trig = AngleTrig::of(q);
+        let rotation = trig.euler.world_from_body();
         let thrust_n = force.dot(&rotation.column(2)).max(0.0);
         // Attitude P, body-rate PID.
-        let rates = body_rates_rad_s(q, dq);
+        let rates = trig
+            .euler
+            .body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
         let rate_sp = -g.att_k_p * attitude_error(&rotation, &desired)
             + rotation.transpose() * Vec3::new(0.0, 0.0, sp[3].vel);
         let j = input.model.body_inertia_kg_m2();
@@ -249,9 +254,7 @@ impl ControlLaw for Pid<'_> {
         let m = j * alpha + rates.cross(&(j * rates));
         let moments_nm = [m.x, m.y, m.z];
         // Joints.
-        let joint_rows = input
-            .model
-            .mass_matrix_joint_rows(&AngleTrig::of(q), input.payload_kg);
+        let joint_rows = input.model.mass_matrix_joint_rows(&trig, input.payload_kg);
         let mut joint_torques_nm = [0.0; 2];
         for k in 0..2 {
             let c = idx::THETA1 + k;
