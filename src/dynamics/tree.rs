@@ -208,6 +208,24 @@ pub(super) struct Placement {
     pub rod2: Rod,
 }
 
+/// `a x b` for `b.x = 0` (the products with that zero left out).
+#[inline(always)]
+fn cross_x0(a: &Vec3, b: &Vec3) -> Vec3 {
+    Vec3::new(a.y * b.z - a.z * b.y, -(a.x * b.z), a.x * b.y)
+}
+
+/// `a x b` for `a.x = 0`.
+#[inline(always)]
+fn x0_cross(a: &Vec3, b: &Vec3) -> Vec3 {
+    Vec3::new(a.y * b.z - a.z * b.y, a.z * b.x, -(a.y * b.x))
+}
+
+/// `a x b` for `b.z = 0`.
+#[inline(always)]
+fn cross_z0(a: &Vec3, b: &Vec3) -> Vec3 {
+    Vec3::new(-(a.z * b.y), a.z * b.x, a.x * b.y - a.y * b.x)
+}
+
 impl Multibody {
     /// The joint axes and the links' inertias in {B} at joint angles `theta`, with
     /// `payload_kg` at the gripper.
@@ -282,31 +300,38 @@ impl Multibody {
         let a_o = w.cross(v);
         // The base, its centre of mass on the z axis: h0 = (0, 0, hz).
         let w_x_h0 = Vec3::new(w.y * b.hz, -(w.x * b.hz), 0.0);
-        let f0 = a_o * b.m + w.cross(&w_x_h0);
+        let f0 = a_o * b.m + cross_z0(w, &w_x_h0);
         let i0_w = Vec3::new(b.ixx * w.x, b.iyy * w.y, b.izz * w.z);
         let n0 = Vec3::new(-(b.hz * a_o.y), b.hz * a_o.x, 0.0) + w.cross(&i0_w);
         // Joint 1 at p1 = (0, 0, -l0), fixed in the base: omega x p1 = l0 (-w_y, w_x, 0).
         let w_x_p1 = Vec3::new(-(l0 * w.y), l0 * w.x, 0.0);
-        let a_p1 = a_o + w.cross(&w_x_p1);
-        // Link 1 turns at w1 = omega + dtheta1 e_x; alpha1 = omega x (dtheta1 e_x).
+        let a_p1 = a_o + cross_z0(w, &w_x_p1);
+        // Link 1 turns at w1 = omega + dtheta1 e_x; alpha1 = omega x (dtheta1 e_x). Its axis
+        // d1, joint 2's axis z2 and alpha1 lie in the body's y-z plane (x = 0).
         let d1 = &p.d1;
         let w1 = Vec3::new(w.x + dtheta[0], w.y, w.z);
         let alpha1 = Vec3::new(0.0, w.z * dtheta[0], -(w.y * dtheta[0]));
-        let k1 = alpha1.cross(d1) + w1.cross(&w1.cross(d1));
+        // alpha1 x d1 is along x (both in the y-z plane).
+        let w1_w1_d1 = w1.cross(&cross_x0(&w1, d1));
+        let k1 = Vec3::new(
+            (alpha1.y * d1.z - alpha1.z * d1.y) + w1_w1_d1.x,
+            w1_w1_d1.y,
+            w1_w1_d1.z,
+        );
         let f1 = a_p1 * p.rod1.m + k1 * p.rod1.mu;
-        let l1_moment = d1.cross(&(a_p1 * p.rod1.mu + k1 * p.rod1.j));
+        let l1_moment = x0_cross(d1, &(a_p1 * p.rod1.mu + k1 * p.rod1.j));
         // Joint 2 at p2 = p1 + l1 d1, about z2 (turning with link 1); link 2 turns at
         // w2 = w1 + dtheta2 z2 with alpha2 = alpha1 + w1 x (dtheta2 z2).
         let a_p2 = a_p1 + k1 * l1;
         let z2_rate = p.z2 * dtheta[1];
         let w2 = w1 + z2_rate;
-        let alpha2 = alpha1 + w1.cross(&z2_rate);
+        let alpha2 = alpha1 + cross_x0(&w1, &z2_rate);
         let d2 = &p.d2;
         let k2 = alpha2.cross(d2) + w2.cross(&w2.cross(d2));
         let f2 = a_p2 * p.rod2.m + k2 * p.rod2.mu;
         let l2_moment = d2.cross(&(a_p2 * p.rod2.mu + k2 * p.rod2.j));
         // The arm's moment about joint 1 (link 2's force acts at p2 = p1 + l1 d1).
-        let t = l1_moment + l2_moment + d1.cross(&f2) * l1;
+        let t = l1_moment + l2_moment + x0_cross(d1, &f2) * l1;
         let f_arm = f1 + f2;
         let f = f0 + f_arm;
         // p1 x F = l0 (F_y, -F_x, 0).
