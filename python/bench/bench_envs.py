@@ -63,7 +63,8 @@ def controller_cost(seconds_of_flight=20.0):
 def rotorpy_rate(n, seconds):
     """RotorPy's own batched environment (its default: one RK4 step of 10 ms per environment
     step, a Crazyflie, motor-speed commands, on the CPU). `pip install rotorpy torchdiffeq
-    roma` (rotorpy 3.0.0 imports the last two without declaring them)."""
+    roma stable-baselines3` (rotorpy 3.0.0 imports the last three without declaring them;
+    its vector environment is a Stable-Baselines3 `VecEnv`)."""
     import torch
     from rotorpy.learning.quadrotor_environments import make_default_vec_env
     from rotorpy.vehicles.crazyflie_params import quad_params
@@ -83,7 +84,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--seconds", type=float, default=3.0)
     parser.add_argument("--rotorpy", action="store_true",
-                        help="also time RotorPy's batched environment (pip install rotorpy)")
+                        help="also time RotorPy's batched environment (pip install rotorpy torchdiffeq "
+                             "roma stable-baselines3)")
     args = parser.parse_args()
     print(f"cores: {os.cpu_count()}")
     print("| N | env steps/s | in Rust alone | Python overhead |")
