@@ -18,14 +18,30 @@ fn asset(rel: &str) -> String {
         .to_string()
 }
 
-/// A fresh folder (the tests run in parallel threads of one process: one folder per call).
-fn temp(name: &str) -> PathBuf {
+/// A fresh folder, removed with everything in it when dropped (the tests run in parallel
+/// threads of one process: one folder per call).
+struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn temp(name: &str) -> Scratch {
     static N: AtomicUsize = AtomicUsize::new(0);
     let n = N.fetch_add(1, Ordering::SeqCst);
     let d = std::env::temp_dir().join(format!("qms-sweep-{}-{name}-{n}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
-    d
+    Scratch(d)
 }
 
 /// A spec on the 20 s quick scenario, with `body` appended.
