@@ -163,6 +163,12 @@ pub(super) struct Joint2 {
 }
 
 impl Joint2 {
+    /// The axis `z2 = (0, zy, zz)` in {B}.
+    #[inline(always)]
+    pub fn axis(&self) -> Vec3 {
+        Vec3::new(0.0, self.zy, self.zz)
+    }
+
     /// `S2 . f`.
     #[inline(always)]
     pub fn dot(&self, f: &Force) -> f64 {
@@ -198,8 +204,6 @@ pub(super) struct Placement {
     pub i2: Inertia,
     /// Link 1's axis `d1 = (0, -c1, -s1)`.
     pub d1: Vec3,
-    /// Joint 2's axis `z2 = (0, -s1, c1)`.
-    pub z2: Vec3,
     /// Link 2's axis `d2 = s2 e_x + c2 d1`.
     pub d2: Vec3,
     /// Link 1 as a rod.
@@ -251,7 +255,6 @@ impl Multibody {
             i1: self.link1_rod.inertia_in_yz_plane(-l0, -c1, -s1),
             i2: rod2.inertia(&p2, &d2),
             d1: Vec3::new(0.0, -c1, -s1),
-            z2: Vec3::new(0.0, -s1, c1),
             d2,
             rod1: self.link1_rod,
             rod2,
@@ -323,7 +326,8 @@ impl Multibody {
         // Joint 2 at p2 = p1 + l1 d1, about z2 (turning with link 1); link 2 turns at
         // w2 = w1 + dtheta2 z2 with alpha2 = alpha1 + w1 x (dtheta2 z2).
         let a_p2 = a_p1 + k1 * l1;
-        let z2_rate = p.z2 * dtheta[1];
+        let z2 = p.s2.axis();
+        let z2_rate = z2 * dtheta[1];
         let w2 = w1 + z2_rate;
         let alpha2 = alpha1 + cross_x0(&w1, &z2_rate);
         let d2 = &p.d2;
@@ -336,7 +340,7 @@ impl Multibody {
         let f = f0 + f_arm;
         // p1 x F = l0 (F_y, -F_x, 0).
         let n = n0 + Vec3::new(l0 * f_arm.y, -(l0 * f_arm.x), 0.0) + t;
-        [f.x, f.y, f.z, n.x, n.y, n.z, t.x, p.z2.dot(&l2_moment)]
+        [f.x, f.y, f.z, n.x, n.y, n.z, t.x, z2.dot(&l2_moment)]
     }
 
     /// `M_u du = (w; tau) - C_u` in {B}: the accelerations in `u` order from the body's
