@@ -6,19 +6,16 @@
 //!
 //! `M` the generalized mass matrix and `h` the bias forces (Coriolis, centrifugal, gravity)
 //! with the payload the controller is told about, `a_X..a_Z` the body's desired acceleration.
-//! `h` comes from the model's forward dynamics without inputs: `h = -M ddq_0`.
+//! Only the joints' rows of `M` and `h` are formed, by the tree's Newton-Euler
+//! ([`Multibody::joint_rows`]): no solve.
 
 use crate::dynamics::{AngleTrig, Multibody};
 use crate::kinematics::{Q, idx};
-use crate::spatial::Force;
 use crate::trajectory::Sample;
 
 /// The joint torques (Tm1, Tm2, N m) of computed torque with PD gains `k_p` (1/s^2) and `k_d`
 /// (1/s) per unit inertia, toward the joint samples `joints`, with the body's desired
-/// acceleration `body_acc_m_s2`. At the Euler singularity (no bias forces) the PD alone,
-/// scaled by the joints' inertia. Only the joints' rows of `M` are formed
-/// ([`Multibody::mass_matrix_joint_rows`]), and the angles' sines and cosines are taken once
-/// for them and the forward dynamics.
+/// acceleration `body_acc_m_s2`.
 pub fn computed_torque_nm(
     model: &Multibody,
     q: &Q,
@@ -29,8 +26,7 @@ pub fn computed_torque_nm(
     payload_kg: f64,
 ) -> [f64; 2] {
     let (k_p, k_d) = gains;
-    let trig = AngleTrig::of(q);
-    let rows = model.mass_matrix_joint_rows(&trig, payload_kg);
+    let rows = model.joint_rows(dq, &AngleTrig::of(q), payload_kg);
     let mut a = [0.0; 8];
     a[idx::X] = body_acc_m_s2[0];
     a[idx::Y] = body_acc_m_s2[1];
@@ -39,14 +35,9 @@ pub fn computed_torque_nm(
         let j = idx::THETA1 + k;
         a[j] = s.acc + k_d * (s.vel - dq[j]) + k_p * (s.pos - q[j]);
     }
-    let ddq0 = model
-        .forward_dynamics_trig(q, dq, &trig, |_, _| Force::zero(), [0.0; 2], payload_kg)
-        .ok();
-    // Each row times a vector summed index by index, as `M a - M ddq0` was.
-    let dot =
-        |row: &[f64; 8], x: &[f64; 8]| (1..8).fold(row[0] * x[0], |acc, k| acc + row[k] * x[k]);
-    rows.map(|row| match &ddq0 {
-        Some(ddq0) => dot(&row, &a) - dot(&row, ddq0),
-        None => dot(&row, &a),
-    })
+    let torque = |row: &[f64; 8], h: f64| row.iter().zip(&a).map(|(m, a)| m * a).sum::<f64>() + h;
+    [
+        torque(&rows.mass[0], rows.bias[0]),
+        torque(&rows.mass[1], rows.bias[1]),
+    ]
 }

@@ -77,6 +77,16 @@ impl AngleTrig {
     }
 }
 
+/// The joints' rows of the equations of motion `M(q) ddq + h(q, dq) = tau`
+/// ([`Multibody::joint_rows`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointRows {
+    /// Rows theta1 and theta2 of `M(q)`, in `q`'s order.
+    pub mass: [[f64; 8]; 2],
+    /// `h`'s entries theta1 and theta2 (Coriolis, centrifugal, gravity), N m.
+    pub bias: [f64; 2],
+}
+
 /// [`AngleTrig`] of states near one state (a plant step's RK4 stages near the step's start),
 /// by [`math::SinCosNear`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -643,13 +653,18 @@ impl Multibody {
     /// symmetric, so also its columns), the same numbers as [`Multibody::mass_matrix`]'s rows
     /// without the rest of it. With `M = S^T M_u S`, `S = blockdiag(R^T, Jv, I_2)`, a joint's
     /// row of `M_u` is its column `b_j` (as a force on the body) and its row of `D`, so row `j`
-    /// of `M` is `(R b_j.lin, Jv^T b_j.ang, d_j1, d_j2)`. The controllers' computed torque and
-    /// joint scaling take it at every control step.
+    /// of `M` is `(R b_j.lin, Jv^T b_j.ang, d_j1, d_j2)`. The controllers' joint scaling takes
+    /// it at every control step.
     pub fn mass_matrix_joint_rows(&self, trig: &AngleTrig, payload_kg: f64) -> [[f64; 8]; 2] {
         let crba = self.crba_body(&self.placement_trig(trig.joints, payload_kg));
-        let r = trig.euler.world_from_body();
-        let jv = trig.euler.jv();
-        // In the order the full product sums them (index by index), so the same bits.
+        Self::joint_rows_of(&crba, &trig.euler)
+    }
+
+    /// Rows `j` of `M = S^T M_u S` from the blocks: `(R b_j.lin, Jv^T b_j.ang, d_j1, d_j2)`,
+    /// each entry summed in the order the full product sums it (the same bits).
+    fn joint_rows_of(crba: &Crba, euler: &EulerTrig) -> [[f64; 8]; 2] {
+        let r = euler.world_from_body();
+        let jv = euler.jv();
         let row = |b: &Force, d: [f64; 2]| {
             let lin: [f64; 3] = std::array::from_fn(|k| {
                 r[(k, 0)] * b.lin.x + r[(k, 1)] * b.lin.y + r[(k, 2)] * b.lin.z
@@ -663,6 +678,36 @@ impl Multibody {
             row(&crba.b1, [crba.d11, crba.d12]),
             row(&crba.b2, [crba.d12, crba.d22]),
         ]
+    }
+
+    /// The joints' rows of the equations of motion `M(q) ddq + h(q, dq) = tau` (no input but
+    /// gravity): `M`'s two rows ([`Multibody::mass_matrix_joint_rows`]) and `h`'s two entries
+    /// (Coriolis, centrifugal, gravity), by the tree's Newton-Euler without solving anything.
+    /// In the velocity coordinates `u = S dq`, `M_u du + c_u = f_u` with
+    /// `du = S ddq + dS dq`; the joints' rows of `S^T` pick the joints' rows, so
+    /// `h_j = b_j . (dS dq) + c_u,j` with `dS dq = (-omega x v_B, dJv deta, 0)` and `c_u`'s
+    /// gravity part `b_j.lin . R^T (0, 0, g)`. Defined at the Euler singularity too (no
+    /// inverse of `Jv`). The baselines' computed torque takes it at every control step.
+    pub fn joint_rows(&self, dq: &Q, trig: &AngleTrig, payload_kg: f64) -> JointRows {
+        let p = self.placement_trig(trig.joints, payload_kg);
+        let crba = self.crba_body(&p);
+        let euler = &trig.euler;
+        let r = euler.world_from_body();
+        let deta = Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]);
+        let v0 = Motion {
+            ang: euler.body_rate(&deta),
+            lin: r.tr_mul(&Vec3::new(dq[idx::X], dq[idx::Y], dq[idx::Z])),
+        };
+        let c = self.velocity_bias_body(&p, &v0, [dq[idx::THETA1], dq[idx::THETA2]]);
+        let g = self.gravity_m_s2;
+        let a_g = Vec3::new(r[(2, 0)] * g, r[(2, 1)] * g, r[(2, 2)] * g);
+        let lin = a_g - v0.ang.cross(&v0.lin);
+        let ang = euler.jv_dot(deta.x, deta.y) * deta;
+        let h = |b: &Force, c_j: f64| b.lin.dot(&lin) + b.ang.dot(&ang) + c_j;
+        JointRows {
+            mass: Self::joint_rows_of(&crba, euler),
+            bias: [h(&crba.b1, c[6]), h(&crba.b2, c[7])],
+        }
     }
 
     /// Generalized momentum `M(q) dq`.
@@ -820,6 +865,36 @@ mod tests {
                     // `==`: the same number (a zero may differ in its sign only).
                     prop_assert!(*x == m[(idx::THETA1 + k, c)], "row {k}, column {c}: {x:e} against {:e}", m[(idx::THETA1 + k, c)]);
                 }
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+
+        /// `h`'s joints' entries by Newton-Euler without a solve equal `-M ddq0` from the
+        /// forward dynamics with no input (`M ddq0 + h = 0`).
+        #[test]
+        fn the_joint_bias_is_minus_m_times_the_free_acceleration(
+            q in prop::array::uniform8(-1.4f64..1.4),
+            dq in prop::array::uniform8(-3.0f64..3.0),
+            kg in payload(),
+        ) {
+            let mb = Multibody::new(&Params::default());
+            let rows = mb.joint_rows(&dq, &AngleTrig::of(&q), kg);
+            let ddq0 = mb.forward_dynamics(&q, &dq, &GeneralizedInputs::zero(), kg).unwrap();
+            let m = mb.mass_matrix(&q, kg);
+            let minus_m_ddq0 = -(m * Vec8::from(ddq0));
+            for k in 0..2 {
+                let j = idx::THETA1 + k;
+                let scale = (0..8).map(|c| (m[(j, c)] * ddq0[c]).abs()).fold(1e-3, f64::max);
+                prop_assert!(
+                    (rows.bias[k] - minus_m_ddq0[j]).abs() <= 1e-12 * scale,
+                    "h[{k}] = {:e} against -M ddq0 = {:e} (scale {scale:e})",
+                    rows.bias[k],
+                    minus_m_ddq0[j]
+                );
+                prop_assert_eq!(rows.mass[k], mb.mass_matrix_joint_rows(&AngleTrig::of(&q), kg)[k]);
             }
         }
     }
