@@ -25,8 +25,34 @@ pub fn computed_torque_nm(
     gains: (f64, f64),
     payload_kg: f64,
 ) -> [f64; 2] {
+    let trig = AngleTrig::of(q);
+    computed_torque_trig_nm(
+        model,
+        q,
+        dq,
+        &trig,
+        joints,
+        body_acc_m_s2,
+        gains,
+        payload_kg,
+    )
+}
+
+/// [`computed_torque_nm`] with the sines and cosines of `q`'s angles given (a controller that
+/// has them already).
+#[allow(clippy::too_many_arguments)]
+pub fn computed_torque_trig_nm(
+    model: &Multibody,
+    q: &Q,
+    dq: &Q,
+    trig: &AngleTrig,
+    joints: [Sample; 2],
+    body_acc_m_s2: [f64; 3],
+    gains: (f64, f64),
+    payload_kg: f64,
+) -> [f64; 2] {
     let (k_p, k_d) = gains;
-    let rows = model.joint_rows(dq, &AngleTrig::of(q), payload_kg);
+    let rows = model.joint_rows(dq, trig, payload_kg);
     let mut a = [0.0; 8];
     a[idx::X] = body_acc_m_s2[0];
     a[idx::Y] = body_acc_m_s2[1];

@@ -56,6 +56,19 @@ impl AttitudeLoop {
         model: &Multibody,
     ) -> [f64; 3] {
         let trig = EulerTrig::new(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        self.moments_toward_trig(&trig, dq, desired, desired_rates, model)
+    }
+
+    /// [`AttitudeLoop::moments_toward`] with the sines and cosines of `q`'s Euler angles given
+    /// (a controller that has them already).
+    pub fn moments_toward_trig(
+        &self,
+        trig: &EulerTrig,
+        dq: &Q,
+        desired: &Mat3,
+        desired_rates: &Vec3,
+        model: &Multibody,
+    ) -> [f64; 3] {
         let r = trig.world_from_body();
         let w = trig.body_rate(&Vec3::new(dq[idx::PHI], dq[idx::THETA], dq[idx::PSI]));
         let e_r = attitude_error(&r, desired);

@@ -16,13 +16,13 @@
 //! Gains are per unit mass and per unit inertia (1/s^2, 1/s, 1/s^3), so they carry over to
 //! another vehicle.
 
-use super::arm::computed_torque_nm;
+use super::arm::computed_torque_trig_nm;
 use super::attitude::{AttitudeLoop, attitude_for_force, thrust_vector_step};
 use super::{
     Command, ControlInput, ControlLaw, ControlOutput, ControlStep, ControllerState, acceleration_of,
 };
 use crate::dynamics::AngleTrig;
-use crate::frames::{Vec3, world_from_body_rotation};
+use crate::frames::Vec3;
 use crate::kinematics::idx;
 use serde::{Deserialize, Serialize};
 
@@ -163,14 +163,17 @@ impl ControlLaw for Se3<'_> {
         let force = mass_kg * Vec3::new(acc[0], acc[1], acc[2] + gravity);
         let (desired, tilt_limited) =
             attitude_for_force(&force, sp[3].pos, input.cascade.max_tilt_rad);
-        let rotation = world_from_body_rotation(q[idx::PHI], q[idx::THETA], q[idx::PSI]);
+        // The angles' sines and cosines once, for the thrust's axis, the attitude loop and the
+        // arm.
+        let trig = AngleTrig::of(q);
+        let rotation = trig.euler.world_from_body();
         let thrust_n = force.dot(&rotation.column(2)).max(0.0);
         let attitude = AttitudeLoop {
             k_r: g.k_r,
             k_w: g.k_w,
         };
-        let moments_nm = attitude.moments_toward(
-            q,
+        let moments_nm = attitude.moments_toward_trig(
+            &trig.euler,
             dq,
             &desired,
             &Vec3::new(0.0, 0.0, sp[3].vel),
@@ -189,10 +192,11 @@ impl ControlLaw for Se3<'_> {
                 joint.acc += g.arm_k_i * s.joint_integral_rad_s[k];
             }
         }
-        let joint_torques_nm = computed_torque_nm(
+        let joint_torques_nm = computed_torque_trig_nm(
             input.model,
             q,
             dq,
+            &trig,
             joints,
             acc,
             (g.arm_k_p, g.arm_k_d),
