@@ -145,12 +145,24 @@ impl ArmGeometry {
 
     /// `A_1^0 = DH(theta1, 0, L1, +pi/2)`.
     pub fn frame0_from_frame1(&self, theta1_rad: f64) -> Pose {
-        dh(theta1_rad, 0.0, self.l1_m, FRAC_PI_2)
+        self.frame0_from_frame1_of(math::sin_cos(theta1_rad))
+    }
+
+    /// [`ArmGeometry::frame0_from_frame1`] from theta1's (sine, cosine).
+    #[inline]
+    fn frame0_from_frame1_of(&self, joint1: (f64, f64)) -> Pose {
+        dh_of(joint1, 0.0, self.l1_m, &twists().rx_link1)
     }
 
     /// `A_2^1 = DH(theta2, 0, L2, 0)`.
     pub fn frame1_from_frame2(&self, theta2_rad: f64) -> Pose {
-        dh(theta2_rad, 0.0, self.l2_m, 0.0)
+        self.frame1_from_frame2_of(math::sin_cos(theta2_rad))
+    }
+
+    /// [`ArmGeometry::frame1_from_frame2`] from theta2's (sine, cosine).
+    #[inline]
+    fn frame1_from_frame2_of(&self, joint2: (f64, f64)) -> Pose {
+        dh_of(joint2, 0.0, self.l2_m, &twists().rx_link2)
     }
 
     /// `T_2^I = A_B^I A_0^B A_1^0 A_2^1` (eq. 12) and the intermediate frames.
@@ -161,11 +173,10 @@ impl ArmGeometry {
         let joint2 = math::sin_cos(q[idx::THETA2]);
         let world_from_link1 =
             world_from_frame0 * Pose::new(rot_z_of(joint1.0, joint1.1), Vec3::zeros());
-        let world_from_frame1 =
-            world_from_frame0 * dh_of(joint1, 0.0, self.l1_m, &twists().rx_link1);
+        let world_from_frame1 = world_from_frame0 * self.frame0_from_frame1_of(joint1);
         let world_from_link2 =
             world_from_frame1 * Pose::new(rot_z_of(joint2.0, joint2.1), Vec3::zeros());
-        let world_from_ee = world_from_frame1 * dh_of(joint2, 0.0, self.l2_m, &twists().rx_link2);
+        let world_from_ee = world_from_frame1 * self.frame1_from_frame2_of(joint2);
         LinkPoses {
             world_from_body,
             world_from_frame0,
@@ -208,19 +219,11 @@ impl ArmGeometry {
     /// [`ArmGeometry::link_poses`], the same arithmetic without the other frames.
     pub fn forward(&self, q: &Q) -> EePose {
         let world_from_frame0 = world_from_body_pose(q) * self.body_from_frame0();
-        let frame0_from_frame1 = dh_of(
-            math::sin_cos(q[idx::THETA1]),
-            0.0,
-            self.l1_m,
-            &twists().rx_link1,
-        );
-        let frame1_from_ee = dh_of(
-            math::sin_cos(q[idx::THETA2]),
-            0.0,
-            self.l2_m,
-            &twists().rx_link2,
-        );
-        EePose::from_rotation(world_from_frame0 * frame0_from_frame1 * frame1_from_ee)
+        EePose::from_rotation(
+            world_from_frame0
+                * self.frame0_from_frame1(q[idx::THETA1])
+                * self.frame1_from_frame2(q[idx::THETA2]),
+        )
     }
 
     /// The end-effector rotation at the hanging home pose (psi = 0, theta1 = pi/2, theta2 = 0).
