@@ -538,7 +538,7 @@ impl Multibody {
 
     /// [`Multibody::forward_dynamics_with_motion`] with the sines and cosines of `q`'s angles
     /// given (a plant step computes them near the step's start: [`AngleTrigNear`]).
-    #[inline]
+    #[inline(always)]
     pub fn forward_dynamics_trig(
         &self,
         q: &Q,

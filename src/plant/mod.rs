@@ -13,7 +13,7 @@ pub use drag::DragModel;
 use crate::dynamics::{AngleTrig, AngleTrigNear, DynamicsError, Multibody};
 use crate::frames::{Mat3, Pose, Vec3};
 use crate::input::InputError;
-use crate::integrator::rk4_step;
+use crate::integrator::{Derivative, rk4_step};
 use crate::kinematics::{Q, idx};
 use crate::math;
 use crate::params::Params;
@@ -351,7 +351,7 @@ impl Plant {
     /// [`Plant::accelerations_in`] with the sines and cosines of `q`'s angles and the rotors'
     /// speeds and their [`RotorModel::held`] thrust and moments (computed once for a step's
     /// four stages).
-    #[inline]
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn accelerations_held(
         &self,
@@ -424,6 +424,7 @@ impl Plant {
 
     /// The wrench on the body (body coordinates, at its origin) in `air`: the rotors (with
     /// their effectiveness), drag on the airspeed, the pushes.
+    #[inline(always)]
     fn wrench_in(
         &self,
         (rotor_speeds_rad_s, rotors): (&[f64; 4], &HeldRotors),
@@ -569,7 +570,61 @@ impl Plant {
     }
 
     /// [`Plant::step`] in `air` (held over the step).
+    ///
+    /// On x86-64 processors with AVX2 (Intel since 2013, AMD since 2015) the step runs as code
+    /// compiled for AVX2, whose three-operand instructions need no register copies (callgrind,
+    /// a calm step: 7,701 -> 6,032 instructions); elsewhere, in wasm32, and with the
+    /// environment variable `QMS_NO_AVX2` set, as code for the baseline instruction set. The
+    /// two compute the same bits: the same operations in the same order, every one correctly
+    /// rounded (no fused multiply-add, which Rust never forms on its own), as
+    /// `tests::the_avx2_step_is_the_portable_step_bit_for_bit` checks. (`QMS_NO_AVX2` is for
+    /// Valgrind 3.19, which stops at an AVX instruction of the disturbed step.)
     pub fn step_in(
+        &self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        air: &Air,
+        dt_s: f64,
+    ) -> ActuatorSaturation {
+        #[cfg(target_arch = "x86_64")]
+        if *AVX2 {
+            // SAFETY: `step_in_avx` needs AVX and AVX2, and this processor has them (`AVX2`
+            // detected them).
+            #[allow(unsafe_code)]
+            return unsafe { self.step_in_avx(state, input, air, dt_s) };
+        }
+        self.step_in_portable(state, input, air, dt_s)
+    }
+
+    /// [`Plant::step_in`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx,avx2")]
+    fn step_in_avx(
+        &self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        air: &Air,
+        dt_s: f64,
+    ) -> ActuatorSaturation {
+        self.step_in_inline(state, input, air, dt_s)
+    }
+
+    /// [`Plant::step_in`] compiled for the target's baseline instruction set.
+    fn step_in_portable(
+        &self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        air: &Air,
+        dt_s: f64,
+    ) -> ActuatorSaturation {
+        self.step_in_inline(state, input, air, dt_s)
+    }
+
+    /// The step itself, inlined into [`Plant::step_in_avx`] and [`Plant::step_in_portable`]
+    /// with the whole evaluation of the dynamics (so that each is compiled for its
+    /// instruction set).
+    #[inline(always)]
+    fn step_in_inline(
         &self,
         state: &mut PlantState,
         input: &PlantInput,
@@ -624,24 +679,16 @@ impl Plant {
                 let mut y = [0.0; 16];
                 y[..8].copy_from_slice(&state.q);
                 y[8..].copy_from_slice(&state.dq);
-                let rotors = self.rotors.held(&cmd, &air.rotor_effectiveness);
-                let r = rk4_step(&mut y, dt_s, |s: &[f64; 16]| {
-                    let q: &Q = s[..8].try_into().expect("8 coordinates");
-                    let dq: &Q = s[8..].try_into().expect("8 rates");
-                    let ddq = self.accelerations_held(
-                        q,
-                        dq,
-                        &near.at(q),
-                        (&cmd, &rotors),
-                        input.joint_torques_nm,
-                        payload,
-                        air,
-                    )?;
-                    let mut d = [0.0; 16];
-                    d[..8].copy_from_slice(dq);
-                    d[8..].copy_from_slice(&ddq);
-                    Ok::<_, DynamicsError>(d)
-                });
+                let stages = HeldStages {
+                    plant: self,
+                    near: &near,
+                    cmd,
+                    rotors: self.rotors.held(&cmd, &air.rotor_effectiveness),
+                    joint_torques_nm: input.joint_torques_nm,
+                    payload_kg: payload,
+                    air,
+                };
+                let r = rk4_step(&mut y, dt_s, stages);
                 r.map(|()| {
                     state.q.copy_from_slice(&y[..8]);
                     state.dq.copy_from_slice(&y[8..]);
@@ -654,28 +701,16 @@ impl Plant {
                 y[..8].copy_from_slice(&state.q);
                 y[8..16].copy_from_slice(&state.dq);
                 y[16..].copy_from_slice(&state.rotor_speeds_rad_s);
-                let r = rk4_step(&mut y, dt_s, |s: &[f64; 20]| {
-                    let q: &Q = s[..8].try_into().expect("8 coordinates");
-                    let dq: &Q = s[8..16].try_into().expect("8 rates");
-                    let w: [f64; 4] = s[16..].try_into().expect("4 rotor speeds");
-                    let rotors = self.rotors.held(&w, &air.rotor_effectiveness);
-                    let ddq = self.accelerations_held(
-                        q,
-                        dq,
-                        &near.at(q),
-                        (&w, &rotors),
-                        input.joint_torques_nm,
-                        payload,
-                        air,
-                    )?;
-                    let mut d = [0.0; 20];
-                    d[..8].copy_from_slice(dq);
-                    d[8..16].copy_from_slice(&ddq);
-                    for i in 0..4 {
-                        d[16 + i] = lag.rate(cmd[i], w[i]);
-                    }
-                    Ok::<_, DynamicsError>(d)
-                });
+                let stages = LaggedStages {
+                    plant: self,
+                    near: &near,
+                    lag,
+                    cmd,
+                    joint_torques_nm: input.joint_torques_nm,
+                    payload_kg: payload,
+                    air,
+                };
+                let r = rk4_step(&mut y, dt_s, stages);
                 r.map(|()| {
                     state.q.copy_from_slice(&y[..8]);
                     state.dq.copy_from_slice(&y[8..16]);
@@ -756,6 +791,87 @@ impl Plant {
             })
     }
 }
+
+/// A step's RK4 stages with the rotors at their commands: the state `(q, dq)`.
+struct HeldStages<'a> {
+    plant: &'a Plant,
+    near: &'a AngleTrigNear,
+    cmd: [f64; 4],
+    rotors: HeldRotors,
+    joint_torques_nm: [f64; 2],
+    payload_kg: f64,
+    air: &'a Air,
+}
+
+impl Derivative<16> for HeldStages<'_> {
+    type Error = DynamicsError;
+
+    #[inline(always)]
+    fn derivative(&mut self, s: &[f64; 16]) -> Result<[f64; 16], DynamicsError> {
+        let q: &Q = s[..8].try_into().expect("8 coordinates");
+        let dq: &Q = s[8..].try_into().expect("8 rates");
+        let ddq = self.plant.accelerations_held(
+            q,
+            dq,
+            &self.near.at(q),
+            (&self.cmd, &self.rotors),
+            self.joint_torques_nm,
+            self.payload_kg,
+            self.air,
+        )?;
+        let mut d = [0.0; 16];
+        d[..8].copy_from_slice(dq);
+        d[8..].copy_from_slice(&ddq);
+        Ok(d)
+    }
+}
+
+/// A step's RK4 stages with the rotors lagging their commands: the state
+/// `(q, dq, rotor speeds)`.
+struct LaggedStages<'a> {
+    plant: &'a Plant,
+    near: &'a AngleTrigNear,
+    lag: &'a MotorLag,
+    cmd: [f64; 4],
+    joint_torques_nm: [f64; 2],
+    payload_kg: f64,
+    air: &'a Air,
+}
+
+impl Derivative<20> for LaggedStages<'_> {
+    type Error = DynamicsError;
+
+    #[inline(always)]
+    fn derivative(&mut self, s: &[f64; 20]) -> Result<[f64; 20], DynamicsError> {
+        let q: &Q = s[..8].try_into().expect("8 coordinates");
+        let dq: &Q = s[8..16].try_into().expect("8 rates");
+        let w: [f64; 4] = s[16..].try_into().expect("4 rotor speeds");
+        let rotors = self.plant.rotors.held(&w, &self.air.rotor_effectiveness);
+        let ddq = self.plant.accelerations_held(
+            q,
+            dq,
+            &self.near.at(q),
+            (&w, &rotors),
+            self.joint_torques_nm,
+            self.payload_kg,
+            self.air,
+        )?;
+        let mut d = [0.0; 20];
+        d[..8].copy_from_slice(dq);
+        d[8..16].copy_from_slice(&ddq);
+        for i in 0..4 {
+            d[16 + i] = self.lag.rate(self.cmd[i], w[i]);
+        }
+        Ok(d)
+    }
+}
+
+/// Whether [`Plant::step_in`] takes its AVX2 build: the processor has AVX2 and
+/// `QMS_NO_AVX2` is not set (read once).
+#[cfg(target_arch = "x86_64")]
+static AVX2: std::sync::LazyLock<bool> = std::sync::LazyLock::new(|| {
+    std::arch::is_x86_feature_detected!("avx2") && std::env::var_os("QMS_NO_AVX2").is_none()
+});
 
 /// Whether `state` is plainly in bounds: every check of [`runaway_reason`] passes by a margin
 /// (a NaN fails every comparison). Most steps end here; the others take the checks one by
@@ -860,3 +976,6 @@ fn runaway_reason(state: &PlantState) -> Option<String> {
     }
     None
 }
+
+#[cfg(test)]
+mod tests;
