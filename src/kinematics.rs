@@ -203,6 +203,7 @@ impl ArmGeometry {
 
     /// The gripper's point in {B} and its partial derivatives with respect to theta1 and
     /// theta2 (the columns of the arm's translational Jacobian in {B}).
+    #[inline]
     pub fn ee_point_and_partials(&self, theta1_rad: f64, theta2_rad: f64) -> (Vec3, Vec3, Vec3) {
         let (s1, c1) = math::sin_cos(theta1_rad);
         let (s2, c2) = math::sin_cos(theta2_rad);

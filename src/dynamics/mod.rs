@@ -127,6 +127,23 @@ impl AngleTrigNear {
     }
 }
 
+/// The wrench on the body (body coordinates, at the body origin) from the body's spatial
+/// velocity in body coordinates and `world_from_body`: a closure, or a value whose method is
+/// always inlined (the plant step's AVX2 build passes one, so that the wrench is computed in
+/// that build's code: a closure is a function of its own when the compiler does not inline
+/// it).
+pub trait BodyWrench {
+    /// The wrench at `v` with the body at `world_from_body`.
+    fn body_wrench(self, v: &Motion, world_from_body: &Mat3) -> Force;
+}
+
+impl<F: FnOnce(&Motion, &Mat3) -> Force> BodyWrench for F {
+    #[inline(always)]
+    fn body_wrench(self, v: &Motion, world_from_body: &Mat3) -> Force {
+        self(v, world_from_body)
+    }
+}
+
 /// Why the dynamics could not be evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
@@ -544,7 +561,7 @@ impl Multibody {
         q: &Q,
         dq: &Q,
         trig: &AngleTrig,
-        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        body_wrench: impl BodyWrench,
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Result<Q, DynamicsError> {

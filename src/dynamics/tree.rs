@@ -353,14 +353,14 @@ impl Multibody {
         joints: [(f64, f64); 2],
         v0: &Motion,
         dtheta: [f64; 2],
-        body_wrench: impl FnOnce(&Motion, &Mat3) -> Force,
+        body_wrench: impl super::BodyWrench,
         joint_torques_nm: [f64; 2],
         payload_kg: f64,
     ) -> Option<[f64; 8]> {
         let p = self.placement_trig(joints, payload_kg);
         let m = self.crba_body(&p);
         let c = self.velocity_bias_body(&p, v0, dtheta);
-        let w = body_wrench(v0, world_from_body);
+        let w = body_wrench.body_wrench(v0, world_from_body);
         let rhs = [
             w.lin.x - c[0],
             w.lin.y - c[1],

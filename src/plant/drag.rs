@@ -31,6 +31,7 @@ impl DragModel {
 
     /// The drag force in {B}, N, at airspeed `airspeed_body_m_s` ({B}) with these rotor
     /// speeds.
+    #[inline]
     pub fn force_body_n(&self, airspeed_body_m_s: &Vec3, rotor_speeds_rad_s: &[f64; 4]) -> Vec3 {
         let v = airspeed_body_m_s;
         let speed = v.norm();

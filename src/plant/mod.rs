@@ -10,7 +10,7 @@ pub mod drag;
 
 pub use drag::DragModel;
 
-use crate::dynamics::{AngleTrig, AngleTrigNear, DynamicsError, Multibody};
+use crate::dynamics::{AngleTrig, AngleTrigNear, BodyWrench, DynamicsError, Multibody};
 use crate::frames::{Mat3, Pose, Vec3};
 use crate::input::InputError;
 use crate::integrator::{Derivative, rk4_step};
@@ -18,6 +18,7 @@ use crate::kinematics::{Q, idx};
 use crate::math;
 use crate::params::Params;
 use crate::rotors::{HeldRotors, MotorLag, RotorModel};
+use crate::spatial::{Force, Motion};
 use std::f64::consts::FRAC_PI_2;
 
 /// Whether the simulation runs, and if not, why.
@@ -368,7 +369,7 @@ impl Plant {
                 q,
                 dq,
                 trig,
-                |v, _| rotors.body_wrench(&v.ang),
+                CalmWrench(rotors),
                 joint_torques_nm,
                 payload_kg,
             );
@@ -387,14 +388,11 @@ impl Plant {
             q,
             dq,
             trig,
-            |v, world_from_body| {
-                self.wrench_in(
-                    (rotor_speeds_rad_s, rotors),
-                    air,
-                    ee_wrench,
-                    v,
-                    world_from_body,
-                )
+            WrenchIn {
+                plant: self,
+                rotors: (rotor_speeds_rad_s, rotors),
+                air,
+                ee_wrench,
             },
             joint_torques,
             payload_kg,
@@ -405,6 +403,7 @@ impl Plant {
     /// velocity coordinates `u = (v_B, omega_B, dtheta1, dtheta2)`: the joint torques
     /// `(dp/dtheta_i) . F`, and `F` and `p x F` on the body (`p`: the gripper's point in
     /// {B}, `F` in {B}).
+    #[inline(always)]
     fn ee_push(
         &self,
         world_from_body: &Mat3,
@@ -430,9 +429,9 @@ impl Plant {
         (rotor_speeds_rad_s, rotors): (&[f64; 4], &HeldRotors),
         air: &Air,
         ee_wrench: Option<(Vec3, Vec3)>,
-        v: &crate::spatial::Motion,
+        v: &Motion,
         world_from_body: &Mat3,
-    ) -> crate::spatial::Force {
+    ) -> Force {
         let mut w = rotors.body_wrench(&v.ang);
         let body_from_world = world_from_body.transpose();
         if let Some(drag) = &self.drag {
@@ -789,6 +788,32 @@ impl Plant {
                     p.z, p.x, p.y
                 )
             })
+    }
+}
+
+/// The rotors' wrench in calm air ([`HeldRotors::body_wrench`]).
+struct CalmWrench<'a>(&'a HeldRotors);
+
+impl BodyWrench for CalmWrench<'_> {
+    #[inline(always)]
+    fn body_wrench(self, v: &Motion, _: &Mat3) -> Force {
+        self.0.body_wrench(&v.ang)
+    }
+}
+
+/// The wrench in disturbed air ([`Plant::wrench_in`]).
+struct WrenchIn<'a> {
+    plant: &'a Plant,
+    rotors: (&'a [f64; 4], &'a HeldRotors),
+    air: &'a Air,
+    ee_wrench: Option<(Vec3, Vec3)>,
+}
+
+impl BodyWrench for WrenchIn<'_> {
+    #[inline(always)]
+    fn body_wrench(self, v: &Motion, world_from_body: &Mat3) -> Force {
+        self.plant
+            .wrench_in(self.rotors, self.air, self.ee_wrench, v, world_from_body)
     }
 }
 
