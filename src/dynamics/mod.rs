@@ -554,8 +554,10 @@ impl Multibody {
     }
 
     /// [`Multibody::forward_dynamics_with_motion`] with the sines and cosines of `q`'s angles
-    /// given (a plant step computes them near the step's start: [`AngleTrigNear`]).
-    #[inline(always)]
+    /// given (a plant step computes them near the step's start: [`AngleTrigNear`]). Always
+    /// inlined on x86-64 (into the plant step's AVX2 build).
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     pub fn forward_dynamics_trig(
         &self,
         q: &Q,

@@ -351,8 +351,10 @@ impl Plant {
 
     /// [`Plant::accelerations_in`] with the sines and cosines of `q`'s angles and the rotors'
     /// speeds and their [`RotorModel::held`] thrust and moments (computed once for a step's
-    /// four stages).
-    #[inline(always)]
+    /// four stages). Always inlined on x86-64, so that the step's AVX2 build has it in its own
+    /// code; elsewhere (wasm32) a function of its own, as small a bundle as before.
+    #[cfg_attr(target_arch = "x86_64", inline(always))]
+    #[cfg_attr(not(target_arch = "x86_64"), inline)]
     #[allow(clippy::too_many_arguments)]
     fn accelerations_held(
         &self,
