@@ -673,6 +673,13 @@ impl Plant {
         }
         let payload = state.payload_kg;
         let cmd = input.rotor_speed_commands_rad_s;
+        let stages = Stages {
+            plant: self,
+            near: &near,
+            joint_torques_nm: input.joint_torques_nm,
+            payload_kg: payload,
+            air,
+        };
         let result = match &self.lag {
             // The rotors at their commands: a state of q and dq only (the rotor speeds'
             // derivative would be zero: the same numbers, four fewer per stage).
@@ -680,16 +687,12 @@ impl Plant {
                 let mut y = [0.0; 16];
                 y[..8].copy_from_slice(&state.q);
                 y[8..].copy_from_slice(&state.dq);
-                let stages = HeldStages {
-                    plant: self,
-                    near: &near,
+                let held = HeldStages {
+                    stages,
                     cmd,
                     rotors: self.rotors.held(&cmd, &air.rotor_effectiveness),
-                    joint_torques_nm: input.joint_torques_nm,
-                    payload_kg: payload,
-                    air,
                 };
-                let r = rk4_step(&mut y, dt_s, stages);
+                let r = rk4_step(&mut y, dt_s, held);
                 r.map(|()| {
                     state.q.copy_from_slice(&y[..8]);
                     state.dq.copy_from_slice(&y[8..]);
@@ -702,16 +705,8 @@ impl Plant {
                 y[..8].copy_from_slice(&state.q);
                 y[8..16].copy_from_slice(&state.dq);
                 y[16..].copy_from_slice(&state.rotor_speeds_rad_s);
-                let stages = LaggedStages {
-                    plant: self,
-                    near: &near,
-                    lag,
-                    cmd,
-                    joint_torques_nm: input.joint_torques_nm,
-                    payload_kg: payload,
-                    air,
-                };
-                let r = rk4_step(&mut y, dt_s, stages);
+                let lagged = LaggedStages { stages, lag, cmd };
+                let r = rk4_step(&mut y, dt_s, lagged);
                 r.map(|()| {
                     state.q.copy_from_slice(&y[..8]);
                     state.dq.copy_from_slice(&y[8..16]);
@@ -819,29 +814,33 @@ impl BodyWrench for WrenchIn<'_> {
     }
 }
 
-/// A step's RK4 stages with the rotors at their commands: the state `(q, dq)`.
-struct HeldStages<'a> {
+/// What a step's RK4 stages hold: the plant, the step start's angles, the joint torques, the
+/// payload and the air.
+struct Stages<'a> {
     plant: &'a Plant,
     near: &'a AngleTrigNear,
-    cmd: [f64; 4],
-    rotors: HeldRotors,
     joint_torques_nm: [f64; 2],
     payload_kg: f64,
     air: &'a Air,
 }
 
-impl Derivative<16> for HeldStages<'_> {
-    type Error = DynamicsError;
-
+impl Stages<'_> {
+    /// `(dq, ddq)` at the stage `(q, dq)` (the first 16 numbers of `s`) with the rotors at
+    /// `speeds_rad_s`, their thrust and moments `rotors`.
     #[inline(always)]
-    fn derivative(&mut self, s: &[f64; 16]) -> Result<[f64; 16], DynamicsError> {
+    fn rates(
+        &self,
+        s: &[f64],
+        speeds_rad_s: &[f64; 4],
+        rotors: &HeldRotors,
+    ) -> Result<[f64; 16], DynamicsError> {
         let q: &Q = s[..8].try_into().expect("8 coordinates");
-        let dq: &Q = s[8..].try_into().expect("8 rates");
+        let dq: &Q = s[8..16].try_into().expect("8 rates");
         let ddq = self.plant.accelerations_held(
             q,
             dq,
             &self.near.at(q),
-            (&self.cmd, &self.rotors),
+            (speeds_rad_s, rotors),
             self.joint_torques_nm,
             self.payload_kg,
             self.air,
@@ -853,16 +852,27 @@ impl Derivative<16> for HeldStages<'_> {
     }
 }
 
-/// A step's RK4 stages with the rotors lagging their commands: the state
-/// `(q, dq, rotor speeds)`.
+/// The stages with the rotors at their commands: the state `(q, dq)`.
+struct HeldStages<'a> {
+    stages: Stages<'a>,
+    cmd: [f64; 4],
+    rotors: HeldRotors,
+}
+
+impl Derivative<16> for HeldStages<'_> {
+    type Error = DynamicsError;
+
+    #[inline(always)]
+    fn derivative(&mut self, s: &[f64; 16]) -> Result<[f64; 16], DynamicsError> {
+        self.stages.rates(s, &self.cmd, &self.rotors)
+    }
+}
+
+/// The stages with the rotors lagging their commands: the state `(q, dq, rotor speeds)`.
 struct LaggedStages<'a> {
-    plant: &'a Plant,
-    near: &'a AngleTrigNear,
+    stages: Stages<'a>,
     lag: &'a MotorLag,
     cmd: [f64; 4],
-    joint_torques_nm: [f64; 2],
-    payload_kg: f64,
-    air: &'a Air,
 }
 
 impl Derivative<20> for LaggedStages<'_> {
@@ -870,22 +880,12 @@ impl Derivative<20> for LaggedStages<'_> {
 
     #[inline(always)]
     fn derivative(&mut self, s: &[f64; 20]) -> Result<[f64; 20], DynamicsError> {
-        let q: &Q = s[..8].try_into().expect("8 coordinates");
-        let dq: &Q = s[8..16].try_into().expect("8 rates");
         let w: [f64; 4] = s[16..].try_into().expect("4 rotor speeds");
-        let rotors = self.plant.rotors.held(&w, &self.air.rotor_effectiveness);
-        let ddq = self.plant.accelerations_held(
-            q,
-            dq,
-            &self.near.at(q),
-            (&w, &rotors),
-            self.joint_torques_nm,
-            self.payload_kg,
-            self.air,
-        )?;
+        let st = &self.stages;
+        let rotors = st.plant.rotors.held(&w, &st.air.rotor_effectiveness);
+        let rates = st.rates(s, &w, &rotors)?;
         let mut d = [0.0; 20];
-        d[..8].copy_from_slice(dq);
-        d[8..16].copy_from_slice(&ddq);
+        d[..16].copy_from_slice(&rates);
         for i in 0..4 {
             d[16 + i] = self.lag.rate(self.cmd[i], w[i]);
         }

@@ -44,8 +44,9 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     /// Each plant (calm, with drag, with lagging rotors) from a random state, in calm or
-    /// disturbed air, 50 steps (some tilted past the Euler chart onto SO(3), some into the
-    /// ground): the AVX2 build and the portable one write the same bits.
+    /// disturbed air, 50 steps (some tilted past the Euler chart onto SO(3), some low enough
+    /// for the arm or a rotor to touch the ground): the AVX2 build and the portable one write
+    /// the same bits and stop the same way.
     #[test]
     fn the_avx2_step_is_the_portable_step_bit_for_bit(
         which in 0usize..3,
@@ -60,6 +61,7 @@ proptest! {
         ee in a3(1.0),
         effectiveness in [0.5..1.0f64, 0.5..1.0, 0.5..1.0, 0.5..1.0],
         thrust in 0.0..40.0f64,
+        height in 0.1..1.5f64,
         torques in [-0.3..0.3f64, -0.3..0.3],
     ) {
         #[cfg(target_arch = "x86_64")]
@@ -82,7 +84,7 @@ proptest! {
                 rotor_speed_commands_rad_s: mixer.mix(thrust, [0.01, -0.02, 0.005]).speeds_rad_s,
                 joint_torques_nm: torques,
             };
-            let mut start = PlantState::hovering_at(0.3, -0.2, 1.5, 0.4);
+            let mut start = PlantState::hovering_at(0.3, -0.2, height, 0.4);
             start.q[idx::PHI] = tilt[0];
             start.q[idx::THETA] = tilt[1];
             start.q[idx::THETA1] = joints[0];
