@@ -574,12 +574,12 @@ impl Plant {
     ///
     /// On x86-64 processors with AVX2 (Intel since 2013, AMD since 2015) the step runs as code
     /// compiled for AVX2, whose three-operand instructions need no register copies (callgrind,
-    /// a calm step: 7,701 -> 6,032 instructions); elsewhere, in wasm32, and with the
+    /// a calm step: 7,701 -> 6,031 instructions); elsewhere, in wasm32, and with the
     /// environment variable `QMS_NO_AVX2` set, as code for the baseline instruction set. The
     /// two compute the same bits: the same operations in the same order, every one correctly
     /// rounded (no fused multiply-add, which Rust never forms on its own), as
     /// `tests::the_avx2_step_is_the_portable_step_bit_for_bit` checks. (`QMS_NO_AVX2` is for
-    /// Valgrind 3.19, which stops at an AVX instruction of the disturbed step.)
+    /// Valgrind 3.19, which stops at one of AVX's moves, `vmovq xmm, xmm`, in most builds.)
     pub fn step_in(
         &self,
         state: &mut PlantState,
