@@ -67,10 +67,84 @@ impl SinCosNear {
         if !(d.abs() <= Self::REACH_RAD) {
             return sin_cos(x);
         }
-        let d2 = d * d;
-        let cd = 1.0 + d2 * (-1.0 / 2.0 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0)));
-        let sd = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5_040.0))));
-        (self.s0 * cd + self.c0 * sd, self.c0 * cd - self.s0 * sd)
+        near_series(self.s0, self.c0, d)
+    }
+}
+
+/// `(sin(x0 + d), cos(x0 + d))` from `s0 = sin(x0)`, `c0 = cos(x0)` and `|d| <= 1/32` by the
+/// angle-addition formulas and the series of [`SinCosNear`].
+#[inline(always)]
+fn near_series(s0: f64, c0: f64, d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let cd = 1.0 + d2 * (-1.0 / 2.0 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0)));
+    let sd = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5_040.0))));
+    (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
+}
+
+/// [`SinCosNear`] of `N` angles at once, by the same numbers, laid out angle by angle in
+/// each quantity (the starts, their sines, their cosines) so that the series of all `N` run
+/// as one vector computation where the target has vectors.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SinCosNearMany<const N: usize> {
+    x0: [f64; N],
+    s0: [f64; N],
+    c0: [f64; N],
+}
+
+impl<const N: usize> SinCosNearMany<N> {
+    /// The starts `x0` (their sines and cosines by [`sin_cos`]).
+    #[inline]
+    pub fn new(x0: [f64; N]) -> Self {
+        let (mut s0, mut c0) = ([0.0; N], [0.0; N]);
+        for i in 0..N {
+            (s0[i], c0[i]) = sin_cos(x0[i]);
+        }
+        Self { x0, s0, c0 }
+    }
+
+    /// Angle `i`'s start `(sin(x0), cos(x0))`.
+    #[inline]
+    pub fn start(&self, i: usize) -> (f64, f64) {
+        (self.s0[i], self.c0[i])
+    }
+
+    /// `(sin(x_i), cos(x_i))` for each angle: [`SinCosNear::at`]'s numbers.
+    #[inline(always)]
+    pub fn at(&self, x: &[f64; N]) -> [(f64, f64); N] {
+        let mut d = [0.0; N];
+        for i in 0..N {
+            d[i] = x[i] - self.x0[i];
+        }
+        // Every angle within reach (the usual case: a step's stages): the series for all, the
+        // start's own numbers where `d` is 0. Otherwise angle by angle.
+        if d.iter()
+            .fold(true, |near, d| near & (d.abs() <= SinCosNear::REACH_RAD))
+        {
+            let (mut s, mut c) = ([0.0; N], [0.0; N]);
+            for i in 0..N {
+                (s[i], c[i]) = near_series(self.s0[i], self.c0[i], d[i]);
+            }
+            let mut out = [(0.0, 0.0); N];
+            for i in 0..N {
+                out[i] = if d[i] == 0.0 {
+                    (self.s0[i], self.c0[i])
+                } else {
+                    (s[i], c[i])
+                };
+            }
+            out
+        } else {
+            let mut out = [(0.0, 0.0); N];
+            for i in 0..N {
+                out[i] = SinCosNear {
+                    x0: self.x0[i],
+                    s0: self.s0[i],
+                    c0: self.c0[i],
+                }
+                .at(x[i]);
+            }
+            out
+        }
     }
 }
 
@@ -208,6 +282,32 @@ mod tests {
         assert!(worst > 0.0, "the series are not libm's own bits");
         let (s, c) = SinCosNear::new(1.0).at(f64::NAN);
         assert!(s.is_nan() && c.is_nan(), "NaN in, NaN out");
+    }
+
+    proptest::proptest! {
+        /// The five angles side by side give each angle's own [`SinCosNear`] bits: all within
+        /// reach (the vector path), some at their start, some beyond the reach or NaN (the
+        /// angle-by-angle path).
+        #[test]
+        fn many_angles_near_their_starts_are_each_angles_own_bits(
+            x0 in proptest::array::uniform5(-20.0..20.0f64),
+            d in proptest::array::uniform5(-0.03125..0.03125f64),
+            kind in proptest::array::uniform5(0..12u8),
+        ) {
+            // Four cases in ten have every angle at its start or within reach.
+            let x: [f64; 5] = std::array::from_fn(|i| match kind[i] {
+                0 => x0[i],
+                1 => f64::NAN,
+                2 => x0[i] + 1.5 * d[i] + 0.04_f64.copysign(d[i]),
+                _ => x0[i] + d[i],
+            });
+            let many = SinCosNearMany::new(x0).at(&x);
+            for i in 0..5 {
+                let one = SinCosNear::new(x0[i]).at(x[i]);
+                proptest::prop_assert_eq!(many[i].0.to_bits(), one.0.to_bits(), "sin {}", i);
+                proptest::prop_assert_eq!(many[i].1.to_bits(), one.1.to_bits(), "cos {}", i);
+            }
+        }
     }
 
     #[test]

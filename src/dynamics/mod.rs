@@ -88,41 +88,42 @@ pub struct JointRows {
 }
 
 /// [`AngleTrig`] of states near one state (a plant step's RK4 stages near the step's start),
-/// by [`math::SinCosNear`].
+/// by [`math::SinCosNearMany`] (the five angles' series side by side).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AngleTrigNear([math::SinCosNear; 5]);
+pub struct AngleTrigNear(math::SinCosNearMany<5>);
+
+/// `q`'s five angles: the Euler angles, then the joints'.
+#[inline(always)]
+fn angles(q: &Q) -> [f64; 5] {
+    [
+        q[idx::PHI],
+        q[idx::THETA],
+        q[idx::PSI],
+        q[idx::THETA1],
+        q[idx::THETA2],
+    ]
+}
 
 impl AngleTrigNear {
     /// Near `q`.
     #[inline]
     pub fn new(q: &Q) -> Self {
-        let near = |i: usize| math::SinCosNear::new(q[i]);
-        Self([
-            near(idx::PHI),
-            near(idx::THETA),
-            near(idx::PSI),
-            near(idx::THETA1),
-            near(idx::THETA2),
-        ])
+        Self(math::SinCosNearMany::new(angles(q)))
     }
 
     /// The cosine of the start's pitch `theta`.
     #[inline]
     pub fn cos_theta(&self) -> f64 {
-        self.0[1].start().1
+        self.0.start(1).1
     }
 
     /// Of `q`'s angles.
     #[inline(always)]
     pub fn at(&self, q: &Q) -> AngleTrig {
-        let [phi, theta, psi, t1, t2] = &self.0;
+        let [phi, theta, psi, t1, t2] = self.0.at(&angles(q));
         AngleTrig {
-            euler: EulerTrig::from_sin_cos([
-                phi.at(q[idx::PHI]),
-                theta.at(q[idx::THETA]),
-                psi.at(q[idx::PSI]),
-            ]),
-            joints: [t1.at(q[idx::THETA1]), t2.at(q[idx::THETA2])],
+            euler: EulerTrig::from_sin_cos([phi, theta, psi]),
+            joints: [t1, t2],
         }
     }
 }
