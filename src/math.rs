@@ -81,6 +81,54 @@ fn near_series(s0: f64, c0: f64, d: f64) -> (f64, f64) {
     (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
 }
 
+/// `(sin(x), cos(x))` from a table at multiples of 1/32 rad and the series of [`SinCosNear`]
+/// (the distance to the nearest multiple is at most 1/64): pure `+ - *` after the table,
+/// whose entries are [`sin_cos`]'s, so every target computes the same bits; within 2 ulp of
+/// [`sin_cos`] (`tests::tabled_sines_agree_with_libm_to_two_ulp`) for about a quarter of its
+/// cost. The table spans `|x| <= 4` (the attitude and joint angles of a flight, 4 KiB);
+/// beyond it, and for NaN, it is [`sin_cos`] itself. A plant step takes its start's sines and
+/// cosines from here.
+#[inline(always)]
+pub fn sin_cos_tabled(x: f64) -> (f64, f64) {
+    sin_cos_in(&SIN_COS_TABLE, x)
+}
+
+/// [`sin_cos_tabled`] with the table at hand.
+#[inline(always)]
+fn sin_cos_in(table: &[(f64, f64); TABLE_LEN], x: f64) -> (f64, f64) {
+    if !(x.abs() <= TABLE_SPAN_RAD) {
+        return sin_cos(x);
+    }
+    // The nearest multiple of 1/32 (ties to even) by adding and taking away 1.5 * 2^52, whose
+    // sum's last bits count the multiples: `+ -` only, no rounding function (the baseline
+    // x86-64 has none in hardware). `x * 32` is exact.
+    const ROUNDER: f64 = 6_755_399_441_055_744.0;
+    let t = x * TABLE_PER_RAD + ROUNDER;
+    let d = x - (t - ROUNDER) / TABLE_PER_RAD;
+    let from_low_end = t.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64 + TABLE_HALF as i64;
+    let (s0, c0) = table[from_low_end as usize];
+    if d == 0.0 {
+        // On a multiple: its entry (and sin(-0) = -0).
+        return if x == 0.0 { (x, 1.0) } else { (s0, c0) };
+    }
+    near_series(s0, c0, d)
+}
+
+/// Multiples of `1 / TABLE_PER_RAD` rad in [`SIN_COS_TABLE`].
+const TABLE_PER_RAD: f64 = 32.0;
+/// [`SIN_COS_TABLE`] spans `[-TABLE_SPAN_RAD, TABLE_SPAN_RAD]`.
+const TABLE_SPAN_RAD: f64 = 4.0;
+/// The entries below zero.
+const TABLE_HALF: usize = 32 * 4;
+/// Its entries.
+const TABLE_LEN: usize = 2 * TABLE_HALF + 1;
+
+/// `sin_cos(k / 32)` for `k = -128 ..= 128`, computed once.
+static SIN_COS_TABLE: std::sync::LazyLock<[(f64, f64); TABLE_LEN]> =
+    std::sync::LazyLock::new(|| {
+        std::array::from_fn(|i| sin_cos((i as f64 - TABLE_HALF as f64) / TABLE_PER_RAD))
+    });
+
 /// [`SinCosNear`] of `N` angles at once, by the same numbers, laid out angle by angle in
 /// each quantity (the starts, their sines, their cosines) so that the series of all `N` run
 /// as one vector computation where the target has vectors.
@@ -92,12 +140,13 @@ pub struct SinCosNearMany<const N: usize> {
 }
 
 impl<const N: usize> SinCosNearMany<N> {
-    /// The starts `x0` (their sines and cosines by [`sin_cos`]).
-    #[inline]
+    /// The starts `x0`, their sines and cosines by [`sin_cos_tabled`].
+    #[inline(always)]
     pub fn new(x0: [f64; N]) -> Self {
+        let table = &*SIN_COS_TABLE;
         let (mut s0, mut c0) = ([0.0; N], [0.0; N]);
         for i in 0..N {
-            (s0[i], c0[i]) = sin_cos(x0[i]);
+            (s0[i], c0[i]) = sin_cos_in(table, x0[i]);
         }
         Self { x0, s0, c0 }
     }
@@ -284,6 +333,45 @@ mod tests {
         assert!(s.is_nan() && c.is_nan(), "NaN in, NaN out");
     }
 
+    #[test]
+    fn tabled_sines_agree_with_libm_to_two_ulp() {
+        // Across the table and past its ends; the multiples themselves, and halfway between.
+        let mut worst = 0.0f64;
+        let mut differ = 0;
+        for i in -90_000..=90_000 {
+            let x = f64::from(i) * 4.5e-5 + 1e-9 * f64::from(i % 13);
+            let (s, c) = sin_cos_tabled(x);
+            let (ls, lc) = sin_cos(x);
+            if x.abs() > TABLE_SPAN_RAD {
+                assert_eq!((s, c), (ls, lc), "beyond the table it is libm's");
+                continue;
+            }
+            let ulp = f64::EPSILON;
+            worst = worst.max((s - ls).abs() / ulp).max((c - lc).abs() / ulp);
+            differ += usize::from((s, c) != (ls, lc));
+        }
+        for k in -128..=128 {
+            let x = f64::from(k) / 32.0;
+            assert_eq!(
+                sin_cos_tabled(x),
+                sin_cos(x),
+                "a multiple of 1/32 is its entry"
+            );
+        }
+        assert!(worst <= 2.0, "worst difference {worst} ulp");
+        assert!(
+            differ > 1_000,
+            "the series are not libm's own bits ({differ} differ)"
+        );
+        let (s, c) = sin_cos_tabled(f64::NAN);
+        assert!(s.is_nan() && c.is_nan(), "NaN in, NaN out");
+        assert_eq!(
+            sin_cos_tabled(-0.0).0.to_bits(),
+            (-0.0f64).to_bits(),
+            "sin(-0) = -0"
+        );
+    }
+
     proptest::proptest! {
         /// The five angles side by side give each angle's own [`SinCosNear`] bits: all within
         /// reach (the vector path), some at their start, some beyond the reach or NaN (the
@@ -303,7 +391,8 @@ mod tests {
             });
             let many = SinCosNearMany::new(x0).at(&x);
             for i in 0..5 {
-                let one = SinCosNear::new(x0[i]).at(x[i]);
+                let (s0, c0) = sin_cos_tabled(x0[i]);
+                let one = SinCosNear { x0: x0[i], s0, c0 }.at(x[i]);
                 proptest::prop_assert_eq!(many[i].0.to_bits(), one.0.to_bits(), "sin {}", i);
                 proptest::prop_assert_eq!(many[i].1.to_bits(), one.1.to_bits(), "cos {}", i);
             }

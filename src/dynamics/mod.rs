@@ -106,7 +106,7 @@ fn angles(q: &Q) -> [f64; 5] {
 
 impl AngleTrigNear {
     /// Near `q`.
-    #[inline]
+    #[inline(always)]
     pub fn new(q: &Q) -> Self {
         Self(math::SinCosNearMany::new(angles(q)))
     }
