@@ -7,6 +7,8 @@ use crate::math;
 /// Histogram bins: `BIN_RATIO^i` ns is bin `i`'s lower edge.
 const BINS: usize = 2400;
 const BIN_RATIO: f64 = 1.01;
+/// `ln(BIN_RATIO)` (`tests::the_bins_ratio_logarithm_is_libms`).
+const LN_BIN_RATIO: f64 = 0.009950330853168092;
 
 /// Online compute-time statistics.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -31,7 +33,7 @@ impl ComputeStats {
         let bin = if ns < 1.0 {
             0
         } else {
-            ((math::ln(ns) / math::ln(BIN_RATIO)) as usize).min(BINS - 1)
+            ((math::ln(ns) / LN_BIN_RATIO) as usize).min(BINS - 1)
         };
         self.bins[bin] = self.bins[bin].saturating_add(1);
         self.count += 1;
@@ -73,6 +75,11 @@ impl ComputeStats {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_bins_ratio_logarithm_is_libms() {
+        assert_eq!(LN_BIN_RATIO.to_bits(), math::ln(BIN_RATIO).to_bits());
+    }
 
     #[test]
     fn mean_and_quantile() {

@@ -70,10 +70,10 @@ pub fn run_with(sim: &Simulation, time_control: bool, recorder: &mut dyn Recorde
 #[cfg(not(target_arch = "wasm32"))]
 fn wall_clock_ns() -> f64 {
     static EPOCH: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
-    EPOCH
-        .get_or_init(std::time::Instant::now)
-        .elapsed()
-        .as_nanos() as f64
+    let since = EPOCH.get_or_init(std::time::Instant::now).elapsed();
+    // Seconds and nanoseconds apart (no 128-bit integer: `as_nanos` is one, and its conversion
+    // to f64 a library call, twice per controller step).
+    since.as_secs() as f64 * 1e9 + f64::from(since.subsec_nanos())
 }
 
 /// The clock of `time_control` (none on wasm32, where the controller is never timed here).
