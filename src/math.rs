@@ -50,12 +50,6 @@ impl SinCosNear {
         Self { x0, s0, c0 }
     }
 
-    /// The start's `(sin(x0), cos(x0))`.
-    #[inline]
-    pub fn start(&self) -> (f64, f64) {
-        (self.s0, self.c0)
-    }
-
     /// `(sin(x), cos(x))`.
     #[inline(always)]
     pub fn at(&self, x: f64) -> (f64, f64) {
