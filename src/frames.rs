@@ -306,7 +306,13 @@ pub fn is_rotation(r: &Mat3, tolerance: f64) -> bool {
 /// Wrap an angle to `(-pi, pi]`.
 pub fn wrap_angle(angle_rad: f64) -> f64 {
     use std::f64::consts::PI;
-    let mut a = angle_rad % (2.0 * PI);
+    // The remainder of an |angle| below 2 pi is the angle itself (`%` is exact), so those skip
+    // the remainder, a library call: the same bits, a controller's four angle errors a step.
+    let mut a = if angle_rad.abs() < 2.0 * PI {
+        angle_rad
+    } else {
+        angle_rad % (2.0 * PI)
+    };
     if a > PI {
         a -= 2.0 * PI;
     } else if a <= -PI {
@@ -452,6 +458,38 @@ mod tests {
             - jv(phi - dphi * h, theta - dtheta * h))
             / (2.0 * h);
         assert!((numeric - jv_dot(phi, theta, dphi, dtheta)).abs().max() < 1e-8);
+    }
+
+    /// The skipped remainder changes no bit: against the remainder taken for every angle,
+    /// at the edges (0, -0, pi, 2 pi and their neighbours) and on a sweep across them.
+    #[test]
+    fn wrap_angle_equals_the_remainder_everywhere() {
+        use std::f64::consts::{PI, TAU};
+        let by_remainder = |x: f64| {
+            let a = x % TAU;
+            if a > PI {
+                a - TAU
+            } else if a <= -PI {
+                a + TAU
+            } else {
+                a
+            }
+        };
+        let up = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let mut xs = vec![0.0, -0.0, f64::NAN, f64::INFINITY, 1e300];
+        for e in [PI, TAU, 3.0 * PI, 1e-300] {
+            for x in [e, up(e), f64::from_bits(e.to_bits() - 1)] {
+                xs.extend([x, -x]);
+            }
+        }
+        xs.extend((-20_000..=20_000).map(|i| f64::from(i) * 7.1e-4));
+        for x in xs {
+            let (got, want) = (wrap_angle(x), by_remainder(x));
+            assert!(
+                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                "{x:e}: {got:e} against {want:e}"
+            );
+        }
     }
 
     #[test]

@@ -300,51 +300,58 @@ impl Command {
     }
 
     /// The first value that is not finite or is absurd (above 1e9 in magnitude), with its
-    /// name, if any.
+    /// name, if any. Six values at every level, checked in the order of [`Command::names`], with
+    /// no allocation: this runs at every controller step, so the names are looked up only for a
+    /// bad value.
     pub fn first_bad_value(&self) -> Option<(&'static str, f64)> {
-        let bad = |x: f64| !x.is_finite() || x.abs() > 1e9;
+        let values = self.values();
+        // `<=` is false for NaN: one test finds every kind of bad value.
+        if values.iter().all(|v| v.abs() <= 1e9) {
+            return None;
+        }
+        let i = values.iter().position(|v| !(v.abs() <= 1e9))?;
+        Some((self.names()[i], values[i]))
+    }
+
+    /// The command's six numbers: the joint torques, then the level's four or four rotor
+    /// speeds (thrust and three moments, or thrust and three attitude angles).
+    fn values(&self) -> [f64; 6] {
         let [t1, t2] = self.joint_torques_nm();
-        let (m1, m2, m3) = ("joint torque Tm1", "joint torque Tm2", "thrust");
-        // Six values at every level, checked in this order, with no allocation: this runs at
-        // every controller step.
-        let values: [(&'static str, f64); 6] = match *self {
+        match *self {
             Command::RotorSpeeds {
                 speeds_rad_s: [w1, w2, w3, w4],
                 ..
-            } => [
-                (m1, t1),
-                (m2, t2),
-                ("W1", w1),
-                ("W2", w2),
-                ("W3", w3),
-                ("W4", w4),
-            ],
+            } => [t1, t2, w1, w2, w3, w4],
             Command::ThrustMoments {
                 thrust_n,
                 moments_nm: [a, b, c],
                 ..
-            } => [
-                (m1, t1),
-                (m2, t2),
-                (m3, thrust_n),
-                ("moment tau_a1", a),
-                ("moment tau_a2", b),
-                ("moment tau_a3", c),
-            ],
-            Command::ThrustAttitude {
+            }
+            | Command::ThrustAttitude {
                 thrust_n,
                 attitude_rad: [a, b, c],
                 ..
-            } => [
-                (m1, t1),
-                (m2, t2),
-                (m3, thrust_n),
-                ("desired roll", a),
-                ("desired pitch", b),
-                ("desired yaw", c),
+            } => [t1, t2, thrust_n, a, b, c],
+        }
+    }
+
+    /// The names of [`Command::values`], as error messages give them.
+    fn names(&self) -> [&'static str; 6] {
+        let (m1, m2, m3) = ("joint torque Tm1", "joint torque Tm2", "thrust");
+        match self {
+            Command::RotorSpeeds { .. } => [m1, m2, "W1", "W2", "W3", "W4"],
+            Command::ThrustMoments { .. } => [
+                m1,
+                m2,
+                m3,
+                "moment tau_a1",
+                "moment tau_a2",
+                "moment tau_a3",
             ],
-        };
-        values.into_iter().find(|&(_, v)| bad(v))
+            Command::ThrustAttitude { .. } => {
+                [m1, m2, m3, "desired roll", "desired pitch", "desired yaw"]
+            }
+        }
     }
 }
 
@@ -976,5 +983,95 @@ impl Controller {
         previous: &ControlOutput,
     ) {
         self.with_law(|law| law.take_over(state, input, previous))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Command;
+
+    /// Each level's six numbers, every one of them made bad in turn (NaN, an infinity, beyond
+    /// 1e9 either way): the first bad one is named with its value, and 1e9 itself passes.
+    #[test]
+    fn the_first_bad_value_is_named() {
+        let levels = [
+            (
+                Command::RotorSpeeds {
+                    speeds_rad_s: [1.0, 2.0, 3.0, 4.0],
+                    joint_torques_nm: [5.0, 6.0],
+                },
+                [
+                    "joint torque Tm1",
+                    "joint torque Tm2",
+                    "W1",
+                    "W2",
+                    "W3",
+                    "W4",
+                ],
+            ),
+            (
+                Command::ThrustMoments {
+                    thrust_n: 1.0,
+                    moments_nm: [2.0, 3.0, 1e9],
+                    joint_torques_nm: [-1e9, 6.0],
+                },
+                [
+                    "joint torque Tm1",
+                    "joint torque Tm2",
+                    "thrust",
+                    "moment tau_a1",
+                    "moment tau_a2",
+                    "moment tau_a3",
+                ],
+            ),
+            (
+                Command::ThrustAttitude {
+                    thrust_n: 1.0,
+                    attitude_rad: [2.0, 3.0, 4.0],
+                    joint_torques_nm: [5.0, 6.0],
+                },
+                [
+                    "joint torque Tm1",
+                    "joint torque Tm2",
+                    "thrust",
+                    "desired roll",
+                    "desired pitch",
+                    "desired yaw",
+                ],
+            ),
+        ];
+        for (good, names) in levels {
+            assert_eq!(good.first_bad_value(), None);
+            for (i, name) in names.iter().enumerate() {
+                for bad in [f64::NAN, f64::INFINITY, -f64::INFINITY, 1.5e9, -1.5e9] {
+                    let mut values = good.values();
+                    values[i] = bad;
+                    // A second bad value after it: the first is the one named.
+                    if i < 5 {
+                        values[5] = f64::NAN;
+                    }
+                    let [t1, t2, a, b, c, d] = values;
+                    let command = match good {
+                        Command::RotorSpeeds { .. } => Command::RotorSpeeds {
+                            speeds_rad_s: [a, b, c, d],
+                            joint_torques_nm: [t1, t2],
+                        },
+                        Command::ThrustMoments { .. } => Command::ThrustMoments {
+                            thrust_n: a,
+                            moments_nm: [b, c, d],
+                            joint_torques_nm: [t1, t2],
+                        },
+                        Command::ThrustAttitude { .. } => Command::ThrustAttitude {
+                            thrust_n: a,
+                            attitude_rad: [b, c, d],
+                            joint_torques_nm: [t1, t2],
+                        },
+                    };
+                    let (got_name, got) = command.first_bad_value().expect("a bad value");
+                    assert_eq!(got_name, *name);
+                    assert_eq!(got.to_bits(), bad.to_bits());
+                }
+            }
+        }
     }
 }
