@@ -289,10 +289,13 @@ struct Sym3 {
 }
 
 impl Sym3 {
-    /// The inverse by cofactors; `None` unless positive definite (Sylvester's criterion: the
-    /// leading minors `xx`, `xx yy - xy^2` and the determinant all > 0; false for NaN).
+    /// The adjugate (the transposed cofactors) and `1 / det`, so that the inverse is
+    /// `adj / det`; `None` unless positive definite (Sylvester's criterion: the leading minors
+    /// `xx`, `xx yy - xy^2` and the determinant all > 0; false for NaN). Kept apart, a product
+    /// with the inverse is `(adj v) / det`: the adjugate's products need not wait for the
+    /// division.
     #[inline(always)]
-    fn inverse_positive_definite(&self) -> Option<Sym3> {
+    fn adjugate_positive_definite(&self) -> Option<(Sym3, f64)> {
         let Sym3 {
             xx,
             yy,
@@ -309,15 +312,15 @@ impl Sym3 {
         if !(xx > 0.0 && c_zz > 0.0 && det > 0.0 && det.is_finite()) {
             return None;
         }
-        let k = 1.0 / det;
-        Some(Sym3 {
-            xx: c_xx * k,
-            yy: (xx * zz - xz * xz) * k,
-            zz: c_zz * k,
-            xy: c_xy * k,
-            xz: c_xz * k,
-            yz: (xy * xz - xx * yz) * k,
-        })
+        let adj = Sym3 {
+            xx: c_xx,
+            yy: xx * zz - xz * xz,
+            zz: c_zz,
+            xy: c_xy,
+            xz: c_xz,
+            yz: xy * xz - xx * yz,
+        };
+        Some((adj, 1.0 / det))
     }
 
     #[inline(always)]
@@ -331,14 +334,18 @@ impl Sym3 {
 }
 
 /// `A^-1 (f, n)` for the rigid-body inertia `A = (m, h = m c, ibar)` of the whole system
-/// about the body origin, by its centre of mass `c`, `1/m` and `I_c^-1` (the rotational
-/// inertia about the centre of mass): `domega = I_c^-1 (n - c x f)`, `a = f/m + c x domega`.
-/// Returns (linear, angular).
+/// about the body origin, by its centre of mass `c`, `1/m` and `I_c^-1 = adj(I_c) / det(I_c)`
+/// (`I_c` the rotational inertia about the centre of mass):
+/// `domega = (adj(I_c) u) / det(I_c)` with `u = n - c x f`, and `a = f/m + c x domega`, each
+/// part a method of its own.
 #[derive(Clone, Copy, Debug)]
 struct RigidSolve {
     com: Vec3,
     inv_m: f64,
-    ic_inv: Sym3,
+    /// The adjugate of `I_c`.
+    ic_adj: Sym3,
+    /// `1 / det(I_c)`.
+    ic_inv_det: f64,
 }
 
 impl RigidSolve {
@@ -360,50 +367,67 @@ impl RigidSolve {
             xz: i[(0, 2)] + a.h.x * c.z,
             yz: i[(1, 2)] + a.h.y * c.z,
         };
+        let (ic_adj, ic_inv_det) = i_c.adjugate_positive_definite()?;
         Some(Self {
             com: c,
             inv_m,
-            ic_inv: i_c.inverse_positive_definite()?,
+            ic_adj,
+            ic_inv_det,
         })
     }
 
+    /// `u = n - c x f`: a wrench's moment about the centre of mass.
     #[inline(always)]
-    fn solve(&self, lin: &Vec3, ang: &Vec3) -> (Vec3, Vec3) {
-        let domega = self.ic_inv.mul(&(ang - self.com.cross(lin)));
-        let a = lin * self.inv_m + self.com.cross(&domega);
-        (a, domega)
+    fn moment_about_com(&self, f: &Vec3, n: &Vec3) -> Vec3 {
+        n - self.com.cross(f)
+    }
+
+    /// `a = f/m + c x domega`.
+    #[inline(always)]
+    fn linear(&self, f: &Vec3, domega: &Vec3) -> Vec3 {
+        f * self.inv_m + self.com.cross(domega)
     }
 }
 
 impl Crba {
     /// `M_u x = r` by the Schur complement of the 2x2 joint block; `None` unless `M_u` is
     /// positive definite. `r` and `x` in `u` order (lin, ang, joint 1, joint 2).
+    ///
+    /// The products `b^T A^-1 b'` of the Schur complement and its right-hand side are taken in
+    /// their symmetric form (with `A^-1` as [`RigidSolve`] has it, for `b = (f, n)`:
+    /// `b^T A^-1 b' = (f . f') / m + (u . adj(I_c) u') / det(I_c)`, `u = n - c x f`), which
+    /// needs no solved linear part, and with the division by `det(I_c)` last: they wait for
+    /// fewer results.
     #[inline(always)]
     fn solve(&self, r: &[f64; 8]) -> Option<[f64; 8]> {
         let a = RigidSolve::new(&self.ic0)?;
         let r_lin = Vec3::new(r[0], r[1], r[2]);
         let r_ang = Vec3::new(r[3], r[4], r[5]);
-        let (x0_lin, x0_ang) = a.solve(&r_lin, &r_ang);
-        let (y1_lin, y1_ang) = a.solve(&self.b1.lin, &self.b1.ang);
-        let (y2_lin, y2_ang) = a.solve(&self.b2.lin, &self.b2.ang);
-        let b_dot = |b: &Force, lin: &Vec3, ang: &Vec3| b.lin.dot(lin) + b.ang.dot(ang);
+        let (f1, f2) = (&self.b1.lin, &self.b2.lin);
+        // u = n - c x f and adj(I_c) u, for the two joint columns and r.
+        let u1 = a.moment_about_com(f1, &self.b1.ang);
+        let u2 = a.moment_about_com(f2, &self.b2.ang);
+        let (v1, v2) = (a.ic_adj.mul(&u1), a.ic_adj.mul(&u2));
+        let k = a.ic_inv_det;
         // S = D - B^T A^-1 B.
-        let s11 = self.d11 - b_dot(&self.b1, &y1_lin, &y1_ang);
-        let s12 = self.d12 - b_dot(&self.b1, &y2_lin, &y2_ang);
-        let s22 = self.d22 - b_dot(&self.b2, &y2_lin, &y2_ang);
+        let s11 = self.d11 - (f1.dot(f1) * a.inv_m + u1.dot(&v1) * k);
+        let s12 = self.d12 - (f1.dot(f2) * a.inv_m + u1.dot(&v2) * k);
+        let s22 = self.d22 - (f2.dot(f2) * a.inv_m + u2.dot(&v2) * k);
         let det = s11 * s22 - s12 * s12;
         if !(s11 > 0.0 && det > 0.0 && det.is_finite()) {
             return None;
         }
         // y = S^-1 (r_joints - B^T A^-1 r).
-        let g1 = r[6] - b_dot(&self.b1, &x0_lin, &x0_ang);
-        let g2 = r[7] - b_dot(&self.b2, &x0_lin, &x0_ang);
+        let u_r = a.moment_about_com(&r_lin, &r_ang);
+        let g1 = r[6] - (f1.dot(&r_lin) * a.inv_m + v1.dot(&u_r) * k);
+        let g2 = r[7] - (f2.dot(&r_lin) * a.inv_m + v2.dot(&u_r) * k);
         let inv_det = 1.0 / det;
         let j1 = (s22 * g1 - s12 * g2) * inv_det;
         let j2 = (s11 * g2 - s12 * g1) * inv_det;
-        // x = A^-1 r - (A^-1 B) y.
-        let lin = x0_lin - y1_lin * j1 - y2_lin * j2;
-        let ang = x0_ang - y1_ang * j1 - y2_ang * j2;
+        // x = A^-1 r - (A^-1 B) y, with A^-1's angular parts I_c^-1 u = adj(I_c) u / det(I_c).
+        let (w_r, w1, w2) = (a.ic_adj.mul(&u_r) * k, v1 * k, v2 * k);
+        let lin = a.linear(&r_lin, &w_r) - a.linear(f1, &w1) * j1 - a.linear(f2, &w2) * j2;
+        let ang = w_r - w1 * j1 - w2 * j2;
         Some([lin.x, lin.y, lin.z, ang.x, ang.y, ang.z, j1, j2])
     }
 
@@ -865,6 +889,31 @@ mod tests {
             let k = mb.kin_u(&r, joints, &u, kg);
             let reference = mb.solve_links(&k, [u[6], u[7]], |_, _| w, tau).unwrap();
             assert_agree(&new, &reference, "du");
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+
+        /// The block solve (the Schur complement in its symmetric form) against a general one:
+        /// nalgebra's Cholesky factorization of the assembled `M_u`, at random joint angles,
+        /// payloads and right-hand sides; both agree to 1e-12 of the solution's size, and the
+        /// residual `M_u x - r` is rounding.
+        #[test]
+        fn the_block_solve_is_the_mass_matrix_solve(
+            joints in [-3.1..3.1, -3.1..3.1f64],
+            r in proptest::array::uniform8(-50.0..50.0f64),
+            kg in payload(),
+        ) {
+            let mb = Multibody::new(&Params::default());
+            let crba = mb.crba_body(&mb.placement(joints, kg));
+            let x = crba.solve(&r).expect("M_u is positive definite");
+            let m = crba.assemble();
+            let want = m.cholesky().expect("positive definite").solve(&Vec8::from(r));
+            assert_agree(&x, want.as_slice(), "x");
+            let residual = m * Vec8::from(x) - Vec8::from(r);
+            let scale = m.abs().max() * Vec8::from(x).abs().max();
+            prop_assert!(residual.abs().max() <= 1e-13 * scale.max(1.0), "residual {residual:?}");
         }
     }
 
