@@ -306,15 +306,12 @@ impl Command {
     pub fn first_bad_value(&self) -> Option<(&'static str, f64)> {
         let values = self.values();
         // `<=` is false for NaN: one test finds every kind of bad value.
-        if values.iter().all(|v| v.abs() <= 1e9) {
-            return None;
-        }
         let i = values.iter().position(|v| !(v.abs() <= 1e9))?;
         Some((self.names()[i], values[i]))
     }
 
-    /// The command's six numbers: the joint torques, then the level's four or four rotor
-    /// speeds (thrust and three moments, or thrust and three attitude angles).
+    /// The command's six numbers: the joint torques, then the level's four (the rotor speeds,
+    /// thrust and three moments, or thrust and three attitude angles).
     fn values(&self) -> [f64; 6] {
         let [t1, t2] = self.joint_torques_nm();
         match *self {

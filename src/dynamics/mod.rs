@@ -382,6 +382,14 @@ impl RigidSolve {
         n - self.com.cross(f)
     }
 
+    /// `b^T A^-1 b'` for `b = (f, n)` and `b' = (f', n')` in the symmetric form,
+    /// `(f . f') / m + (u . adj(I_c) u') / det(I_c)`, from `u = n - c x f` and
+    /// `v' = adj(I_c) u'` (or `adj(I_c) u` and `u'`: the adjugate is symmetric).
+    #[inline(always)]
+    fn product(&self, f: &Vec3, u: &Vec3, f_: &Vec3, v_: &Vec3) -> f64 {
+        f.dot(f_) * self.inv_m + u.dot(v_) * self.ic_inv_det
+    }
+
     /// `a = f/m + c x domega`.
     #[inline(always)]
     fn linear(&self, f: &Vec3, domega: &Vec3) -> Vec3 {
@@ -408,23 +416,23 @@ impl Crba {
         let u1 = a.moment_about_com(f1, &self.b1.ang);
         let u2 = a.moment_about_com(f2, &self.b2.ang);
         let (v1, v2) = (a.ic_adj.mul(&u1), a.ic_adj.mul(&u2));
-        let k = a.ic_inv_det;
         // S = D - B^T A^-1 B.
-        let s11 = self.d11 - (f1.dot(f1) * a.inv_m + u1.dot(&v1) * k);
-        let s12 = self.d12 - (f1.dot(f2) * a.inv_m + u1.dot(&v2) * k);
-        let s22 = self.d22 - (f2.dot(f2) * a.inv_m + u2.dot(&v2) * k);
+        let s11 = self.d11 - a.product(f1, &u1, f1, &v1);
+        let s12 = self.d12 - a.product(f1, &u1, f2, &v2);
+        let s22 = self.d22 - a.product(f2, &u2, f2, &v2);
         let det = s11 * s22 - s12 * s12;
         if !(s11 > 0.0 && det > 0.0 && det.is_finite()) {
             return None;
         }
         // y = S^-1 (r_joints - B^T A^-1 r).
         let u_r = a.moment_about_com(&r_lin, &r_ang);
-        let g1 = r[6] - (f1.dot(&r_lin) * a.inv_m + v1.dot(&u_r) * k);
-        let g2 = r[7] - (f2.dot(&r_lin) * a.inv_m + v2.dot(&u_r) * k);
+        let g1 = r[6] - a.product(f1, &v1, &r_lin, &u_r);
+        let g2 = r[7] - a.product(f2, &v2, &r_lin, &u_r);
         let inv_det = 1.0 / det;
         let j1 = (s22 * g1 - s12 * g2) * inv_det;
         let j2 = (s11 * g2 - s12 * g1) * inv_det;
         // x = A^-1 r - (A^-1 B) y, with A^-1's angular parts I_c^-1 u = adj(I_c) u / det(I_c).
+        let k = a.ic_inv_det;
         let (w_r, w1, w2) = (a.ic_adj.mul(&u_r) * k, v1 * k, v2 * k);
         let lin = a.linear(&r_lin, &w_r) - a.linear(f1, &w1) * j1 - a.linear(f2, &w2) * j2;
         let ang = w_r - w1 * j1 - w2 * j2;
