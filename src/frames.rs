@@ -303,6 +303,15 @@ pub fn is_rotation(r: &Mat3, tolerance: f64) -> bool {
     err <= tolerance && r.determinant() > 0.0
 }
 
+/// `angle_rad % (2 pi)`, out of line: inline, the compiler may take the remainder before the
+/// test that skips it (an `frem` has no side effects), and in wasm32 it does (a software
+/// `fmod` at every call, 1% of a run in Node's profile); a call it keeps behind the test.
+#[cold]
+#[inline(never)]
+fn remainder_of_two_pi(angle_rad: f64) -> f64 {
+    angle_rad % (2.0 * std::f64::consts::PI)
+}
+
 /// Wrap an angle to `(-pi, pi]`.
 pub fn wrap_angle(angle_rad: f64) -> f64 {
     use std::f64::consts::PI;
@@ -311,7 +320,7 @@ pub fn wrap_angle(angle_rad: f64) -> f64 {
     let mut a = if angle_rad.abs() < 2.0 * PI {
         angle_rad
     } else {
-        angle_rad % (2.0 * PI)
+        remainder_of_two_pi(angle_rad)
     };
     if a > PI {
         a -= 2.0 * PI;
