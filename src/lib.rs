@@ -34,6 +34,7 @@
 
 #[cfg(feature = "app")]
 pub mod app;
+pub mod articulated;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod control;
@@ -67,6 +68,7 @@ pub mod spatial;
 pub mod sweep;
 pub mod timeline;
 pub mod trajectory;
+pub mod vehicle;
 #[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod web;
 

@@ -9,6 +9,7 @@ mod link;
 mod reference;
 mod run;
 mod sweep;
+mod vehicle;
 
 use app::{StartWith, run_app};
 pub use reference::reference_markdown;
@@ -66,17 +67,35 @@ pub(crate) struct ParamsArg {
     pub(crate) params: Option<PathBuf>,
 }
 
+/// A JSON-lines service's flags: the paper's parameters, or any vehicle.
+#[derive(clap::Args, Debug)]
+pub(crate) struct ServiceArgs {
+    #[command(flatten)]
+    params: ParamsArg,
+    /// Any vehicle instead of the paper's parameters: a built-in's name (`qms vehicle
+    /// --list`), a URDF or a vehicle file. The request and answer are then in Pinocchio's
+    /// free-flyer convention (docs/model.md, "Any vehicle").
+    #[arg(long, value_name = "FILE|NAME", conflicts_with = "params")]
+    vehicle: Option<String>,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Forward kinematics, JSON lines on stdin: {"q":[8 numbers]} ->
-    /// {"position","rotation","gripper_rpy","euler_zyx"}.
-    Fk(ParamsArg),
+    /// {"position","rotation","gripper_rpy","euler_zyx"}; with --vehicle {"q":[7 + joints]}
+    /// (position, quaternion x y z w, joints) -> {"position","rotation","euler_zyx","links"}.
+    Fk(ServiceArgs),
     /// Inverse kinematics, JSON lines on stdin: {"position":[3],"rotation":[[3],[3],[3]]} or
     /// {"position":[3],"gripper_rpy":[3]}, optional "psi_hint" -> {"case","solutions","chosen"}.
     Ik(ParamsArg),
     /// Forward dynamics, JSON lines on stdin: {"q":[8],"dq":[8],"rotor_speeds_rad_s":[4],
-    /// "joint_torques_nm":[2],"payload_kg":0.0} -> {"ddq":[8]}.
-    Dynamics(ParamsArg),
+    /// "joint_torques_nm":[2],"payload_kg":0.0} -> {"ddq":[8]}; with --vehicle
+    /// {"q":[7 + joints],"v":[6 + joints],"tau":[joints],"rotor_speeds_rad_s":[rotors]} ->
+    /// {"a","mass_matrix","bias"} (Pinocchio's aba, crba, nonLinearEffects).
+    Dynamics(ServiceArgs),
+    /// What QMS understood of a vehicle (a built-in, a URDF or a vehicle file): its links, its
+    /// joints in the order of q and tau, its rotors with hover speed, its mass, the warnings.
+    Vehicle(vehicle::VehicleArgs),
     /// Print the parameters (the defaults, or FILE after validating it) as TOML.
     Params(ParamsArg),
     /// Run a scenario headless: CSV per controller, the paper's Fig. 3 and Fig. 4 (PNG, SVG),
@@ -178,6 +197,7 @@ pub fn main_with(
         Command::Identify(args) => Some(identify::identify_command(args)),
         Command::Bench(args) => Some(bench::bench_command(args)),
         Command::Link(args) => Some(link::link_command(args)),
+        Command::Vehicle(args) => Some(vehicle::vehicle_command(args)),
         _ => None,
     };
     if let Some(result) = special {
@@ -189,14 +209,37 @@ pub fn main_with(
             }
         };
     }
+    let vehicle_service = match command {
+        Command::Fk(ServiceArgs {
+            vehicle: Some(v), ..
+        }) => Some((vehicle::VehicleService::Fk, v)),
+        Command::Dynamics(ServiceArgs {
+            vehicle: Some(v), ..
+        }) => Some((vehicle::VehicleService::Dynamics, v)),
+        _ => None,
+    };
+    if let Some((service, name)) = vehicle_service {
+        return match vehicle::serve_vehicle(service, name) {
+            Ok(0) => ExitCode::SUCCESS,
+            Ok(n) => {
+                eprintln!("qms: {n} line(s) failed");
+                ExitCode::from(1)
+            }
+            Err(e) => {
+                eprintln!("qms: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     let (service, arg) = match command {
-        Command::Fk(a) => (Service::Fk, a),
+        Command::Fk(a) => (Service::Fk, &a.params),
         Command::Ik(a) => (Service::Ik, a),
-        Command::Dynamics(a) => (Service::Dynamics, a),
+        Command::Dynamics(a) => (Service::Dynamics, &a.params),
         Command::Run(_)
         | Command::Identify(_)
         | Command::Sweep(_)
         | Command::Bench(_)
+        | Command::Vehicle(_)
         | Command::Link(_) => {
             unreachable!("handled above")
         }

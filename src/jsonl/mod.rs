@@ -1,6 +1,9 @@
 //! JSON-lines services behind `qms fk`, `qms ik` and `qms dynamics`: one request object per
 //! input line, one answer object per output line. A bad line answers `{"error": "..."}`
-//! naming the line and the field, and the next line is still served.
+//! naming the line and the field, and the next line is still served. `vehicle` serves
+//! `qms fk --vehicle` and `qms dynamics --vehicle` for any vehicle.
+
+pub mod vehicle;
 
 use crate::frames::Vec3;
 use crate::kinematics::{Q, mat_from_rows};
@@ -26,7 +29,17 @@ pub fn serve(
     service: Service,
     plant: &Plant,
     input: impl BufRead,
+    output: impl Write,
+) -> std::io::Result<usize> {
+    serve_with(input, output, |line| answer_line(service, plant, line))
+}
+
+/// Serve every line of `input` with `answer` (a line's answer or what is wrong with it), as
+/// [`serve`] does.
+pub fn serve_with(
+    input: impl BufRead,
     mut output: impl Write,
+    mut answer: impl FnMut(&str) -> Result<Value, String>,
 ) -> std::io::Result<usize> {
     let mut failures = 0;
     for (i, bytes) in input.split(b'\n').enumerate() {
@@ -36,7 +49,7 @@ pub fn serve(
         }
         let answer = match String::from_utf8(bytes) {
             Ok(line) if line.trim().is_empty() => continue,
-            Ok(line) => answer_line(service, plant, &line),
+            Ok(line) => answer(&line),
             Err(e) => Err(format!(
                 "not valid UTF-8 (byte {} of the line)",
                 e.utf8_error().valid_up_to() + 1
@@ -69,7 +82,7 @@ pub fn answer_line(service: Service, plant: &Plant, line: &str) -> Result<Value,
     }
 }
 
-fn check_fields(obj: &Map<String, Value>, allowed: &[&str]) -> Result<(), String> {
+pub(crate) fn check_fields(obj: &Map<String, Value>, allowed: &[&str]) -> Result<(), String> {
     for k in obj.keys() {
         if !allowed.contains(&k.as_str()) {
             return Err(format!(
@@ -81,7 +94,7 @@ fn check_fields(obj: &Map<String, Value>, allowed: &[&str]) -> Result<(), String
     Ok(())
 }
 
-fn number(v: &Value, field: &str) -> Result<f64, String> {
+pub(crate) fn number(v: &Value, field: &str) -> Result<f64, String> {
     let x = v
         .as_f64()
         .ok_or_else(|| format!("field `{field}`: expected a number, got {v}"))?;

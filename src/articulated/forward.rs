@@ -1,0 +1,116 @@
+//! Forward dynamics: `M(q) a = tau - h(q, v)`, `M` by the CRBA and `h` by Newton-Euler, solved
+//! by a Cholesky factorization in the workspace (no allocation).
+
+use super::crba::crba_after_fk;
+use super::rnea::bias_after_fk;
+use super::{Data, forward_kinematics};
+use crate::frames::Pose;
+use crate::spatial::Motion;
+use crate::vehicle::Vehicle;
+
+/// Factors the symmetric positive definite `a` (`n x n`, row-major) in place into its lower
+/// Cholesky factor `L` (`a = L L^T`; the upper part is left as it was). `Err` names the first
+/// pivot that is not positive.
+pub fn cholesky_in_place(a: &mut [f64], n: usize) -> Result<(), usize> {
+    for j in 0..n {
+        let mut d = a[j * n + j];
+        for k in 0..j {
+            d -= a[j * n + k] * a[j * n + k];
+        }
+        if !(d > 0.0) {
+            return Err(j);
+        }
+        let d = d.sqrt();
+        a[j * n + j] = d;
+        for i in j + 1..n {
+            let mut s = a[i * n + j];
+            for k in 0..j {
+                s -= a[i * n + k] * a[j * n + k];
+            }
+            a[i * n + j] = s / d;
+        }
+    }
+    Ok(())
+}
+
+/// Solves `L L^T x = b` in place (`b` becomes `x`) with the factor of [`cholesky_in_place`].
+pub fn cholesky_solve(l: &[f64], n: usize, b: &mut [f64]) {
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i * n + k] * b[k];
+        }
+        b[i] = s / l[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= l[k * n + i] * b[k];
+        }
+        b[i] = s / l[i * n + i];
+    }
+}
+
+/// Why the forward dynamics has no answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DynamicsError {
+    /// The mass matrix is not positive definite: this coordinate moves no mass.
+    Singular(usize),
+    /// A number in or out is not finite.
+    NotFinite,
+}
+
+/// The generalized acceleration `a` into `data.acc` (and `M`, `h` into `data.mass`,
+/// `data.bias`) for the base at `world_from_base` moving at `v_base`, the joints at `q`, `dq`,
+/// and the generalized force `tau` (`nv`: the wrench on the base in base coordinates, force
+/// then moment, then the joints' efforts).
+pub fn forward_dynamics(
+    vehicle: &Vehicle,
+    data: &mut Data,
+    world_from_base: &Pose,
+    q: &[f64],
+    v_base: &Motion,
+    dq: &[f64],
+    tau: &[f64],
+) -> Result<(), DynamicsError> {
+    forward_kinematics(vehicle, data, world_from_base, q);
+    crba_after_fk(vehicle, data);
+    bias_after_fk(vehicle, data, v_base, dq);
+    let nv = data.nv;
+    data.chol.copy_from_slice(&data.mass);
+    cholesky_in_place(&mut data.chol, nv).map_err(DynamicsError::Singular)?;
+    for k in 0..nv {
+        data.acc[k] = tau[k] - data.bias[k];
+    }
+    cholesky_solve(&data.chol, nv, &mut data.acc);
+    if data.acc.iter().all(|a| a.is_finite()) {
+        Ok(())
+    } else {
+        Err(DynamicsError::NotFinite)
+    }
+}
+
+/// Whether the mass matrix is positive definite at the joints' rest positions: `Err` says
+/// which coordinate moves no mass.
+pub fn check_mass_matrix(vehicle: &Vehicle) -> Result<(), String> {
+    let mut data = Data::new(vehicle);
+    let q = vehicle.rest_positions();
+    let nv = data.nv;
+    forward_kinematics(vehicle, &mut data, &Pose::identity(), &q);
+    crba_after_fk(vehicle, &mut data);
+    if data.mass.iter().any(|m| !m.is_finite()) {
+        return Err("the mass matrix is not finite (a link's mass or inertia is too large)".into());
+    }
+    data.chol.copy_from_slice(&data.mass);
+    match cholesky_in_place(&mut data.chol, nv) {
+        Ok(()) => Ok(()),
+        Err(k) if k < 6 => Err("the vehicle has no mass: its base cannot be accelerated".into()),
+        Err(k) => {
+            let b = &vehicle.bodies[k - 6 + 1];
+            Err(format!(
+                "joint \"{}\" moves no mass or inertia (link \"{}\" and the links after it have none about its axis): its acceleration is undefined; give the links their inertials, or make the joint fixed",
+                b.joint, b.link
+            ))
+        }
+    }
+}

@@ -1,0 +1,284 @@
+//! Any vehicle's floating state and its RK4 step: the base's pose (a unit quaternion, so no
+//! attitude is singular) and velocity, the joints, the rotors' speeds when they lag; rotor
+//! commands saturated to `[0, max]`, joint efforts to their limits, the joints' viscous
+//! damping, inelastic stops at the joint limits, and the ground plane `z = 0` ending the run.
+
+use super::rotors::rotor_wrench;
+use super::{Data, forward_dynamics, motion_from_six};
+use crate::frames::{Pose, Vec3, quat_normalized, quat_rate, rotation_from_quat};
+use crate::plant::SimStatus;
+use crate::spatial::Motion;
+use crate::vehicle::Vehicle;
+
+/// The state of any vehicle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloatingState {
+    /// Time, s.
+    pub time_s: f64,
+    /// The base origin in the world, m.
+    pub position_m: Vec3,
+    /// `world_from_base` as a unit quaternion `[w, x, y, z]`.
+    pub quat_wxyz: [f64; 4],
+    /// The base's spatial velocity in base coordinates.
+    pub v_base: Motion,
+    /// The joints' positions, rad or m, in the vehicle's order.
+    pub q: Vec<f64>,
+    /// The joints' rates.
+    pub dq: Vec<f64>,
+    /// The rotors' speeds, rad/s (followed by the commands at once without lag).
+    pub rotor_speeds_rad_s: Vec<f64>,
+    /// Running, or why it stopped.
+    pub status: SimStatus,
+}
+
+impl FloatingState {
+    /// At rest, level, the base origin at `position_m`, the joints at their rest positions.
+    pub fn at_rest(vehicle: &Vehicle, position_m: Vec3) -> Self {
+        Self {
+            time_s: 0.0,
+            position_m,
+            quat_wxyz: [1.0, 0.0, 0.0, 0.0],
+            v_base: Motion::zero(),
+            q: vehicle.rest_positions(),
+            dq: vec![0.0; vehicle.joint_count()],
+            rotor_speeds_rad_s: vec![0.0; vehicle.rotors.len()],
+            status: SimStatus::Running,
+        }
+    }
+
+    /// `world_from_base`.
+    pub fn world_from_base(&self) -> Pose {
+        Pose::new(rotation_from_quat(&self.quat_wxyz), self.position_m)
+    }
+}
+
+/// What drives a step: held over it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepInput {
+    /// Each rotor's speed command, rad/s (saturated to `[0, max]`).
+    pub rotor_speed_commands_rad_s: Vec<f64>,
+    /// Each joint's actuator effort, N m or N (saturated to its limit).
+    pub joint_efforts: Vec<f64>,
+    /// Each rotor's effectiveness in `[0, 1]` (a fault; 1: sound).
+    pub effectiveness: Vec<f64>,
+}
+
+impl StepInput {
+    /// Every rotor at `speed_rad_s`, no effort, no fault.
+    pub fn uniform(vehicle: &Vehicle, speed_rad_s: f64) -> Self {
+        Self {
+            rotor_speed_commands_rad_s: vec![speed_rad_s; vehicle.rotors.len()],
+            joint_efforts: vec![0.0; vehicle.joint_count()],
+            effectiveness: vec![1.0; vehicle.rotors.len()],
+        }
+    }
+}
+
+/// How the step treats the rotors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StepOptions {
+    /// First-order motor lag with each rotor's time constants (else speeds follow at once).
+    pub motor_lag: bool,
+}
+
+/// The flat RK4 state: position 3, quaternion 4, joints n, base velocity 6, joint rates n,
+/// rotor speeds (lagged only) r.
+fn pack(s: &FloatingState, lag: bool) -> Vec<f64> {
+    let mut y = Vec::with_capacity(13 + 2 * s.q.len() + s.rotor_speeds_rad_s.len());
+    y.extend_from_slice(s.position_m.as_slice());
+    y.extend_from_slice(&s.quat_wxyz);
+    y.extend_from_slice(&s.q);
+    y.extend_from_slice(&super::motion_to_six(&s.v_base));
+    y.extend_from_slice(&s.dq);
+    if lag {
+        y.extend_from_slice(&s.rotor_speeds_rad_s);
+    }
+    y
+}
+
+fn unpack(y: &[f64], nj: usize, s: &mut FloatingState, lag: bool) {
+    s.position_m = Vec3::new(y[0], y[1], y[2]);
+    s.quat_wxyz = quat_normalized(&[y[3], y[4], y[5], y[6]]);
+    s.q.copy_from_slice(&y[7..7 + nj]);
+    s.v_base = motion_from_six(&y[7 + nj..13 + nj]);
+    s.dq.copy_from_slice(&y[13 + nj..13 + 2 * nj]);
+    if lag {
+        s.rotor_speeds_rad_s.copy_from_slice(&y[13 + 2 * nj..]);
+    }
+}
+
+/// `dy/dt` at `y`.
+fn derivative(
+    vehicle: &Vehicle,
+    data: &mut Data,
+    y: &[f64],
+    commands: &[f64],
+    input: &StepInput,
+    lag: bool,
+    out: &mut [f64],
+) -> Result<(), String> {
+    let nj = vehicle.joint_count();
+    let nr = vehicle.rotors.len();
+    let quat = [y[3], y[4], y[5], y[6]];
+    let pose = Pose::new(
+        rotation_from_quat(&quat_normalized(&quat)),
+        Vec3::new(y[0], y[1], y[2]),
+    );
+    let q = &y[7..7 + nj];
+    let v_base = motion_from_six(&y[7 + nj..13 + nj]);
+    let dq = &y[13 + nj..13 + 2 * nj];
+    let speeds = if lag { &y[13 + 2 * nj..] } else { commands };
+    let wrench = rotor_wrench(vehicle, speeds, &input.effectiveness, &v_base.ang);
+    let mut tau = vec![0.0; 6 + nj];
+    tau[..6].copy_from_slice(&super::force_to_six(&wrench));
+    for (k, b) in vehicle.bodies[1..].iter().enumerate() {
+        let l = &b.limits;
+        tau[6 + k] = input.joint_efforts[k].clamp(-l.effort, l.effort) - l.damping * dq[k];
+    }
+    forward_dynamics(vehicle, data, &pose, q, &v_base, dq, &tau)
+        .map_err(|e| format!("the dynamics has no answer ({e:?})"))?;
+    let lin = pose.rotation * v_base.lin;
+    out[..3].copy_from_slice(lin.as_slice());
+    out[3..7].copy_from_slice(&quat_rate(&quat, &v_base.ang));
+    out[7..7 + nj].copy_from_slice(dq);
+    out[7 + nj..13 + 2 * nj].copy_from_slice(&data.acc);
+    if lag {
+        for k in 0..nr {
+            let r = &vehicle.rotors[k];
+            let w = speeds[k];
+            let tau_s = if commands[k] > w {
+                r.time_constant_up_s
+            } else {
+                r.time_constant_down_s
+            };
+            out[13 + 2 * nj + k] = if tau_s > 0.0 {
+                (commands[k] - w) / tau_s
+            } else {
+                0.0
+            };
+        }
+    }
+    Ok(())
+}
+
+/// One RK4 step of `dt_s` with `input` held. A stopped state is left as it is; a state that
+/// stops (the ground touched, the dynamics without an answer, a number not finite) says why in
+/// its status.
+pub fn step(
+    vehicle: &Vehicle,
+    data: &mut Data,
+    state: &mut FloatingState,
+    input: &StepInput,
+    dt_s: f64,
+    options: StepOptions,
+) {
+    if !state.status.is_running() {
+        return;
+    }
+    let lag = options.motor_lag;
+    let nj = vehicle.joint_count();
+    let commands: Vec<f64> = input
+        .rotor_speed_commands_rad_s
+        .iter()
+        .zip(&vehicle.rotors)
+        .map(|(c, r)| {
+            if c.is_nan() {
+                0.0
+            } else {
+                c.clamp(0.0, r.max_speed_rad_s)
+            }
+        })
+        .collect();
+    if lag && commands.iter().all(|c| c.is_finite()) {
+        // Speeds at once when the lag is 0.
+        for (k, r) in vehicle.rotors.iter().enumerate() {
+            if r.time_constant_up_s == 0.0 && r.time_constant_down_s == 0.0 {
+                state.rotor_speeds_rad_s[k] = commands[k];
+            }
+        }
+    }
+    let y0 = pack(state, lag);
+    let n = y0.len();
+    let mut k = vec![vec![0.0; n]; 4];
+    let mut at = y0.clone();
+    let steps = [0.5 * dt_s, 0.5 * dt_s, dt_s];
+    for stage in 0..4 {
+        if let Err(reason) = derivative(vehicle, data, &at, &commands, input, lag, &mut k[stage]) {
+            state.status = SimStatus::Diverged {
+                time_s: state.time_s,
+                reason,
+            };
+            return;
+        }
+        if stage < 3 {
+            for i in 0..n {
+                at[i] = y0[i] + steps[stage] * k[stage][i];
+            }
+        }
+    }
+    let mut y = y0;
+    for i in 0..n {
+        y[i] += dt_s / 6.0 * (((k[0][i] + 2.0 * k[1][i]) + 2.0 * k[2][i]) + k[3][i]);
+    }
+    unpack(&y, nj, state, lag);
+    if !lag {
+        state.rotor_speeds_rad_s.copy_from_slice(&commands);
+    }
+    state.time_s += dt_s;
+    // Inelastic stops at the joint limits.
+    for (k, b) in vehicle.bodies[1..].iter().enumerate() {
+        let l = &b.limits;
+        if state.q[k] < l.lower {
+            state.q[k] = l.lower;
+            state.dq[k] = state.dq[k].max(0.0);
+        } else if state.q[k] > l.upper {
+            state.q[k] = l.upper;
+            state.dq[k] = state.dq[k].min(0.0);
+        }
+    }
+    if !y.iter().all(|v| v.is_finite()) {
+        state.status = SimStatus::Diverged {
+            time_s: state.time_s,
+            reason: "a number of the state is not finite".into(),
+        };
+    } else if let Some(reason) = ground_contact(vehicle, data, state) {
+        state.status = SimStatus::Crashed {
+            time_s: state.time_s,
+            reason,
+        };
+    }
+}
+
+/// What touches the ground plane `z = 0`, if anything: a link's origin, a rotor's hub or the
+/// end effector.
+pub fn ground_contact(vehicle: &Vehicle, data: &mut Data, state: &FloatingState) -> Option<String> {
+    super::forward_kinematics(vehicle, data, &state.world_from_base(), &state.q);
+    let mut lowest: Option<(String, Vec3)> = None;
+    let mut consider = |name: String, p: Vec3| {
+        if p.z <= 0.0 && lowest.as_ref().is_none_or(|(_, l)| p.z < l.z) {
+            lowest = Some((name, p));
+        }
+    };
+    for f in &vehicle.frames {
+        let p = data.world_from_body[f.body].transform_point(&f.body_from_frame.translation);
+        consider(format!("link \"{}\"", f.name), p);
+    }
+    let base = data.world_from_body[0];
+    for r in &vehicle.rotors {
+        consider(
+            format!("rotor \"{}\"", r.name),
+            base.transform_point(&r.position_m),
+        );
+    }
+    let ee = &vehicle.end_effector;
+    consider(
+        "the gripper".into(),
+        data.world_from_body[ee.body].transform_point(&ee.body_from_ee.translation),
+    );
+    lowest.map(|(name, p)| {
+        format!(
+            "{name} touched the ground (z = {:.4} m) at x = {:.3} m, y = {:.3} m",
+            p.z, p.x, p.y
+        )
+    })
+}

@@ -1,0 +1,251 @@
+//! A vehicle as data: a floating base, a tree of 1-degree-of-freedom joints, rotors on the
+//! base and an end effector, as Pinocchio keeps its `Model` apart from the algorithms over it
+//! (`articulated`). Built from a URDF ([`urdf`], with RotorS' motor-model plugin tags) and a
+//! QMS vehicle file ([`file`], TOML) by [`build`]; the built-in vehicles are [`builtin`].
+//!
+//! Conventions (`docs/model.md`, "Any vehicle"): SI units and radians; each body's frame is its
+//! URDF link's frame, which is its joint's frame; bodies are numbered in topological order
+//! (body 0 the base, a parent before its children), and the joints' order (that of `q`, `v`
+//! and `tau` after the base's six) is that of their bodies. Links joined by `fixed` joints, and
+//! rotor links, are merged into the moving body they hang from (their inertias added to its).
+
+pub mod build;
+pub mod builtin;
+pub mod file;
+pub mod report;
+pub mod urdf;
+
+use crate::frames::{Mat3, Pose, Vec3};
+use crate::spatial::Inertia;
+
+/// What moves a body relative to its parent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// A rotation about the axis, within limits.
+    Revolute,
+    /// A rotation about the axis, no position limits (q is the angle, not Pinocchio's cos/sin).
+    Continuous,
+    /// A translation along the axis.
+    Prismatic,
+}
+
+impl JointKind {
+    /// The URDF word.
+    pub fn name(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Continuous => "continuous",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+}
+
+/// A joint's limits (from URDF `<limit>` and `<dynamics>`, or the vehicle file).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    /// Lowest position, rad or m (`-inf` when none).
+    pub lower: f64,
+    /// Highest position, rad or m (`+inf` when none).
+    pub upper: f64,
+    /// Largest actuator effort magnitude, N m or N (`+inf` when none).
+    pub effort: f64,
+    /// Largest speed magnitude, rad/s or m/s (`+inf` when none).
+    pub velocity: f64,
+    /// Viscous damping, N m s/rad or N s/m.
+    pub damping: f64,
+    /// Dry (Coulomb) friction, N m or N.
+    pub friction: f64,
+}
+
+impl JointLimits {
+    /// No limits, no damping.
+    pub fn none() -> Self {
+        Self {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            effort: f64::INFINITY,
+            velocity: f64::INFINITY,
+            damping: 0.0,
+            friction: 0.0,
+        }
+    }
+}
+
+/// A moving body of the tree and the joint that moves it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// The URDF link that moves (its frame is the body's frame).
+    pub link: String,
+    /// The joint's name.
+    pub joint: String,
+    /// The parent body's index (smaller than this body's).
+    pub parent: usize,
+    /// The joint frame in the parent body's frame at zero joint position.
+    pub parent_from_joint: Pose,
+    /// What the joint does.
+    pub kind: JointKind,
+    /// The joint's unit axis in the joint (= body) frame.
+    pub axis: Vec3,
+    /// Limits, damping and friction.
+    pub limits: JointLimits,
+    /// The joint's rest position (where runs start it), rad or m.
+    pub rest: f64,
+    /// The body's inertia about its frame's origin, in its frame: its link's and those of the
+    /// links merged into it.
+    pub inertia: Inertia,
+}
+
+/// A named frame fixed on a body: every URDF link has one (a moving link's is its body's own
+/// frame; a fixed or rotor link's is where it sits on the body it was merged into).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The link's name.
+    pub name: String,
+    /// The body it is fixed on (0: the base).
+    pub body: usize,
+    /// Its pose in that body's frame.
+    pub body_from_frame: Pose,
+}
+
+/// The direction a rotor spins about its thrust axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpinDirection {
+    /// Counter-clockwise seen from the tip of the thrust axis (positive about it): its drag
+    /// moment on the body is clockwise (negative about the axis). RotorS' `ccw`.
+    Ccw,
+    /// Clockwise: drag moment positive about the axis. RotorS' `cw`.
+    Cw,
+}
+
+impl SpinDirection {
+    /// `+1` for ccw, `-1` for cw (RotorS' `turning_direction`).
+    pub fn sign(self) -> f64 {
+        match self {
+            SpinDirection::Ccw => 1.0,
+            SpinDirection::Cw => -1.0,
+        }
+    }
+
+    /// `ccw` or `cw`.
+    pub fn name(self) -> &'static str {
+        match self {
+            SpinDirection::Ccw => "ccw",
+            SpinDirection::Cw => "cw",
+        }
+    }
+}
+
+/// A rotor on the base: thrust `kf w^2` along its axis at its position, drag moment
+/// `-sign km w^2` about its axis, gyroscopic moment from its spin momentum.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rotor {
+    /// Its name (the RotorS joint's, or the vehicle file's).
+    pub name: String,
+    /// Its hub in the base frame, m.
+    pub position_m: Vec3,
+    /// Its unit thrust axis in the base frame.
+    pub axis: Vec3,
+    /// Its spin direction about the axis.
+    pub direction: SpinDirection,
+    /// Thrust per speed squared, N s^2 (RotorS' `motorConstant`; the paper's KF).
+    pub thrust_coefficient_n_s2: f64,
+    /// Drag moment per speed squared, N m s^2 (RotorS' `momentConstant` times `motorConstant`;
+    /// the paper's KM).
+    pub moment_coefficient_n_m_s2: f64,
+    /// Largest speed, rad/s.
+    pub max_speed_rad_s: f64,
+    /// Motor lag spinning up, s.
+    pub time_constant_up_s: f64,
+    /// Motor lag spinning down, s.
+    pub time_constant_down_s: f64,
+    /// The rotor's inertia about its axis, kg m^2 (the gyroscopic moment's; the paper's Ir).
+    pub inertia_kg_m2: f64,
+    /// RotorS' `rotorDragCoefficient` (N s/m per rad/s), kept for the air model.
+    pub rotor_drag_coefficient: f64,
+    /// RotorS' `rollingMomentCoefficient` (N m s/m per rad/s), kept for the air model.
+    pub rolling_moment_coefficient: f64,
+}
+
+/// The gripper's point: a point fixed on a body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EndEffector {
+    /// The link it is on.
+    pub link: String,
+    /// The body that link belongs to.
+    pub body: usize,
+    /// The point's pose in the body's frame.
+    pub body_from_ee: Pose,
+}
+
+/// A vehicle: the model every algorithm reads; built once, never changed by them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vehicle {
+    /// Its name (a built-in's, the vehicle file's, or the URDF robot's).
+    pub name: String,
+    /// Bodies in topological order; `bodies[0]` is the base (its joint fields unused: the base
+    /// floats).
+    pub bodies: Vec<Body>,
+    /// Every URDF link's frame.
+    pub frames: Vec<Frame>,
+    /// The rotors, in their order (RotorS' `motorNumber`, else as written).
+    pub rotors: Vec<Rotor>,
+    /// The gripper's point.
+    pub end_effector: EndEffector,
+    /// Quadratic drag of the base on the airspeed, N s^2/m^2 along its x, y, z (0: none).
+    pub body_drag_n_s2_m2: Vec3,
+    /// Gravity's magnitude, m/s^2 (down the world's -z).
+    pub gravity_m_s2: f64,
+    /// What the reader noticed and did about it (an unnamed continuous joint, a zero-mass link
+    /// with children, an inertia with no origin, ...).
+    pub warnings: Vec<String>,
+}
+
+impl Vehicle {
+    /// The arm's joints (every body but the base).
+    pub fn joint_count(&self) -> usize {
+        self.bodies.len() - 1
+    }
+
+    /// Velocity coordinates: the base's six and one per joint.
+    pub fn nv(&self) -> usize {
+        6 + self.joint_count()
+    }
+
+    /// The whole vehicle's mass, kg.
+    pub fn mass_kg(&self) -> f64 {
+        self.bodies.iter().map(|b| b.inertia.m).sum()
+    }
+
+    /// The joints' names in the order of `q`, `v` and `tau`.
+    pub fn joint_names(&self) -> Vec<&str> {
+        self.bodies[1..].iter().map(|b| b.joint.as_str()).collect()
+    }
+
+    /// A frame by its link's name.
+    pub fn frame(&self, name: &str) -> Option<&Frame> {
+        self.frames.iter().find(|f| f.name == name)
+    }
+
+    /// The one speed every rotor would spin at to hold the vehicle level with the arm at rest
+    /// (`sum kf_i w^2 axis_i.z = m g`), rad/s; `None` when the rotors give no upward thrust.
+    pub fn uniform_hover_speed_rad_s(&self) -> Option<f64> {
+        let up: f64 = self
+            .rotors
+            .iter()
+            .map(|r| r.thrust_coefficient_n_s2 * r.axis.z)
+            .sum();
+        (up > 0.0).then(|| (self.mass_kg() * self.gravity_m_s2 / up).sqrt())
+    }
+
+    /// The joints' rest positions.
+    pub fn rest_positions(&self) -> Vec<f64> {
+        self.bodies[1..].iter().map(|b| b.rest).collect()
+    }
+}
+
+/// A rotation about a unit axis (Rodrigues), with `math`'s sine and cosine.
+pub fn rotation_about(axis: &Vec3, angle_rad: f64) -> Mat3 {
+    let (s, c) = crate::math::sin_cos(angle_rad);
+    let k = crate::frames::skew(axis);
+    Mat3::identity() + k * s + k * k * (1.0 - c)
+}
