@@ -172,3 +172,18 @@ pub fn load_file(path: &Path) -> Result<Vehicle, InputError> {
         )
     }
 }
+
+/// A vehicle from a URDF's text (rotors from its RotorS plugins); `folder` resolves and checks
+/// its meshes (`None`: not checked).
+pub fn from_urdf_text(text: &str, folder: Option<&Path>) -> Result<Vehicle, InputError> {
+    let robot = urdf::parse(text, None)?;
+    build(
+        &robot,
+        None,
+        Origin {
+            urdf_file: None,
+            vehicle_file: None,
+            folder,
+        },
+    )
+}

@@ -1,0 +1,250 @@
+//! Any vehicle's dynamics against the laws and against the paper's own path: the paper's
+//! vehicle file gives the same accelerations as the paper's closed-form tree, energy is kept
+//! with the rotors off and no damping, momentum in free fall, a level vehicle at its hover
+//! speed stays put, and the step stops at the ground with a report.
+
+use proptest::prelude::*;
+use qms::articulated::state::{FloatingState, StepInput, StepOptions, step};
+use qms::articulated::{self, Data, energy::accounts_after_rnea, rotors::rotor_wrench};
+use qms::frames::{Pose, Vec3, quat_normalized, rotation_from_quat};
+use qms::spatial::Motion;
+use qms::vehicle::builtin::load;
+use qms::vehicle::{JointLimits, Vehicle};
+use qms::{Params, Plant};
+
+/// The vehicle with no joint limits, no damping and no gravity when asked.
+fn free(mut v: Vehicle, gravity: bool) -> Vehicle {
+    for b in &mut v.bodies[1..] {
+        b.limits = JointLimits::none();
+    }
+    if !gravity {
+        v.gravity_m_s2 = 0.0;
+    }
+    v
+}
+
+/// A state with random base velocity and joint rates.
+fn moving(v: &Vehicle, seed: u64) -> FloatingState {
+    let mut s = FloatingState::at_rest(v, Vec3::new(0.0, 0.0, 100.0));
+    let mut x = seed as f64;
+    let mut next = || {
+        x = (x * 9301.0 + 49297.0) % 233280.0;
+        x / 233280.0 - 0.5
+    };
+    s.quat_wxyz = quat_normalized(&[1.0, next(), next(), next()]);
+    s.v_base = Motion {
+        lin: Vec3::new(next(), next(), next()),
+        ang: Vec3::new(next(), next(), next()) * 2.0,
+    };
+    for k in 0..s.q.len() {
+        s.q[k] += next();
+        s.dq[k] = 2.0 * next();
+    }
+    s
+}
+
+fn accounts(v: &Vehicle, data: &mut Data, s: &FloatingState) -> articulated::energy::Accounts {
+    let mut tau = vec![0.0; v.nv()];
+    let zero = vec![0.0; v.joint_count()];
+    articulated::rnea::rnea(
+        v,
+        data,
+        &s.world_from_base(),
+        &s.q,
+        &s.v_base,
+        &s.dq,
+        &Motion::zero(),
+        &zero,
+        &mut tau,
+    );
+    accounts_after_rnea(v, data)
+}
+
+#[test]
+fn energy_is_kept_with_the_rotors_off_and_no_damping() {
+    for name in [
+        "paper",
+        "hexa-arm3",
+        "x8-arm6",
+        "tests/data/vehicles/tree.urdf",
+    ] {
+        let v = free(load(name).unwrap(), true);
+        let mut data = Data::new(&v);
+        let mut s = moving(&v, 7);
+        let input = StepInput::uniform(&v, 0.0);
+        let e0 = accounts(&v, &mut data, &s).total_j();
+        let ke0 = accounts(&v, &mut data, &s).kinetic_j;
+        for _ in 0..2000 {
+            step(
+                &v,
+                &mut data,
+                &mut s,
+                &input,
+                1e-3,
+                StepOptions { motor_lag: false },
+            );
+        }
+        assert!(s.status.is_running(), "{name}: {:?}", s.status);
+        let e1 = accounts(&v, &mut data, &s).total_j();
+        // 2 s of free fall: the potential energy moved by about m g (g t^2 / 2) = 20 m g J.
+        let drift = (e1 - e0).abs() / ke0.max(1.0);
+        assert!(
+            drift < 1e-7,
+            "{name}: energy {e0} -> {e1} J (drift {drift:e} of the kinetic energy)"
+        );
+    }
+}
+
+#[test]
+fn momentum_is_kept_in_free_fall_without_gravity() {
+    for name in ["hexa-tilted", "x8-arm6", "tests/data/vehicles/chain7.urdf"] {
+        let v = free(load(name).unwrap(), false);
+        let mut data = Data::new(&v);
+        let mut s = moving(&v, 3);
+        let input = StepInput::uniform(&v, 0.0);
+        let a0 = accounts(&v, &mut data, &s);
+        for _ in 0..1000 {
+            step(
+                &v,
+                &mut data,
+                &mut s,
+                &input,
+                1e-3,
+                StepOptions { motor_lag: false },
+            );
+        }
+        let a1 = accounts(&v, &mut data, &s);
+        let dl = (a1.linear_momentum - a0.linear_momentum).norm();
+        let dh = (a1.angular_momentum - a0.angular_momentum).norm();
+        assert!(dl < 1e-10, "{name}: linear momentum moved by {dl:e} kg m/s");
+        assert!(
+            dh < 1e-8,
+            "{name}: angular momentum moved by {dh:e} kg m^2/s"
+        );
+        // And the centre of mass moves in a straight line at p / m.
+        let drift = (a1.com_m - a0.com_m - a0.linear_momentum / v.mass_kg() * 1.0).norm();
+        assert!(
+            drift < 1e-9,
+            "{name}: the centre of mass left its line by {drift:e} m"
+        );
+    }
+}
+
+#[test]
+fn a_symmetric_vehicle_at_its_hover_speed_stays_put() {
+    // quad-small: no arm, rotors in a plus, spins alternating: hover speed balances the weight.
+    let v = load("quad-small").unwrap();
+    let w = v.uniform_hover_speed_rad_s().unwrap();
+    let mut data = Data::new(&v);
+    let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 2.0));
+    let input = StepInput::uniform(&v, w);
+    for _ in 0..1000 {
+        step(
+            &v,
+            &mut data,
+            &mut s,
+            &input,
+            1e-3,
+            StepOptions { motor_lag: false },
+        );
+    }
+    assert!(
+        (s.position_m - Vec3::new(0.0, 0.0, 2.0)).norm() < 1e-9,
+        "{:?}",
+        s.position_m
+    );
+    assert!(s.v_base.lin.norm() < 1e-9 && s.v_base.ang.norm() < 1e-9);
+}
+
+#[test]
+fn a_vehicle_with_its_rotors_off_falls_and_crashes_with_a_report() {
+    let v = load("hexa-arm3").unwrap();
+    let mut data = Data::new(&v);
+    let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 1.0));
+    let input = StepInput::uniform(&v, 0.0);
+    for _ in 0..2000 {
+        step(
+            &v,
+            &mut data,
+            &mut s,
+            &input,
+            1e-3,
+            StepOptions { motor_lag: true },
+        );
+    }
+    let reason = s.status.reason().expect("it stopped").to_string();
+    assert!(reason.contains("touched the ground"), "{reason}");
+    // Free fall from 1 m: the gripper (0.31 m below the base) lands after sqrt(2 (1 - 0.31) / g).
+    let t_expected = (2.0 * (1.0 - 0.31) / 9.81f64).sqrt();
+    let t = match s.status {
+        qms::plant::SimStatus::Crashed { time_s, .. } => time_s,
+        ref other => panic!("{other:?}"),
+    };
+    assert!(
+        (t - t_expected).abs() < 0.02,
+        "crashed at {t} s, expected about {t_expected} s"
+    );
+}
+
+#[test]
+fn saturated_commands_and_a_nan_command_stay_within_the_rotor_limits() {
+    let v = load("x8-arm6").unwrap();
+    let mut data = Data::new(&v);
+    let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 5.0));
+    let mut input = StepInput::uniform(&v, 1e6);
+    input.rotor_speed_commands_rad_s[3] = f64::NAN;
+    input.joint_efforts = vec![1e9; v.joint_count()];
+    step(
+        &v,
+        &mut data,
+        &mut s,
+        &input,
+        1e-3,
+        StepOptions { motor_lag: false },
+    );
+    assert!(s.status.is_running());
+    for (w, r) in s.rotor_speeds_rad_s.iter().zip(&v.rotors) {
+        assert!(*w >= 0.0 && *w <= r.max_speed_rad_s);
+    }
+    assert_eq!(s.rotor_speeds_rad_s[3], 0.0);
+}
+
+/// The paper's fast path (`Plant`, the closed-form tree in body coordinates) and the vehicle
+/// file read into the general algorithms.
+fn paper_paths() -> (Plant, Vehicle) {
+    (
+        Plant::new(Params::default()).unwrap(),
+        load("paper").unwrap(),
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    #[test]
+    fn the_paper_vehicle_file_gives_the_fast_paths_accelerations(
+        quat in prop::array::uniform4(-1.0f64..1.0),
+        theta1 in 0.0f64..std::f64::consts::PI,
+        theta2 in -1.5f64..1.5,
+        u in prop::array::uniform8(-3.0f64..3.0),
+        speeds in prop::array::uniform4(0.0f64..838.0),
+        torques in prop::array::uniform2(-0.6f64..0.6),
+    ) {
+        prop_assume!(quat.iter().map(|x| x * x).sum::<f64>() > 1e-3);
+        let (plant, v) = paper_paths();
+        let r = rotation_from_quat(&quat_normalized(&quat));
+        let fast = plant
+            .multibody
+            .forward_dynamics_body(&r, [theta1, theta2], &u, |m, _| plant.rotors.body_wrench(&speeds, &m.ang), torques, 0.0)
+            .unwrap();
+        let mut data = Data::new(&v);
+        let v_base = articulated::motion_from_six(&u[..6]);
+        let wrench = rotor_wrench(&v, &speeds, &[1.0; 4], &v_base.ang);
+        let mut tau = articulated::force_to_six(&wrench).to_vec();
+        tau.extend_from_slice(&torques);
+        articulated::forward_dynamics(&v, &mut data, &Pose::new(r, Vec3::zeros()), &[theta1, theta2], &v_base, &u[6..], &tau).unwrap();
+        let scale = fast.iter().fold(1.0f64, |a, x| a.max(x.abs()));
+        for k in 0..8 {
+            prop_assert!((data.acc[k] - fast[k]).abs() <= 1e-12 * scale, "coordinate {}: general {} fast {}", k, data.acc[k], fast[k]);
+        }
+    }
+}
