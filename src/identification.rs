@@ -253,6 +253,39 @@ impl TestStand {
         })
     }
 
+    /// Rotor `rotor` (1 to the rotor count) of any vehicle, as [`TestStand::new`] does for the
+    /// paper's parameters.
+    pub fn for_vehicle(
+        vehicle: &crate::vehicle::Vehicle,
+        rotor: usize,
+        schedule: SpeedSchedule,
+        sensor: SensorModel,
+        with_lag: bool,
+    ) -> Result<Self, String> {
+        let n = vehicle.rotors.len();
+        if !(1..=n).contains(&rotor) {
+            return Err(format!(
+                "rotor: must be 1 to {n} for vehicle \"{}\", got {rotor}",
+                vehicle.name
+            ));
+        }
+        let r = &vehicle.rotors[rotor - 1];
+        schedule.check(r.max_speed_rad_s)?;
+        sensor.check()?;
+        Ok(Self {
+            rotor,
+            kf: r.thrust_coefficient_n_s2,
+            km: r.moment_coefficient_n_m_s2,
+            lag: with_lag.then_some(MotorLag {
+                time_constant_up_s: r.time_constant_up_s,
+                time_constant_down_s: r.time_constant_down_s,
+            }),
+            max_speed_rad_s: r.max_speed_rad_s,
+            schedule,
+            sensor,
+        })
+    }
+
     /// The stand before the first sample: rotor at the first speed's command, at rest.
     pub fn start(&self) -> StandState {
         StandState {

@@ -134,6 +134,16 @@ fn accepted_fields(format: &str, path: &str) -> Vec<String> {
         "sweep" => qms::sweep::spec::SweepFile::parse(&text, None)
             .err()
             .map(|e| e.to_string()),
+        "vehicle" => {
+            let text = if path.is_empty() {
+                format!("urdf = \"v.urdf\"\n{text}")
+            } else {
+                text
+            };
+            qms::vehicle::file::VehicleFile::parse(&text, None)
+                .err()
+                .map(|e| e.to_string())
+        }
         other => panic!("docs/formats.md: no parser for the format `{other}`"),
     };
     let refusal = refusal

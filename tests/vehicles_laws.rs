@@ -209,6 +209,27 @@ fn saturated_commands_and_a_nan_command_stay_within_the_rotor_limits() {
     assert_eq!(s.rotor_speeds_rad_s[3], 0.0);
 }
 
+#[test]
+fn the_parameter_file_and_the_vehicle_file_give_the_same_paper_vehicle() {
+    let from_params = qms::vehicle::paper::from_params(&Params::default());
+    let from_files = load("paper").unwrap();
+    let d = qms::vehicle::paper::difference(&from_params, &from_files).expect("the same structure");
+    assert!(d < 1e-15, "the two differ by {d:e}");
+    assert!(qms::vehicle::paper::is_paper(&from_files));
+    for other in ["hexa-arm3", "quad-small", "hexa-tilted"] {
+        assert!(
+            !qms::vehicle::paper::is_paper(&load(other).unwrap()),
+            "{other}"
+        );
+    }
+    // A heavier body is not the paper's.
+    let mut p = Params::default();
+    p.quadrotor.mass_kg = 1.1;
+    assert!(!qms::vehicle::paper::is_paper(
+        &qms::vehicle::paper::from_params(&p)
+    ));
+}
+
 /// The paper's fast path (`Plant`, the closed-form tree in body coordinates) and the vehicle
 /// file read into the general algorithms.
 fn paper_paths() -> (Plant, Vehicle) {

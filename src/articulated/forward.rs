@@ -8,27 +8,31 @@ use crate::frames::Pose;
 use crate::spatial::Motion;
 use crate::vehicle::Vehicle;
 
-/// Factors the symmetric positive definite `a` (`n x n`, row-major) in place into its lower
-/// Cholesky factor `L` (`a = L L^T`; the upper part is left as it was). `Err` names the first
-/// pivot that is not positive.
+/// Factors the symmetric positive definite `a` (`n x n`, row-major, its lower triangle read)
+/// in place into its lower Cholesky factor `L` (`a = L L^T`), the diagonal holding `1 / L_jj`
+/// (so the solve multiplies). `Err` names the first pivot that is not positive.
 pub fn cholesky_in_place(a: &mut [f64], n: usize) -> Result<(), usize> {
+    debug_assert!(a.len() >= n * n);
     for j in 0..n {
-        let mut d = a[j * n + j];
+        let (above, rest) = a.split_at_mut(j * n);
+        let row_j = &mut rest[..n];
+        // Row j's entries left of the diagonal, from the rows above.
         for k in 0..j {
-            d -= a[j * n + k] * a[j * n + k];
+            let row_k = &above[k * n..k * n + k];
+            let mut s = row_j[k];
+            for (x, y) in row_j[..k].iter().zip(row_k) {
+                s -= x * y;
+            }
+            row_j[k] = s * above[k * n + k];
+        }
+        let mut d = row_j[j];
+        for x in &row_j[..j] {
+            d -= x * x;
         }
         if !(d > 0.0) {
             return Err(j);
         }
-        let d = d.sqrt();
-        a[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= a[i * n + k] * a[j * n + k];
-            }
-            a[i * n + j] = s / d;
-        }
+        row_j[j] = 1.0 / d.sqrt();
     }
     Ok(())
 }
@@ -36,18 +40,19 @@ pub fn cholesky_in_place(a: &mut [f64], n: usize) -> Result<(), usize> {
 /// Solves `L L^T x = b` in place (`b` becomes `x`) with the factor of [`cholesky_in_place`].
 pub fn cholesky_solve(l: &[f64], n: usize, b: &mut [f64]) {
     for i in 0..n {
+        let row = &l[i * n..i * n + i];
         let mut s = b[i];
-        for k in 0..i {
-            s -= l[i * n + k] * b[k];
+        for (x, y) in row.iter().zip(&b[..i]) {
+            s -= x * y;
         }
-        b[i] = s / l[i * n + i];
+        b[i] = s * l[i * n + i];
     }
     for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= l[k * n + i] * b[k];
+        let bi = b[i] * l[i * n + i];
+        b[i] = bi;
+        for k in 0..i {
+            b[k] -= l[i * n + k] * bi;
         }
-        b[i] = s / l[i * n + i];
     }
 }
 

@@ -22,7 +22,7 @@ pub mod state;
 
 use crate::frames::{Mat3, Pose, Vec3};
 use crate::spatial::{Force, Inertia, Motion, Xform};
-use crate::vehicle::{Body, JointKind, Vehicle, rotation_about};
+use crate::vehicle::{Body, Vehicle};
 
 pub use forward::{check_mass_matrix, forward_dynamics};
 
@@ -53,6 +53,10 @@ pub struct Data {
     pub acc: Vec<f64>,
     /// The Cholesky factor's scratch, `nv x nv`.
     pub chol: Vec<f64>,
+    /// Zeros, one per joint (the bias's zero acceleration).
+    pub zeros: Vec<f64>,
+    /// The RK4 step's scratch ([`state::step`]).
+    pub step: state::StepScratch,
 }
 
 impl Data {
@@ -79,6 +83,8 @@ impl Data {
             bias: vec![0.0; nv],
             acc: vec![0.0; nv],
             chol: vec![0.0; nv * nv],
+            zeros: vec![0.0; vehicle.joint_count()],
+            step: state::StepScratch::new(vehicle),
         }
     }
 
@@ -88,29 +94,14 @@ impl Data {
     }
 }
 
-/// A joint's motion subspace in its body's frame.
+/// A joint's motion subspace in its body's frame ([`Body::motion_subspace`]).
 pub fn subspace(b: &Body) -> Motion {
-    match b.kind {
-        JointKind::Revolute | JointKind::Continuous => Motion {
-            ang: b.axis,
-            lin: Vec3::zeros(),
-        },
-        JointKind::Prismatic => Motion {
-            ang: Vec3::zeros(),
-            lin: b.axis,
-        },
-    }
+    b.motion_subspace()
 }
 
-/// A body's pose in its parent at joint position `q` (`parent_from_body`).
+/// A body's pose in its parent at joint position `q` ([`Body::parent_from_body`]).
 pub fn parent_from_body(b: &Body, q: f64) -> Pose {
-    let joint = match b.kind {
-        JointKind::Revolute | JointKind::Continuous => {
-            Pose::new(rotation_about(&b.axis, q), Vec3::zeros())
-        }
-        JointKind::Prismatic => Pose::new(Mat3::identity(), b.axis * q),
-    };
-    b.parent_from_joint.compose(&joint)
+    b.parent_from_body(q)
 }
 
 /// Forward kinematics: every body's `child_X_parent` and pose in the world, for the base at

@@ -70,8 +70,9 @@ pub fn rnea_after_fk(
 /// The bias `h(q, v)` (Pinocchio's `nonLinearEffects`: `rnea` with zero acceleration) into
 /// `data.bias`, the kinematics already computed.
 pub fn bias_after_fk(vehicle: &Vehicle, data: &mut Data, v_base: &Motion, dq: &[f64]) {
-    let zero = vec![0.0; dq.len()];
     let mut bias = std::mem::take(&mut data.bias);
+    let zero = std::mem::take(&mut data.zeros);
     rnea_after_fk(vehicle, data, v_base, dq, &Motion::zero(), &zero, &mut bias);
     data.bias = bias;
+    data.zeros = zero;
 }

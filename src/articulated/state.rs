@@ -81,10 +81,46 @@ pub struct StepOptions {
     pub motor_lag: bool,
 }
 
+/// The step's buffers, sized once for a vehicle (so a step allocates nothing).
+#[derive(Clone, Debug)]
+pub struct StepScratch {
+    y0: Vec<f64>,
+    at: Vec<f64>,
+    k: [Vec<f64>; 4],
+    tau: Vec<f64>,
+    commands: Vec<f64>,
+}
+
+impl StepScratch {
+    /// No buffers (a placeholder while a step holds them).
+    fn empty() -> Self {
+        Self {
+            y0: Vec::new(),
+            at: Vec::new(),
+            k: std::array::from_fn(|_| Vec::new()),
+            tau: Vec::new(),
+            commands: Vec::new(),
+        }
+    }
+
+    /// Buffers for `vehicle`.
+    pub fn new(vehicle: &Vehicle) -> Self {
+        let nj = vehicle.joint_count();
+        let n = 13 + 2 * nj + vehicle.rotors.len();
+        Self {
+            y0: Vec::with_capacity(n),
+            at: vec![0.0; n],
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tau: vec![0.0; 6 + nj],
+            commands: vec![0.0; vehicle.rotors.len()],
+        }
+    }
+}
+
 /// The flat RK4 state: position 3, quaternion 4, joints n, base velocity 6, joint rates n,
 /// rotor speeds (lagged only) r.
-fn pack(s: &FloatingState, lag: bool) -> Vec<f64> {
-    let mut y = Vec::with_capacity(13 + 2 * s.q.len() + s.rotor_speeds_rad_s.len());
+fn pack(s: &FloatingState, lag: bool, y: &mut Vec<f64>) {
+    y.clear();
     y.extend_from_slice(s.position_m.as_slice());
     y.extend_from_slice(&s.quat_wxyz);
     y.extend_from_slice(&s.q);
@@ -93,7 +129,6 @@ fn pack(s: &FloatingState, lag: bool) -> Vec<f64> {
     if lag {
         y.extend_from_slice(&s.rotor_speeds_rad_s);
     }
-    y
 }
 
 fn unpack(y: &[f64], nj: usize, s: &mut FloatingState, lag: bool) {
@@ -115,6 +150,7 @@ fn derivative(
     commands: &[f64],
     input: &StepInput,
     lag: bool,
+    tau: &mut [f64],
     out: &mut [f64],
 ) -> Result<(), String> {
     let nj = vehicle.joint_count();
@@ -129,13 +165,12 @@ fn derivative(
     let dq = &y[13 + nj..13 + 2 * nj];
     let speeds = if lag { &y[13 + 2 * nj..] } else { commands };
     let wrench = rotor_wrench(vehicle, speeds, &input.effectiveness, &v_base.ang);
-    let mut tau = vec![0.0; 6 + nj];
     tau[..6].copy_from_slice(&super::force_to_six(&wrench));
     for (k, b) in vehicle.bodies[1..].iter().enumerate() {
         let l = &b.limits;
         tau[6 + k] = input.joint_efforts[k].clamp(-l.effort, l.effort) - l.damping * dq[k];
     }
-    forward_dynamics(vehicle, data, &pose, q, &v_base, dq, &tau)
+    forward_dynamics(vehicle, data, &pose, q, &v_base, dq, tau)
         .map_err(|e| format!("the dynamics has no answer ({e:?})"))?;
     let lin = pose.rotation * v_base.lin;
     out[..3].copy_from_slice(lin.as_slice());
@@ -177,33 +212,44 @@ pub fn step(
     }
     let lag = options.motor_lag;
     let nj = vehicle.joint_count();
-    let commands: Vec<f64> = input
-        .rotor_speed_commands_rad_s
-        .iter()
+    let mut sc = std::mem::replace(&mut data.step, StepScratch::empty());
+    for ((c, cmd), r) in sc
+        .commands
+        .iter_mut()
+        .zip(&input.rotor_speed_commands_rad_s)
         .zip(&vehicle.rotors)
-        .map(|(c, r)| {
-            if c.is_nan() {
-                0.0
-            } else {
-                c.clamp(0.0, r.max_speed_rad_s)
-            }
-        })
-        .collect();
-    if lag && commands.iter().all(|c| c.is_finite()) {
+    {
+        *c = if cmd.is_nan() {
+            0.0
+        } else {
+            cmd.clamp(0.0, r.max_speed_rad_s)
+        };
+    }
+    if lag {
         // Speeds at once when the lag is 0.
         for (k, r) in vehicle.rotors.iter().enumerate() {
             if r.time_constant_up_s == 0.0 && r.time_constant_down_s == 0.0 {
-                state.rotor_speeds_rad_s[k] = commands[k];
+                state.rotor_speeds_rad_s[k] = sc.commands[k];
             }
         }
     }
-    let y0 = pack(state, lag);
-    let n = y0.len();
-    let mut k = vec![vec![0.0; n]; 4];
-    let mut at = y0.clone();
+    pack(state, lag, &mut sc.y0);
+    let n = sc.y0.len();
+    sc.at[..n].copy_from_slice(&sc.y0);
     let steps = [0.5 * dt_s, 0.5 * dt_s, dt_s];
     for stage in 0..4 {
-        if let Err(reason) = derivative(vehicle, data, &at, &commands, input, lag, &mut k[stage]) {
+        let (k_stage, at) = (&mut sc.k[stage], &sc.at[..n]);
+        if let Err(reason) = derivative(
+            vehicle,
+            data,
+            at,
+            &sc.commands,
+            input,
+            lag,
+            &mut sc.tau,
+            &mut k_stage[..n],
+        ) {
+            data.step = sc;
             state.status = SimStatus::Diverged {
                 time_s: state.time_s,
                 reason,
@@ -212,18 +258,21 @@ pub fn step(
         }
         if stage < 3 {
             for i in 0..n {
-                at[i] = y0[i] + steps[stage] * k[stage][i];
+                sc.at[i] = sc.y0[i] + steps[stage] * sc.k[stage][i];
             }
         }
     }
-    let mut y = y0;
+    let k = &sc.k;
     for i in 0..n {
-        y[i] += dt_s / 6.0 * (((k[0][i] + 2.0 * k[1][i]) + 2.0 * k[2][i]) + k[3][i]);
+        sc.y0[i] += dt_s / 6.0 * (((k[0][i] + 2.0 * k[1][i]) + 2.0 * k[2][i]) + k[3][i]);
     }
-    unpack(&y, nj, state, lag);
+    let y = &sc.y0;
+    unpack(y, nj, state, lag);
     if !lag {
-        state.rotor_speeds_rad_s.copy_from_slice(&commands);
+        state.rotor_speeds_rad_s.copy_from_slice(&sc.commands);
     }
+    let finite = y.iter().all(|v| v.is_finite());
+    data.step = sc;
     state.time_s += dt_s;
     // Inelastic stops at the joint limits.
     for (k, b) in vehicle.bodies[1..].iter().enumerate() {
@@ -236,7 +285,7 @@ pub fn step(
             state.dq[k] = state.dq[k].min(0.0);
         }
     }
-    if !y.iter().all(|v| v.is_finite()) {
+    if !finite {
         state.status = SimStatus::Diverged {
             time_s: state.time_s,
             reason: "a number of the state is not finite".into(),
@@ -250,32 +299,39 @@ pub fn step(
 }
 
 /// What touches the ground plane `z = 0`, if anything: a link's origin, a rotor's hub or the
-/// end effector.
+/// end effector. Nothing is checked while the base is higher than the vehicle reaches.
 pub fn ground_contact(vehicle: &Vehicle, data: &mut Data, state: &FloatingState) -> Option<String> {
+    if state.position_m.z > vehicle.reach_m() {
+        return None;
+    }
     super::forward_kinematics(vehicle, data, &state.world_from_base(), &state.q);
-    let mut lowest: Option<(String, Vec3)> = None;
-    let mut consider = |name: String, p: Vec3| {
-        if p.z <= 0.0 && lowest.as_ref().is_none_or(|(_, l)| p.z < l.z) {
-            lowest = Some((name, p));
+    // (which: 0 a link, 1 a rotor, 2 the gripper; its index; the point)
+    let mut lowest: Option<(u8, usize, Vec3)> = None;
+    let mut consider = |which: u8, k: usize, p: Vec3| {
+        if p.z <= 0.0 && lowest.as_ref().is_none_or(|(_, _, l)| p.z < l.z) {
+            lowest = Some((which, k, p));
         }
     };
-    for f in &vehicle.frames {
+    for (k, f) in vehicle.frames.iter().enumerate() {
         let p = data.world_from_body[f.body].transform_point(&f.body_from_frame.translation);
-        consider(format!("link \"{}\"", f.name), p);
+        consider(0, k, p);
     }
     let base = data.world_from_body[0];
-    for r in &vehicle.rotors {
-        consider(
-            format!("rotor \"{}\"", r.name),
-            base.transform_point(&r.position_m),
-        );
+    for (k, r) in vehicle.rotors.iter().enumerate() {
+        consider(1, k, base.transform_point(&r.position_m));
     }
     let ee = &vehicle.end_effector;
     consider(
-        "the gripper".into(),
+        2,
+        0,
         data.world_from_body[ee.body].transform_point(&ee.body_from_ee.translation),
     );
-    lowest.map(|(name, p)| {
+    lowest.map(|(which, k, p)| {
+        let name = match which {
+            0 => format!("link \"{}\"", vehicle.frames[k].name),
+            1 => format!("rotor \"{}\"", vehicle.rotors[k].name),
+            _ => "the gripper".to_string(),
+        };
         format!(
             "{name} touched the ground (z = {:.4} m) at x = {:.3} m, y = {:.3} m",
             p.z, p.x, p.y

@@ -15,6 +15,10 @@ pub(super) struct IdentifyArgs {
     csv: Option<PathBuf>,
     #[command(flatten)]
     params: ParamsArg,
+    /// Any vehicle's rotors instead of the paper's parameters (a built-in's name, a URDF or a
+    /// vehicle file): `--rotor` is then 1 to its rotor count.
+    #[arg(long, value_name = "FILE|NAME", conflicts_with = "params")]
+    vehicle: Option<String>,
     /// First speed, rad/s.
     #[arg(long, default_value_t = 100.0)]
     from: f64,
@@ -68,6 +72,11 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         points_to_csv, samples_to_csv,
     };
     let plant = load_plant(&args.params)?;
+    let vehicle = match &args.vehicle {
+        Some(v) => Some(crate::vehicle::builtin::load(v).map_err(|e| e.to_string())?),
+        None => None,
+    };
+    let rotor_count = vehicle.as_ref().map_or(4, |v| v.rotors.len());
     let rotor_arg = match (&args.rotor, &args.csv) {
         (Some(r), _) => r.as_str(),
         (None, Some(csv)) => {
@@ -80,10 +89,14 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         (None, None) => "all",
     };
     let rotors: Vec<usize> = match rotor_arg {
-        "all" => vec![1, 2, 3, 4],
+        "all" => (1..=rotor_count).collect(),
         r => match r.parse::<usize>() {
-            Ok(n) if (1..=4).contains(&n) => vec![n],
-            _ => return Err(format!("--rotor: must be 1, 2, 3, 4 or all, got `{r}`")),
+            Ok(n) if (1..=rotor_count).contains(&n) => vec![n],
+            _ => {
+                return Err(format!(
+                    "--rotor: must be 1 to {rotor_count} or all, got `{r}`"
+                ));
+            }
         },
     };
     if !args.no_files {
@@ -94,7 +107,9 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
     let mut report = IdentifyReport { rotors: Vec::new() };
     if let Some(csv) = &args.csv {
         if rotors.len() != 1 {
-            return Err("--csv holds one rotor's data: give --rotor 1, 2, 3 or 4".into());
+            return Err(format!(
+                "--csv holds one rotor's data: give --rotor 1 to {rotor_count}"
+            ));
         }
         let points = load_csv(csv)?;
         let fit = fit_rotor(&points).map_err(|e| format!("{}: {e}", csv.display()))?;
@@ -129,7 +144,10 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
                 sample_rate_hz: args.rate,
                 seed: args.seed,
             };
-            let stand = TestStand::new(plant.params(), rotor, schedule, sensor, !args.no_lag)?;
+            let stand = match &vehicle {
+                Some(v) => TestStand::for_vehicle(v, rotor, schedule, sensor, !args.no_lag)?,
+                None => TestStand::new(plant.params(), rotor, schedule, sensor, !args.no_lag)?,
+            };
             let state = stand.run();
             let fit = fit_rotor(&state.points).map_err(|e| e.to_string())?;
             if !args.no_files {

@@ -26,6 +26,11 @@ pub(super) struct RunArgs {
     /// ric, fmrlc, dflc, se3, pid or all (default: the scenario's `controller`).
     #[arg(long)]
     controller: Option<String>,
+    /// The vehicle (a built-in's name, a URDF or a vehicle file; default the scenario's, else
+    /// the paper's). Closed-loop runs fly the paper's vehicle only in this version: `paper`,
+    /// or its file, flies the same bytes as the default; another vehicle is refused.
+    #[arg(long, value_name = "FILE|NAME")]
+    vehicle: Option<String>,
     /// Output folder (created if missing).
     #[arg(long, default_value = "qms-out")]
     out: PathBuf,
@@ -65,6 +70,7 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         let mut refused = args.disturbances.given();
         for (flag, given) in [
             ("--controller", args.controller.is_some()),
+            ("--vehicle", args.vehicle.is_some()),
             ("--mixer-from", args.mixer_from.is_some()),
         ] {
             if given {
@@ -78,6 +84,9 @@ pub(super) fn run_command(args: &RunArgs) -> Result<(), String> {
         }
         let recording = link::load(args.link.as_deref(), args.recording.as_deref())?;
         return link::run(&recording, &args.out, args.no_files, args.json);
+    }
+    if let Some(v) = &args.vehicle {
+        crate::vehicle::check_closed_loop_named(v).map_err(|e| format!("--vehicle: {e}"))?;
     }
     let scenario_path = args
         .scenario

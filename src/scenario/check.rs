@@ -21,6 +21,9 @@ pub(super) fn scenario(file: ScenarioFile) -> Result<Scenario, InputError> {
     if let Some(first) = file.params.validate().into_iter().next() {
         return Err(first.within("params"));
     }
+    if let Some(v) = &file.vehicle {
+        crate::vehicle::check_closed_loop_named(v).map_err(|m| InputError::field("vehicle", m))?;
+    }
     let controller = controller(&file.controller)?;
     rates(file.duration_s, &file.rates)?;
     start_numbers(&file.start)?;

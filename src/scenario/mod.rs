@@ -204,6 +204,10 @@ pub struct ScenarioFile {
     /// A title.
     #[serde(default)]
     pub name: String,
+    /// The vehicle: a built-in's name or a file (a URDF or a vehicle file) relative to the
+    /// scenario (default the paper's; closed-loop runs fly only the paper's in this version).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<String>,
     /// How long the run lasts, s.
     pub duration_s: f64,
     /// The controller `qms run` uses without `--controller`: `ric`, `fmrlc`, `dflc`, `se3`,
@@ -343,7 +347,15 @@ pub fn joint_inertias_at_home(params: &Params) -> [f64; 2] {
 impl Scenario {
     /// Parse and check scenario text. `file` labels errors.
     pub fn from_toml_str(text: &str, file: Option<&Path>) -> Result<Scenario, InputError> {
-        let parsed = ScenarioFile::parse(text, file)?;
+        let mut parsed = ScenarioFile::parse(text, file)?;
+        // A vehicle file is relative to the scenario.
+        if let (Some(v), Some(dir)) = (&parsed.vehicle, file.and_then(Path::parent))
+            && crate::vehicle::builtin::builtin(v).is_none()
+            && Path::new(v).is_relative()
+            && dir.join(v).exists()
+        {
+            parsed.vehicle = Some(dir.join(v).display().to_string());
+        }
         Self::check(parsed).map_err(|e| e.located(text, file))
     }
 

@@ -733,7 +733,7 @@ pub fn build(
         gravity_m_s2,
         warnings,
     };
-    if let Err(msg) = crate::articulated::check_mass_matrix(&vehicle) {
+    if let Err(msg) = super::check_moving_mass(&vehicle) {
         return Err(urdf_err(o, None, "robot".into(), msg));
     }
     Ok(vehicle)

@@ -141,6 +141,11 @@ pub fn load_file(path: &Path) -> Result<Vehicle, InputError> {
     }
     let text = crate::input::read_text(path)?;
     let is_toml = path.extension().is_some_and(|e| e == "toml");
+    if is_toml && !text.lines().any(|l| l.trim_start().starts_with("urdf")) {
+        // A parameter file (assets/params.toml's fields): the paper's vehicle with its numbers.
+        let params = crate::params::Params::from_toml_str(&text, Some(path))?;
+        return Ok(super::paper::from_params(&params));
+    }
     if is_toml {
         let file = VehicleFile::parse(&text, Some(path))?;
         let urdf_path = folder.join(&file.urdf);

@@ -12,11 +12,12 @@
 pub mod build;
 pub mod builtin;
 pub mod file;
+pub mod paper;
 pub mod report;
 pub mod urdf;
 
 use crate::frames::{Mat3, Pose, Vec3};
-use crate::spatial::Inertia;
+use crate::spatial::{Inertia, Motion, Xform};
 
 /// What moves a body relative to its parent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -93,6 +94,34 @@ pub struct Body {
     /// The body's inertia about its frame's origin, in its frame: its link's and those of the
     /// links merged into it.
     pub inertia: Inertia,
+}
+
+impl Body {
+    /// The joint's motion subspace in the body's frame: a unit rotation about the axis
+    /// (revolute, continuous) or a unit translation along it (prismatic).
+    pub fn motion_subspace(&self) -> Motion {
+        match self.kind {
+            JointKind::Revolute | JointKind::Continuous => Motion {
+                ang: self.axis,
+                lin: Vec3::zeros(),
+            },
+            JointKind::Prismatic => Motion {
+                ang: Vec3::zeros(),
+                lin: self.axis,
+            },
+        }
+    }
+
+    /// The body's pose in its parent at joint position `q` (`parent_from_joint * J(q)`).
+    pub fn parent_from_body(&self, q: f64) -> Pose {
+        let joint = match self.kind {
+            JointKind::Revolute | JointKind::Continuous => {
+                Pose::new(rotation_about(&self.axis, q), Vec3::zeros())
+            }
+            JointKind::Prismatic => Pose::new(Mat3::identity(), self.axis * q),
+        };
+        self.parent_from_joint.compose(&joint)
+    }
 }
 
 /// A named frame fixed on a body: every URDF link has one (a moving link's is its body's own
@@ -237,10 +266,98 @@ impl Vehicle {
         (up > 0.0).then(|| (self.mass_kg() * self.gravity_m_s2 / up).sqrt())
     }
 
+    /// A bound on how far any link origin, rotor hub or the end effector can be from the base
+    /// origin, m: the sum of the offsets along the longest chain, prismatic joints at their
+    /// farthest (a joint without an upper bound: 10 m).
+    pub fn reach_m(&self) -> f64 {
+        let mut reach = vec![0.0f64; self.bodies.len()];
+        for (i, b) in self.bodies.iter().enumerate().skip(1) {
+            let slide = match b.kind {
+                JointKind::Prismatic => b.limits.lower.abs().max(b.limits.upper.abs()).min(10.0),
+                _ => 0.0,
+            };
+            reach[i] = reach[b.parent] + b.parent_from_joint.translation.norm() + slide;
+        }
+        let mut out = 0.0f64;
+        for f in &self.frames {
+            out = out.max(reach[f.body] + f.body_from_frame.translation.norm());
+        }
+        for r in &self.rotors {
+            out = out.max(r.position_m.norm());
+        }
+        let ee = &self.end_effector;
+        out.max(reach[ee.body] + ee.body_from_ee.translation.norm()) * 1.001 + 1e-9
+    }
+
     /// The joints' rest positions.
     pub fn rest_positions(&self) -> Vec<f64> {
         self.bodies[1..].iter().map(|b| b.rest).collect()
     }
+}
+
+/// Whether every joint moves some mass at the rest positions (its subtree's inertia about its
+/// axis, or its mass along it, above zero) and the vehicle has mass: otherwise a joint's
+/// acceleration, or the base's, is undefined. `Err` names the joint.
+pub fn check_moving_mass(v: &Vehicle) -> Result<(), String> {
+    let rest = v.rest_positions();
+    let mut composite: Vec<Inertia> = v.bodies.iter().map(|b| b.inertia).collect();
+    let scale = v.mass_kg().max(1e-300);
+    for i in (1..v.bodies.len()).rev() {
+        let b = &v.bodies[i];
+        let s = b.motion_subspace();
+        let moved = s.dot(&composite[i].mul_motion(&s));
+        if !(moved > 1e-12 * scale * 1e-6) {
+            return Err(format!(
+                "joint \"{}\" moves no mass or inertia (link \"{}\" and the links after it have none {} its axis): its acceleration is undefined; give the links their inertials, or make the joint fixed",
+                b.joint,
+                b.link,
+                if b.kind == JointKind::Prismatic {
+                    "along"
+                } else {
+                    "about"
+                }
+            ));
+        }
+        let pb = b.parent_from_body(rest[i - 1]);
+        let up =
+            Xform::from_parent_pose(&pb.rotation, &pb.translation).transpose_inertia(&composite[i]);
+        composite[b.parent] = composite[b.parent] + up;
+    }
+    let c = &composite[0];
+    let eig = c.ibar.symmetric_eigenvalues();
+    if !(c.m > 0.0) || c.m.is_infinite() {
+        return Err("the vehicle has no mass: its base cannot be accelerated".into());
+    }
+    let com = c.h / c.m;
+    let about_com = c.ibar - (Mat3::identity() * com.norm_squared() - com * com.transpose()) * c.m;
+    if about_com
+        .symmetric_eigenvalues()
+        .iter()
+        .any(|e| !(*e > 0.0))
+        || eig.iter().any(|e| !e.is_finite())
+    {
+        return Err("the vehicle's rotational inertia about its centre of mass is singular (all of it on a line): its base's rotation is undefined".into());
+    }
+    Ok(())
+}
+
+/// Whether closed-loop runs (`qms run`, sweeps, the app) can fly `v` in this build: the paper's
+/// vehicle only, for now; any other is refused with this sentence.
+pub fn check_closed_loop(v: &Vehicle) -> Result<(), String> {
+    if paper::is_paper(v) {
+        Ok(())
+    } else {
+        Err(format!(
+            "vehicle \"{}\": closed-loop runs fly the paper's vehicle only in this version (the inverse kinematics, rotor allocation and controllers for any vehicle come next); its model works now with qms vehicle, qms fk, qms dynamics, qms identify and qms bench --plant-only",
+            v.name
+        ))
+    }
+}
+
+/// [`check_closed_loop`] of a built-in's name or a file's path.
+pub fn check_closed_loop_named(name_or_path: &str) -> Result<(), String> {
+    let v = builtin::load(name_or_path).map_err(|e| e.to_string())?;
+    check_closed_loop(&v)
 }
 
 /// A rotation about a unit axis (Rodrigues), with `math`'s sine and cosine.
