@@ -66,6 +66,30 @@ for (const scenario of scenarios) {
     writeFileSync(join(outDir, `wasm-core-${name}-${controller}.csv`), got);
   }
 }
+// Any vehicle's general dynamics (crate::articulated): two built-ins other than the paper's,
+// flown open loop (rotors at hover plus a pattern, the joints driven, the motor lag on) for 3 s,
+// native and wasm32 byte for byte.
+for (const vehicle of ["hexa-arm3", "x8-arm6"]) {
+  checks += 1;
+  const label = `vehicle ${vehicle} open loop`;
+  const native = spawnSync(qms, ["vehicle", vehicle, "--open-loop", "3"], { encoding: "utf8", timeout: 120_000 });
+  if (native.status !== 0) {
+    failures.push(`${label}: the native qms vehicle --open-loop failed: ${native.stderr}`);
+    continue;
+  }
+  const got = core.vehicle_open_loop_csv(vehicle, 3);
+  const rows = got.split("\n").length - 2;
+  results[label] = { native_sha256: sha(native.stdout), wasm_sha256: sha(got), rows };
+  if (got === native.stdout && rows >= 300) {
+    console.log(`ok  ${label}: ${rows} rows, native and wasm32 identical (sha256 ${sha(got).slice(0, 16)})`);
+  } else {
+    const a = native.stdout.split("\n");
+    const b = got.split("\n");
+    const i = a.findIndex((row, k) => row !== b[k]);
+    failures.push(`${label}: ${rows} rows; the wasm32 flight differs from the native one from row ${i}: native ${a[i]}, wasm ${b[i]}`);
+    writeFileSync(join(outDir, `wasm-core-vehicle-${vehicle}.csv`), got);
+  }
+}
 checks += 1;
 const streams = JSON.parse(core.random_streams_report());
 results.random_streams = streams;

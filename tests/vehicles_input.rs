@@ -21,8 +21,8 @@ fn quad(extra: &str) -> String {
   <joint name="r{k}_joint" type="continuous"><parent link="base_link"/><child link="r{k}"/><origin xyz="{} {} 0"/><axis xyz="0 0 1"/></joint>
   <gazebo><plugin name="m{k}" filename="librotors_gazebo_motor_model.so"><jointName>r{k}_joint</jointName><turningDirection>{}</turningDirection><motorConstant>8.5e-6</motorConstant><momentConstant>0.016</momentConstant><maxRotVelocity>838</maxRotVelocity></plugin></gazebo>
 "#,
-            0.2 * a.cos(),
-            0.2 * a.sin(),
+            0.2 * qms::math::cos(a),
+            0.2 * qms::math::sin(a),
             if k % 2 == 0 { "ccw" } else { "cw" }
         );
     }

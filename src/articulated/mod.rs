@@ -16,6 +16,7 @@
 pub mod crba;
 pub mod energy;
 pub mod forward;
+pub mod open_loop;
 pub mod rnea;
 pub mod rotors;
 pub mod state;

@@ -142,17 +142,27 @@ fn unpack(y: &[f64], nj: usize, s: &mut FloatingState, lag: bool) {
     }
 }
 
-/// `dy/dt` at `y`.
+/// What a step holds over its stages: the saturated speed commands, the input, the lag.
+struct Drive<'a> {
+    commands: &'a [f64],
+    input: &'a StepInput,
+    lag: bool,
+}
+
+/// `dy/dt` at `y` into `out` (`tau` the generalized force's scratch).
 fn derivative(
     vehicle: &Vehicle,
     data: &mut Data,
     y: &[f64],
-    commands: &[f64],
-    input: &StepInput,
-    lag: bool,
+    drive: &Drive,
     tau: &mut [f64],
     out: &mut [f64],
 ) -> Result<(), String> {
+    let Drive {
+        commands,
+        input,
+        lag,
+    } = *drive;
     let nj = vehicle.joint_count();
     let nr = vehicle.rotors.len();
     let quat = [y[3], y[4], y[5], y[6]];
@@ -239,16 +249,12 @@ pub fn step(
     let steps = [0.5 * dt_s, 0.5 * dt_s, dt_s];
     for stage in 0..4 {
         let (k_stage, at) = (&mut sc.k[stage], &sc.at[..n]);
-        if let Err(reason) = derivative(
-            vehicle,
-            data,
-            at,
-            &sc.commands,
+        let drive = Drive {
+            commands: &sc.commands,
             input,
             lag,
-            &mut sc.tau,
-            &mut k_stage[..n],
-        ) {
+        };
+        if let Err(reason) = derivative(vehicle, data, at, &drive, &mut sc.tau, &mut k_stage[..n]) {
             data.step = sc;
             state.status = SimStatus::Diverged {
                 time_s: state.time_s,

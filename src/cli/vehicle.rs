@@ -18,6 +18,11 @@ pub(crate) struct VehicleArgs {
     /// Print the report as JSON.
     #[arg(long)]
     json: bool,
+    /// Instead of the report, fly the vehicle open loop for SECONDS (0 to 600): rotors at the
+    /// hover speed with a pattern, the joints' efforts a pattern, the motor lag on, RK4 at 1 ms;
+    /// a CSV row every 10 ms on stdout (the native-vs-wasm32 check compares these bytes).
+    #[arg(long, value_name = "SECONDS", conflicts_with_all = ["json", "list"])]
+    open_loop: Option<f64>,
 }
 
 pub(crate) fn vehicle_command(args: &VehicleArgs) -> Result<(), String> {
@@ -37,6 +42,16 @@ pub(crate) fn vehicle_command(args: &VehicleArgs) -> Result<(), String> {
     }
     let name = args.vehicle.as_deref().unwrap_or("paper");
     let v = load(name).map_err(|e| e.to_string())?;
+    if let Some(seconds) = args.open_loop {
+        if !(0.0..=600.0).contains(&seconds) {
+            return Err(format!("--open-loop: {seconds} s is outside 0 to 600 s"));
+        }
+        print!(
+            "{}",
+            crate::articulated::open_loop::open_loop_csv(&v, seconds)
+        );
+        return Ok(());
+    }
     if args.json {
         println!("{}", report::json(&v));
     } else {

@@ -658,7 +658,7 @@ pub fn build(
         }
     };
     let gravity_m_s2 = file.and_then(|f| f.gravity_m_s2).unwrap_or(9.81);
-    if !(gravity_m_s2 >= 0.0 && gravity_m_s2 < 100.0) {
+    if !(0.0..100.0).contains(&gravity_m_s2) {
         return Err(file_err(
             o,
             file_text,

@@ -192,6 +192,9 @@ pub struct UrdfRobot {
     pub rotors: Vec<RotorPlugin>,
 }
 
+/// Named materials' colours (`<robot><material name>`).
+type Materials = Vec<(String, Option<[f64; 4]>)>;
+
 /// Errors of one file: a closure that names the line of a node.
 struct Ctx<'a> {
     doc: &'a Document<'a>,
@@ -396,7 +399,7 @@ pub fn parse(text: &str, file: Option<&Path>) -> Result<UrdfRobot, InputError> {
     })
 }
 
-fn named_materials(ctx: &Ctx, root: Node) -> Result<Vec<(String, Option<[f64; 4]>)>, InputError> {
+fn named_materials(ctx: &Ctx, root: Node) -> Result<Materials, InputError> {
     let mut out = Vec::new();
     for m in children(root, "material") {
         if let Some(name) = m.attribute("name") {

@@ -53,6 +53,16 @@ mod exports {
         Ok(run_with_metrics(&sc, &sim).hold_ee_position_error_max_m)
     }
 
+    /// The open-loop flight `qms vehicle NAME --open-loop SECONDS` prints, of a built-in
+    /// vehicle, computed here.
+    #[wasm_bindgen]
+    pub fn vehicle_open_loop_csv(name: &str, seconds: f64) -> Result<String, String> {
+        let b = qms::vehicle::builtin::builtin(name)
+            .ok_or_else(|| format!("no built-in vehicle `{name}`"))?;
+        let v = b.load().map_err(|e| e.to_string())?;
+        Ok(qms::articulated::open_loop::open_loop_csv(&v, seconds))
+    }
+
     /// Whether the random streams give here the values the native tests pin
     /// (`tests/random_streams.rs`), as a JSON report.
     #[wasm_bindgen]
