@@ -12,7 +12,7 @@ The rotors' wrench is computed here from the RotorS plugin tags (or the vehicle 
 [[rotors]]), independently of QMS: thrust motorConstant w^2 along the axis at the hub, drag
 moment -direction momentConstant thrust (ccw +1), gyroscopic -omega x sum(direction I_r w axis).
 
-Usage: pip install pin && python3 scripts/pinocchio_reference.py   (tests/vehicles_pinocchio.rs
+Usage: pip install pin && python3 scripts/pinocchio_reference.py   (tests/vehicles/pinocchio.rs
 reads what it writes; the data is committed, so the tests need no Pinocchio.)"""
 
 import json

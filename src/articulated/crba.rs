@@ -25,7 +25,7 @@ pub fn crba_after_fk(vehicle: &Vehicle, data: &mut Data) {
     let n = vehicle.bodies.len();
     let nv = data.nv;
     for i in 0..n {
-        data.ic[i] = vehicle.bodies[i].inertia;
+        data.ic[i] = data.inertia[i];
     }
     for i in (1..n).rev() {
         let p = vehicle.bodies[i].parent;

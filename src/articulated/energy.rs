@@ -30,20 +30,21 @@ impl Accounts {
 /// The accounts after a Newton-Euler pass set each body's velocity (`data.v`, e.g. by
 /// [`super::forward_dynamics`] or [`super::rnea::rnea`]) and the kinematics its pose.
 pub fn accounts_after_rnea(vehicle: &Vehicle, data: &Data) -> Accounts {
+    debug_assert_eq!(data.inertia.len(), vehicle.bodies.len());
     let mut kinetic_j = 0.0;
     let mut potential_j = 0.0;
     let mut momentum = Force::zero();
     let mut first_moment = Vec3::zeros();
     let mut mass = 0.0;
-    for (i, b) in vehicle.bodies.iter().enumerate() {
+    for (i, inertia) in data.inertia.iter().enumerate() {
         let v = &data.v[i];
-        let h = b.inertia.mul_motion(v);
+        let h = inertia.mul_motion(v);
         kinetic_j += 0.5 * v.dot(&h);
         let pose = &data.world_from_body[i];
-        let com_world = pose.rotation * b.inertia.h + pose.translation * b.inertia.m;
+        let com_world = pose.rotation * inertia.h + pose.translation * inertia.m;
         potential_j += vehicle.gravity_m_s2 * com_world.z;
         first_moment += com_world;
-        mass += b.inertia.m;
+        mass += inertia.m;
         let x = Xform::from_parent_pose(&pose.rotation, &pose.translation);
         momentum = momentum + x.transpose_force(&h);
     }

@@ -8,6 +8,28 @@ use crate::frames::Pose;
 use crate::spatial::Motion;
 use crate::vehicle::Vehicle;
 
+/// `x . y` over the shorter length, in four interleaved partial sums (`(s0 + s1) + (s2 + s3)`,
+/// lanes `k mod 4`), so the additions do not wait on each other: a fixed order, the same bits
+/// on every target.
+#[inline(always)]
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len().min(y.len());
+    let (x, y) = (&x[..n], &y[..n]);
+    let mut s = [0.0f64; 4];
+    let mut xc = x.chunks_exact(4);
+    let mut yc = y.chunks_exact(4);
+    for (a, b) in (&mut xc).zip(&mut yc) {
+        s[0] += a[0] * b[0];
+        s[1] += a[1] * b[1];
+        s[2] += a[2] * b[2];
+        s[3] += a[3] * b[3];
+    }
+    for (k, (a, b)) in xc.remainder().iter().zip(yc.remainder()).enumerate() {
+        s[k] += a * b;
+    }
+    (s[0] + s[1]) + (s[2] + s[3])
+}
+
 /// Factors the symmetric positive definite `a` (`n x n`, row-major, its lower triangle read)
 /// in place into its lower Cholesky factor `L` (`a = L L^T`), the diagonal holding `1 / L_jj`
 /// (so the solve multiplies). `Err` names the first pivot that is not positive.
@@ -19,16 +41,10 @@ pub fn cholesky_in_place(a: &mut [f64], n: usize) -> Result<(), usize> {
         // Row j's entries left of the diagonal, from the rows above.
         for k in 0..j {
             let row_k = &above[k * n..k * n + k];
-            let mut s = row_j[k];
-            for (x, y) in row_j[..k].iter().zip(row_k) {
-                s -= x * y;
-            }
+            let s = row_j[k] - dot(&row_j[..k], row_k);
             row_j[k] = s * above[k * n + k];
         }
-        let mut d = row_j[j];
-        for x in &row_j[..j] {
-            d -= x * x;
-        }
+        let d = row_j[j] - dot(&row_j[..j], &row_j[..j]);
         if !(d > 0.0) {
             return Err(j);
         }
@@ -40,11 +56,7 @@ pub fn cholesky_in_place(a: &mut [f64], n: usize) -> Result<(), usize> {
 /// Solves `L L^T x = b` in place (`b` becomes `x`) with the factor of [`cholesky_in_place`].
 pub fn cholesky_solve(l: &[f64], n: usize, b: &mut [f64]) {
     for i in 0..n {
-        let row = &l[i * n..i * n + i];
-        let mut s = b[i];
-        for (x, y) in row.iter().zip(&b[..i]) {
-            s -= x * y;
-        }
+        let s = b[i] - dot(&l[i * n..i * n + i], &b[..i]);
         b[i] = s * l[i * n + i];
     }
     for i in (0..n).rev() {

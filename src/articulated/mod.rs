@@ -46,6 +46,11 @@ pub struct Data {
     pub f: Vec<Force>,
     /// Each body's composite inertia (the CRBA).
     pub ic: Vec<Inertia>,
+    /// Each body's inertia as the algorithms use it: the vehicle's, and the payload's point
+    /// mass on the end effector's body ([`Data::set_payload`]).
+    pub inertia: Vec<Inertia>,
+    /// The payload in the gripper, kg.
+    pub payload_kg: f64,
     /// The mass matrix, row-major `nv x nv`.
     pub mass: Vec<f64>,
     /// The bias `h(q, v)` (Coriolis, centrifugal, gravity), `nv`.
@@ -80,6 +85,8 @@ impl Data {
             a: vec![Motion::zero(); n],
             f: vec![Force::zero(); n],
             ic: vec![Inertia::zero(); n],
+            inertia: vehicle.bodies.iter().map(|b| b.inertia).collect(),
+            payload_kg: 0.0,
             mass: vec![0.0; nv * nv],
             bias: vec![0.0; nv],
             acc: vec![0.0; nv],
@@ -87,6 +94,22 @@ impl Data {
             zeros: vec![0.0; vehicle.joint_count()],
             step: state::StepScratch::new(vehicle),
         }
+    }
+
+    /// A payload of `mass_kg` held at the end effector (a point mass there; 0: none), for the
+    /// algorithms that follow.
+    pub fn set_payload(&mut self, vehicle: &Vehicle, mass_kg: f64) {
+        if mass_kg == self.payload_kg {
+            return;
+        }
+        let ee = &vehicle.end_effector;
+        let base = vehicle.bodies[ee.body].inertia;
+        self.inertia[ee.body] = if mass_kg > 0.0 {
+            base + Inertia::point(mass_kg, &ee.body_from_ee.translation)
+        } else {
+            base
+        };
+        self.payload_kg = mass_kg;
     }
 
     /// `M[r][c]`.

@@ -43,7 +43,7 @@ pub fn rnea_after_fk(
         .tr_mul(&Vec3::new(0.0, 0.0, vehicle.gravity_m_s2));
     data.v[0] = *v_base;
     data.a[0] = a_base.plus_linear(&up);
-    let i0 = &vehicle.bodies[0].inertia;
+    let i0 = data.inertia[0];
     data.f[0] = i0.mul_motion(&data.a[0]) + data.v[0].cross_force(&i0.mul_motion(&data.v[0]));
     for i in 1..n {
         let b = &vehicle.bodies[i];
@@ -52,7 +52,7 @@ pub fn rnea_after_fk(
         let x = &data.x_parent[i];
         let v = x.apply_motion(&data.v[b.parent]) + vj;
         let a = x.apply_motion(&data.a[b.parent]) + s.scaled(ddq[i - 1]) + v.cross_motion(&vj);
-        let inertia = &b.inertia;
+        let inertia = data.inertia[i];
         data.f[i] = inertia.mul_motion(&a) + v.cross_force(&inertia.mul_motion(&v));
         data.v[i] = v;
         data.a[i] = a;

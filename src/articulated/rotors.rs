@@ -36,3 +36,21 @@ pub fn rotor_wrench(
         lin: force,
     }
 }
+
+/// The air's force on the base at its origin in base coordinates (docs/model.md, "Any
+/// vehicle"): the body's quadratic drag `-|v| C_D (.) v` on the airspeed `v` (base
+/// coordinates) and each rotor's drag `-k_d w_i (v - (v . a_i) a_i)` in its plane (RotorS'
+/// form), as the paper's vehicle has (`plant::drag`).
+pub fn air_force(vehicle: &Vehicle, speeds_rad_s: &[f64], airspeed_base_m_s: &Vec3) -> Vec3 {
+    let v = airspeed_base_m_s;
+    let c = &vehicle.body_drag_n_s2_m2;
+    let speed = v.norm();
+    let mut f = Vec3::new(-speed * c.x * v.x, -speed * c.y * v.y, -speed * c.z * v.z);
+    for (r, w) in vehicle.rotors.iter().zip(speeds_rad_s) {
+        if r.rotor_drag_coefficient != 0.0 {
+            let in_plane = v - r.axis * v.dot(&r.axis);
+            f -= in_plane * (r.rotor_drag_coefficient * w.abs());
+        }
+    }
+    f
+}

@@ -1,9 +1,10 @@
 //! Any vehicle's floating state and its RK4 step: the base's pose (a unit quaternion, so no
 //! attitude is singular) and velocity, the joints, the rotors' speeds when they lag; rotor
-//! commands saturated to `[0, max]`, joint efforts to their limits, the joints' viscous
-//! damping, inelastic stops at the joint limits, and the ground plane `z = 0` ending the run.
+//! commands saturated to `[0, max]`, joint efforts to their limits, rotor faults, drag on the
+//! airspeed in a wind and pushes, the joints' viscous damping, inelastic stops at the joint
+//! limits, and the ground plane `z = 0` ending the run.
 
-use super::rotors::rotor_wrench;
+use super::rotors::{air_force, rotor_wrench};
 use super::{Data, forward_dynamics, motion_from_six};
 use crate::frames::{Pose, Vec3, quat_normalized, quat_rate, rotation_from_quat};
 use crate::plant::SimStatus;
@@ -27,6 +28,8 @@ pub struct FloatingState {
     pub dq: Vec<f64>,
     /// The rotors' speeds, rad/s (followed by the commands at once without lag).
     pub rotor_speeds_rad_s: Vec<f64>,
+    /// The payload in the gripper, kg (0: none).
+    pub payload_kg: f64,
     /// Running, or why it stopped.
     pub status: SimStatus,
 }
@@ -42,6 +45,7 @@ impl FloatingState {
             q: vehicle.rest_positions(),
             dq: vec![0.0; vehicle.joint_count()],
             rotor_speeds_rad_s: vec![0.0; vehicle.rotors.len()],
+            payload_kg: 0.0,
             status: SimStatus::Running,
         }
     }
@@ -61,6 +65,17 @@ pub struct StepInput {
     pub joint_efforts: Vec<f64>,
     /// Each rotor's effectiveness in `[0, 1]` (a fault; 1: sound).
     pub effectiveness: Vec<f64>,
+    /// The air and pushes (`None`: the paper's calm model, no drag).
+    pub air: Option<AirInput>,
+}
+
+/// What the world does to the vehicle besides gravity and its rotors, held over a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AirInput {
+    /// The wind at the vehicle, m/s, world coordinates (drag acts on the airspeed).
+    pub wind_world_m_s: Vec3,
+    /// A push on the base at its origin, N, world coordinates.
+    pub push_world_n: Vec3,
 }
 
 impl StepInput {
@@ -70,6 +85,7 @@ impl StepInput {
             rotor_speed_commands_rad_s: vec![speed_rad_s; vehicle.rotors.len()],
             joint_efforts: vec![0.0; vehicle.joint_count()],
             effectiveness: vec![1.0; vehicle.rotors.len()],
+            air: None,
         }
     }
 }
@@ -174,7 +190,12 @@ fn derivative(
     let v_base = motion_from_six(&y[7 + nj..13 + nj]);
     let dq = &y[13 + nj..13 + 2 * nj];
     let speeds = if lag { &y[13 + 2 * nj..] } else { commands };
-    let wrench = rotor_wrench(vehicle, speeds, &input.effectiveness, &v_base.ang);
+    let mut wrench = rotor_wrench(vehicle, speeds, &input.effectiveness, &v_base.ang);
+    if let Some(air) = &input.air {
+        let airspeed = v_base.lin - pose.rotation.tr_mul(&air.wind_world_m_s);
+        wrench.lin +=
+            air_force(vehicle, speeds, &airspeed) + pose.rotation.tr_mul(&air.push_world_n);
+    }
     tau[..6].copy_from_slice(&super::force_to_six(&wrench));
     for (k, b) in vehicle.bodies[1..].iter().enumerate() {
         let l = &b.limits;
@@ -243,6 +264,7 @@ pub fn step(
             }
         }
     }
+    data.set_payload(vehicle, state.payload_kg);
     pack(state, lag, &mut sc.y0);
     let n = sc.y0.len();
     sc.at[..n].copy_from_slice(&sc.y0);
@@ -302,6 +324,54 @@ pub fn step(
             reason,
         };
     }
+}
+
+/// Picks a payload of `mass_kg` at rest in the world with the gripper: the generalized momentum
+/// is kept (`M_after v_after = M_before v_before`, the pick an inelastic capture), the payload
+/// then a point mass at the end effector. `Err` when the state cannot take it (a mass not
+/// finite or below 0, a payload already held).
+pub fn pick(
+    vehicle: &Vehicle,
+    data: &mut Data,
+    state: &mut FloatingState,
+    mass_kg: f64,
+) -> Result<(), String> {
+    if !(mass_kg.is_finite() && mass_kg > 0.0) {
+        return Err(format!(
+            "a payload's mass is a finite number above 0 kg, got {mass_kg}"
+        ));
+    }
+    if state.payload_kg > 0.0 {
+        return Err(format!(
+            "the gripper holds {} kg already: place it first",
+            state.payload_kg
+        ));
+    }
+    let nv = vehicle.nv();
+    let pose = state.world_from_base();
+    super::forward_kinematics(vehicle, data, &pose, &state.q);
+    super::crba::crba_after_fk(vehicle, data);
+    let mut v: Vec<f64> = super::motion_to_six(&state.v_base).to_vec();
+    v.extend_from_slice(&state.dq);
+    let mut momentum = vec![0.0; nv];
+    for r in 0..nv {
+        momentum[r] = (0..nv).map(|c| data.mass_at(r, c) * v[c]).sum();
+    }
+    data.set_payload(vehicle, mass_kg);
+    super::crba::crba_after_fk(vehicle, data);
+    data.chol.copy_from_slice(&data.mass);
+    super::forward::cholesky_in_place(&mut data.chol, nv)
+        .map_err(|k| format!("the mass matrix with the payload is singular at coordinate {k}"))?;
+    super::forward::cholesky_solve(&data.chol, nv, &mut momentum);
+    state.v_base = motion_from_six(&momentum[..6]);
+    state.dq.copy_from_slice(&momentum[6..]);
+    state.payload_kg = mass_kg;
+    Ok(())
+}
+
+/// Places the payload: the vehicle lets go, its velocity continuous; the mass placed, kg.
+pub fn place(state: &mut FloatingState) -> f64 {
+    std::mem::take(&mut state.payload_kg)
 }
 
 /// What touches the ground plane `z = 0`, if anything: a link's origin, a rotor's hub or the

@@ -230,6 +230,118 @@ fn the_parameter_file_and_the_vehicle_file_give_the_same_paper_vehicle() {
     ));
 }
 
+#[test]
+fn a_push_changes_the_momentum_by_its_impulse_and_wind_carries_the_vehicle_downwind() {
+    use qms::articulated::state::AirInput;
+    let mut v = free(load("hexa-arm3").unwrap(), false);
+    v.body_drag_n_s2_m2 = Vec3::zeros();
+    for r in &mut v.rotors {
+        r.rotor_drag_coefficient = 0.0;
+    }
+    let mut data = Data::new(&v);
+    let mut s = moving(&v, 5);
+    let p0 = accounts(&v, &mut data, &s).linear_momentum;
+    let mut input = StepInput::uniform(&v, 0.0);
+    let push = Vec3::new(1.5, -0.5, 2.0);
+    input.air = Some(AirInput {
+        wind_world_m_s: Vec3::new(5.0, 0.0, 0.0),
+        push_world_n: push,
+    });
+    for _ in 0..1000 {
+        step(
+            &v,
+            &mut data,
+            &mut s,
+            &input,
+            1e-3,
+            StepOptions { motor_lag: false },
+        );
+    }
+    let p1 = accounts(&v, &mut data, &s).linear_momentum;
+    assert!((p1 - p0 - push * 1.0).norm() < 1e-9, "{:?}", p1 - p0);
+    // With drag, a vehicle at rest in a 4 m/s wind drifts downwind, slower than the wind.
+    let v = free(load("quad-small").unwrap(), false);
+    let mut data = Data::new(&v);
+    let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 10.0));
+    let mut input = StepInput::uniform(&v, 0.0);
+    input.air = Some(AirInput {
+        wind_world_m_s: Vec3::new(0.0, 4.0, 0.0),
+        push_world_n: Vec3::zeros(),
+    });
+    for _ in 0..5000 {
+        step(
+            &v,
+            &mut data,
+            &mut s,
+            &input,
+            1e-3,
+            StepOptions { motor_lag: false },
+        );
+    }
+    let vel = s.world_from_base().rotation * s.v_base.lin;
+    assert!(vel.y > 0.5 && vel.y < 4.0 && vel.x.abs() < 1e-9, "{vel:?}");
+}
+
+#[test]
+fn a_pick_keeps_the_momentum_of_the_vehicle_and_the_payload() {
+    use qms::articulated::state::{pick, place};
+    for name in ["hexa-arm3", "x8-arm6", "paper"] {
+        let v = free(load(name).unwrap(), true);
+        let mut data = Data::new(&v);
+        let mut s = moving(&v, 11);
+        let before = accounts(&v, &mut data, &s);
+        pick(&v, &mut data, &mut s, 0.3).unwrap();
+        let after = accounts(&v, &mut data, &s);
+        // The payload was at rest: the world momentum of the vehicle alone before is that of the
+        // vehicle with the payload after, linear and angular (about the world origin).
+        assert!(
+            (after.linear_momentum - before.linear_momentum).norm() < 1e-12,
+            "{name}"
+        );
+        assert!(
+            (after.angular_momentum - before.angular_momentum).norm() < 1e-11,
+            "{name}"
+        );
+        // An inelastic capture loses kinetic energy, never gains it.
+        assert!(after.kinetic_j <= before.kinetic_j + 1e-12, "{name}");
+        assert!((after.com_m - before.com_m).norm() > 0.0);
+        assert!(
+            pick(&v, &mut data, &mut s, 0.1).is_err(),
+            "one payload at a time"
+        );
+        // Flying on with it, energy is kept; placing it keeps the velocity.
+        let e0 = accounts(&v, &mut data, &s).total_j();
+        let input = StepInput::uniform(&v, 0.0);
+        for _ in 0..500 {
+            step(
+                &v,
+                &mut data,
+                &mut s,
+                &input,
+                1e-3,
+                StepOptions { motor_lag: false },
+            );
+        }
+        let e1 = accounts(&v, &mut data, &s).total_j();
+        assert!(
+            (e1 - e0).abs() < 1e-7 * e0.abs().max(1.0),
+            "{name}: {e0} -> {e1}"
+        );
+        let v_before = s.v_base;
+        assert_eq!(place(&mut s), 0.3);
+        assert_eq!(s.v_base, v_before);
+    }
+    assert!(
+        pick(
+            &load("paper").unwrap(),
+            &mut Data::new(&load("paper").unwrap()),
+            &mut FloatingState::at_rest(&load("paper").unwrap(), Vec3::zeros()),
+            f64::NAN
+        )
+        .is_err()
+    );
+}
+
 /// The paper's fast path (`Plant`, the closed-form tree in body coordinates) and the vehicle
 /// file read into the general algorithms.
 fn paper_paths() -> (Plant, Vehicle) {
