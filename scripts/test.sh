@@ -20,8 +20,11 @@ need_cargo
 # 6,942,211 (the body-frame dynamics, the page's check for WebGPU and WebGL2 before the app starts,
 # the guide's link to the user guide; not broken down); 6784 before a long link's replay in
 # slices with its window, the phone tabs' tap tracker, the phone's one-row status line and the
-# address's length check (issue 26), which took it from 6,941,754 to 6,946,859 bytes.
-WASM_BUDGET_KB=6790
+# address's length check (issue 26), which took it from 6,941,754 to 6,946,859 bytes; 6790 before
+# any vehicle (issue 43: a scenario's `vehicle` checked by name in the page, the rotor test stand
+# for any vehicle), which took it from 6,947,453 to 6,953,647 bytes (the URDF reader is not in
+# the page: it reads no vehicle files yet).
+WASM_BUDGET_KB=6800
 
 step "toolchain: rustfmt and clippy components"
 rust_components

@@ -71,6 +71,10 @@ pub const BUILTINS: &[Builtin] = &[
     },
 ];
 
+/// The built-ins' names, in [`BUILTINS`]' order (without their texts: what a check by name
+/// needs).
+pub const BUILTIN_NAMES: [&str; 5] = ["paper", "hexa-arm3", "x8-arm6", "hexa-tilted", "quad-small"];
+
 /// The built-in of that name.
 pub fn builtin(name: &str) -> Option<&'static Builtin> {
     BUILTINS.iter().find(|b| b.name == name)

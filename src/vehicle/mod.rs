@@ -341,24 +341,50 @@ pub fn check_moving_mass(v: &Vehicle) -> Result<(), String> {
     Ok(())
 }
 
+/// The sentence that refuses a closed-loop run of a vehicle other than the paper's.
+fn closed_loop_refusal(name: &str) -> String {
+    format!(
+        "vehicle \"{name}\": closed-loop runs fly the paper's vehicle only in this version (the inverse kinematics, rotor allocation and controllers for any vehicle come next); its model works now with qms vehicle, qms fk, qms dynamics, qms identify and qms bench --plant-only"
+    )
+}
+
 /// Whether closed-loop runs (`qms run`, sweeps, the app) can fly `v` in this build: the paper's
-/// vehicle only, for now; any other is refused with this sentence.
+/// vehicle only, for now; any other is refused with a sentence saying so.
 pub fn check_closed_loop(v: &Vehicle) -> Result<(), String> {
     if paper::is_paper(v) {
         Ok(())
     } else {
-        Err(format!(
-            "vehicle \"{}\": closed-loop runs fly the paper's vehicle only in this version (the inverse kinematics, rotor allocation and controllers for any vehicle come next); its model works now with qms vehicle, qms fk, qms dynamics, qms identify and qms bench --plant-only",
-            v.name
-        ))
+        Err(closed_loop_refusal(&v.name))
     }
 }
 
-/// [`check_closed_loop`] of a built-in's name or a file's path.
+/// [`check_closed_loop`] of a built-in's name or a file's path. The paper's name and the other
+/// built-ins' are judged by name (nothing is read, so the page carries no URDF reader for it);
+/// a file is read and compared with the paper's vehicle (natively: the page reads no files).
 pub fn check_closed_loop_named(name_or_path: &str) -> Result<(), String> {
-    let v = builtin::load(name_or_path).map_err(|e| e.to_string())?;
-    check_closed_loop(&v)
+    if name_or_path == "paper" {
+        return Ok(());
+    }
+    if builtin::BUILTIN_NAMES.contains(&name_or_path) {
+        return Err(closed_loop_refusal(name_or_path));
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        Err(format!(
+            "vehicle `{name_or_path}`: in the page a scenario names a built-in vehicle ({}), not a file",
+            BUILTIN_LIST
+        ))
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let v = builtin::load(name_or_path).map_err(|e| e.to_string())?;
+        check_closed_loop(&v)
+    }
 }
+
+/// The built-ins' names, for messages.
+#[cfg(target_arch = "wasm32")]
+const BUILTIN_LIST: &str = "paper, hexa-arm3, x8-arm6, hexa-tilted, quad-small";
 
 /// A rotation about a unit axis (Rodrigues), with `math`'s sine and cosine.
 pub fn rotation_about(axis: &Vec3, angle_rad: f64) -> Mat3 {

@@ -275,6 +275,15 @@ fn a_vehicle_file_error_names_its_field_and_line() {
 }
 
 #[test]
+fn the_built_ins_names_are_listed_in_order() {
+    let names: Vec<&str> = qms::vehicle::builtin::BUILTINS
+        .iter()
+        .map(|b| b.name)
+        .collect();
+    assert_eq!(names, qms::vehicle::builtin::BUILTIN_NAMES);
+}
+
+#[test]
 fn every_built_in_loads_without_warnings() {
     for b in qms::vehicle::builtin::BUILTINS {
         let v = b.load().unwrap_or_else(|e| panic!("{}: {e}", b.name));

@@ -6,4 +6,5 @@
 mod cli;
 mod input;
 mod laws;
+mod paper_loop;
 mod pinocchio;
