@@ -96,7 +96,7 @@ fn gap(kind: ControllerKind) -> f64 {
         assert!(general.status.is_running() && fast.plant.status.is_running());
         let (qg, _) = to_euler(&general);
         let (a, b) = (ee(&fast.plant.q), ee(&qg));
-        worst = worst.max((a[0] - b[0]).hypot(a[1] - b[1]).hypot(a[2] - b[2]));
+        worst = worst.max((Vec3::from(a) - Vec3::from(b)).norm());
     }
     assert_eq!(fast.event_log.len(), hybrid.event_log.len());
     worst
