@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """QMS's general RK4 plant step against MuJoCo's on the same URDF, side by side in one run.
 
-For each vehicle: MuJoCo compiles the URDF (its rotor joints made fixed, as QMS welds them;
+For each vehicle: MuJoCo compiles the URDF (its rotor joints made fixed, as QMS welds them; inertias bounded below by 1e-9 kg m^2, as MuJoCo needs positive ones (the paper's rods have none along their length);
 visuals discarded, so no contact geometry; `fusestatic` merging fixed links as QMS does; a free
 joint added to the root), RK4 at 1 ms, timed with `mujoco.rollout` (the steps in C, no Python
 per step) from rest at 10 m; QMS is `qms bench --plant-only --vehicle V --json` (rotors at hover,
@@ -39,7 +39,7 @@ def mujoco_model(urdf_path):
         xml = re.sub(rf'(<joint name="{re.escape(j)}" type=")continuous(")', r"\1fixed\2", xml)
     xml = re.sub(r"<gazebo>.*?</gazebo>", "", xml, flags=re.S)
     xml = re.sub(r"(<robot [^>]*>)",
-                 r'\1<mujoco><compiler discardvisual="true" fusestatic="true" balanceinertia="false"/></mujoco>',
+                 r'\1<mujoco><compiler discardvisual="true" fusestatic="true" balanceinertia="false" boundinertia="1e-9"/></mujoco>',
                  xml, count=1)
     spec = mujoco.MjSpec.from_string(xml)
     spec.worldbody.first_body().add_freejoint()

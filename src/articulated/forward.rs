@@ -90,7 +90,7 @@ pub fn forward_dynamics(
     dq: &[f64],
     tau: &[f64],
 ) -> Result<(), DynamicsError> {
-    forward_kinematics(vehicle, data, world_from_base, q);
+    super::dynamics_kinematics(vehicle, data, world_from_base, q);
     crba_after_fk(vehicle, data);
     bias_after_fk(vehicle, data, v_base, dq);
     let nv = data.nv;

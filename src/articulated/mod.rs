@@ -59,6 +59,11 @@ pub struct Data {
     pub acc: Vec<f64>,
     /// The Cholesky factor's scratch, `nv x nv`.
     pub chol: Vec<f64>,
+    /// While a step runs, each joint's sine and cosine near the step's start (its RK4 stages'
+    /// angles are within a step's motion of it: [`crate::math::SinCosNear`]); `None` outside a
+    /// step, where [`forward_kinematics`] takes them from `math::sin_cos`.
+    pub near: Option<Vec<crate::math::SinCosNear>>,
+    near_spare: Vec<crate::math::SinCosNear>,
     /// Zeros, one per joint (the bias's zero acceleration).
     pub zeros: Vec<f64>,
     /// The RK4 step's scratch ([`state::step`]).
@@ -91,6 +96,8 @@ impl Data {
             bias: vec![0.0; nv],
             acc: vec![0.0; nv],
             chol: vec![0.0; nv * nv],
+            near: None,
+            near_spare: Vec::with_capacity(vehicle.joint_count()),
             zeros: vec![0.0; vehicle.joint_count()],
             step: state::StepScratch::new(vehicle),
         }
@@ -112,6 +119,25 @@ impl Data {
         self.payload_kg = mass_kg;
     }
 
+    /// The buffer for [`Data::near`] (empty, allocated once).
+    pub fn take_near_buffer(&mut self) -> Vec<crate::math::SinCosNear> {
+        let mut b = self
+            .near
+            .take()
+            .unwrap_or_else(|| std::mem::take(&mut self.near_spare));
+        b.clear();
+        b
+    }
+
+    /// Back to `math::sin_cos` for the joints' sines and cosines (the end of a step), the
+    /// buffer kept.
+    pub fn near_off(&mut self) {
+        if let Some(mut near) = self.near.take() {
+            near.clear();
+            self.near_spare = near;
+        }
+    }
+
     /// `M[r][c]`.
     pub fn mass_at(&self, r: usize, c: usize) -> f64 {
         self.mass[r * self.nv + c]
@@ -131,13 +157,37 @@ pub fn parent_from_body(b: &Body, q: f64) -> Pose {
 /// Forward kinematics: every body's `child_X_parent` and pose in the world, for the base at
 /// `world_from_base` and the joints at `q` (one number per joint, in the vehicle's order).
 pub fn forward_kinematics(vehicle: &Vehicle, data: &mut Data, world_from_base: &Pose, q: &[f64]) {
+    joint_transforms(vehicle, data, world_from_base, q, true);
+}
+
+/// Each body's `child_X_parent` (and its pose in the world when `world_poses`; the base's
+/// always): what the dynamics needs is the transforms and the base's attitude.
+fn joint_transforms(
+    vehicle: &Vehicle,
+    data: &mut Data,
+    world_from_base: &Pose,
+    q: &[f64],
+    world_poses: bool,
+) {
     debug_assert_eq!(q.len(), vehicle.joint_count());
     data.world_from_body[0] = *world_from_base;
     for (i, b) in vehicle.bodies.iter().enumerate().skip(1) {
-        let pb = parent_from_body(b, q[i - 1]);
+        let qi = q[i - 1];
+        let pb = match &data.near {
+            Some(near) => b.parent_from_body_trig(qi, || near[i - 1].at(qi)),
+            None => b.parent_from_body(qi),
+        };
         data.x_parent[i] = Xform::from_parent_pose(&pb.rotation, &pb.translation);
-        data.world_from_body[i] = data.world_from_body[b.parent].compose(&pb);
+        if world_poses {
+            data.world_from_body[i] = data.world_from_body[b.parent].compose(&pb);
+        }
     }
+}
+
+/// The joints' transforms and the base's pose only (the dynamics' kinematics; the other
+/// bodies' world poses are left as they were).
+pub fn dynamics_kinematics(vehicle: &Vehicle, data: &mut Data, world_from_base: &Pose, q: &[f64]) {
+    joint_transforms(vehicle, data, world_from_base, q, false);
 }
 
 /// The pose of a point fixed on a body (`body_from_point`) in the world, after

@@ -265,6 +265,10 @@ pub fn step(
         }
     }
     data.set_payload(vehicle, state.payload_kg);
+    let mut near = data.take_near_buffer();
+    near.clear();
+    near.extend(state.q.iter().map(|&q| crate::math::SinCosNear::new(q)));
+    data.near = Some(near);
     pack(state, lag, &mut sc.y0);
     let n = sc.y0.len();
     sc.at[..n].copy_from_slice(&sc.y0);
@@ -278,6 +282,7 @@ pub fn step(
         };
         if let Err(reason) = derivative(vehicle, data, at, &drive, &mut sc.tau, &mut k_stage[..n]) {
             data.step = sc;
+            data.near_off();
             state.status = SimStatus::Diverged {
                 time_s: state.time_s,
                 reason,
@@ -301,6 +306,7 @@ pub fn step(
     }
     let finite = y.iter().all(|v| v.is_finite());
     data.step = sc;
+    data.near_off();
     state.time_s += dt_s;
     // Inelastic stops at the joint limits.
     for (k, b) in vehicle.bodies[1..].iter().enumerate() {

@@ -114,9 +114,16 @@ impl Body {
 
     /// The body's pose in its parent at joint position `q` (`parent_from_joint * J(q)`).
     pub fn parent_from_body(&self, q: f64) -> Pose {
+        self.parent_from_body_trig(q, || crate::math::sin_cos(q))
+    }
+
+    /// [`Body::parent_from_body`] with `q`'s sine and cosine from `trig` (called for a
+    /// revolute or continuous joint only).
+    #[inline]
+    pub fn parent_from_body_trig(&self, q: f64, trig: impl FnOnce() -> (f64, f64)) -> Pose {
         let joint = match self.kind {
             JointKind::Revolute | JointKind::Continuous => {
-                Pose::new(rotation_about(&self.axis, q), Vec3::zeros())
+                Pose::new(rotation_about_trig(&self.axis, trig()), Vec3::zeros())
             }
             JointKind::Prismatic => Pose::new(Mat3::identity(), self.axis * q),
         };
@@ -388,7 +395,24 @@ const BUILTIN_LIST: &str = "paper, hexa-arm3, x8-arm6, hexa-tilted, quad-small";
 
 /// A rotation about a unit axis (Rodrigues), with `math`'s sine and cosine.
 pub fn rotation_about(axis: &Vec3, angle_rad: f64) -> Mat3 {
-    let (s, c) = crate::math::sin_cos(angle_rad);
-    let k = crate::frames::skew(axis);
-    Mat3::identity() + k * s + k * k * (1.0 - c)
+    rotation_about_trig(axis, crate::math::sin_cos(angle_rad))
+}
+
+/// A rotation about a unit axis `k` by the angle of sine `s` and cosine `c`:
+/// `c 1 + s [k]x + (1 - c) k k^T` (Rodrigues).
+#[inline]
+pub fn rotation_about_trig(k: &Vec3, (s, c): (f64, f64)) -> Mat3 {
+    let t = 1.0 - c;
+    let (x, y, z) = (k.x, k.y, k.z);
+    Mat3::new(
+        c + t * x * x,
+        t * x * y - s * z,
+        t * x * z + s * y,
+        t * x * y + s * z,
+        c + t * y * y,
+        t * y * z - s * x,
+        t * x * z - s * y,
+        t * y * z + s * x,
+        c + t * z * z,
+    )
 }
