@@ -342,6 +342,46 @@ fn a_pick_keeps_the_momentum_of_the_vehicle_and_the_payload() {
     );
 }
 
+#[test]
+fn a_failed_rotor_gives_no_thrust_and_its_neighbours_turn_the_vehicle() {
+    // hexa-arm3 at its hover speed with rotor 1 (on +x, ccw) at 0 effectiveness: the thrust is
+    // five sixths of the weight, and the vehicle tips towards the lost rotor's side.
+    let v = load("hexa-arm3").unwrap();
+    let w = v.uniform_hover_speed_rad_s().unwrap();
+    let speeds = vec![w; 6];
+    let mut e = vec![1.0; 6];
+    let sound = rotor_wrench(&v, &speeds, &e, &Vec3::zeros());
+    e[0] = 0.0;
+    let failed = rotor_wrench(&v, &speeds, &e, &Vec3::zeros());
+    let one = v.rotors[0].thrust_coefficient_n_s2 * w * w;
+    assert!((sound.lin.z - failed.lin.z - one).abs() < 1e-12);
+    assert!((failed.lin.z / sound.lin.z - 5.0 / 6.0).abs() < 1e-12);
+    // Rotor 1 at (0.215, 0, 0.03): losing it leaves a moment -(r x F) = (0, +0.215 F, 0), and
+    // its ccw drag moment -km w^2 about z is gone, so z's moment rises by km w^2.
+    let dm = failed.ang - sound.ang;
+    assert!(
+        (dm.y - 0.215 * one).abs() < 1e-12 && dm.x.abs() < 1e-12,
+        "{dm:?}"
+    );
+    assert!((dm.z - v.rotors[0].moment_coefficient_n_m_s2 * w * w).abs() < 1e-12);
+    // Flown: the vehicle pitches towards the failed rotor (positive pitch rate about y).
+    let mut data = Data::new(&v);
+    let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 20.0));
+    let mut input = StepInput::uniform(&v, w);
+    input.effectiveness[0] = 0.0;
+    for _ in 0..200 {
+        step(
+            &v,
+            &mut data,
+            &mut s,
+            &input,
+            1e-3,
+            StepOptions { motor_lag: false },
+        );
+    }
+    assert!(s.v_base.ang.y > 0.1, "{:?}", s.v_base.ang);
+}
+
 /// The paper's fast path (`Plant`, the closed-form tree in body coordinates) and the vehicle
 /// file read into the general algorithms.
 fn paper_paths() -> (Plant, Vehicle) {
