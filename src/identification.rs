@@ -237,17 +237,40 @@ impl TestStand {
             return Err(format!("rotor: must be 1, 2, 3 or 4, got {rotor}"));
         }
         let r = &params.rotors;
-        schedule.check(r.max_speed_rad_s)?;
-        sensor.check()?;
-        Ok(Self {
+        Self::of_rotor(
             rotor,
-            kf: r.thrust_coefficients_n_s2[rotor - 1],
-            km: r.drag_coefficients_n_m_s2[rotor - 1],
-            lag: with_lag.then_some(MotorLag {
+            (
+                r.thrust_coefficients_n_s2[rotor - 1],
+                r.drag_coefficients_n_m_s2[rotor - 1],
+            ),
+            r.max_speed_rad_s,
+            with_lag.then_some(MotorLag {
                 time_constant_up_s: r.time_constant_up_s,
                 time_constant_down_s: r.time_constant_down_s,
             }),
-            max_speed_rad_s: r.max_speed_rad_s,
+            schedule,
+            sensor,
+        )
+    }
+
+    /// The stand of one rotor's true coefficients `(KF, KM)`, limit and lag, the experiment and
+    /// the sensor checked.
+    fn of_rotor(
+        rotor: usize,
+        (kf, km): (f64, f64),
+        max_speed_rad_s: f64,
+        lag: Option<MotorLag>,
+        schedule: SpeedSchedule,
+        sensor: SensorModel,
+    ) -> Result<Self, String> {
+        schedule.check(max_speed_rad_s)?;
+        sensor.check()?;
+        Ok(Self {
+            rotor,
+            kf,
+            km,
+            lag,
+            max_speed_rad_s,
             schedule,
             sensor,
         })
@@ -270,20 +293,17 @@ impl TestStand {
             ));
         }
         let r = &vehicle.rotors[rotor - 1];
-        schedule.check(r.max_speed_rad_s)?;
-        sensor.check()?;
-        Ok(Self {
+        Self::of_rotor(
             rotor,
-            kf: r.thrust_coefficient_n_s2,
-            km: r.moment_coefficient_n_m_s2,
-            lag: with_lag.then_some(MotorLag {
+            (r.thrust_coefficient_n_s2, r.moment_coefficient_n_m_s2),
+            r.max_speed_rad_s,
+            with_lag.then_some(MotorLag {
                 time_constant_up_s: r.time_constant_up_s,
                 time_constant_down_s: r.time_constant_down_s,
             }),
-            max_speed_rad_s: r.max_speed_rad_s,
             schedule,
             sensor,
-        })
+        )
     }
 
     /// The stand before the first sample: rotor at the first speed's command, at rest.

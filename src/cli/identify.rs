@@ -77,6 +77,14 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         None => None,
     };
     let rotor_count = vehicle.as_ref().map_or(4, |v| v.rotors.len());
+    // "1, 2, 3, 4" for the paper's rotors, "1 to 8" for eight.
+    let allowed = if rotor_count <= 4 {
+        let all: Vec<String> = (1..=rotor_count).map(|k| k.to_string()).collect();
+        let (last, first) = all.split_last().expect("3 rotors or more");
+        format!("{}, {last}", first.join(", "))
+    } else {
+        format!("1 to {rotor_count}")
+    };
     let rotor_arg = match (&args.rotor, &args.csv) {
         (Some(r), _) => r.as_str(),
         (None, Some(csv)) => {
@@ -93,9 +101,7 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
         r => match r.parse::<usize>() {
             Ok(n) if (1..=rotor_count).contains(&n) => vec![n],
             _ => {
-                return Err(format!(
-                    "--rotor: must be 1 to {rotor_count} or all, got `{r}`"
-                ));
+                return Err(format!("--rotor: must be {allowed} or all, got `{r}`"));
             }
         },
     };
@@ -107,8 +113,15 @@ pub(super) fn identify_command(args: &IdentifyArgs) -> Result<(), String> {
     let mut report = IdentifyReport { rotors: Vec::new() };
     if let Some(csv) = &args.csv {
         if rotors.len() != 1 {
+            let one_of = if rotor_count <= 4 {
+                let all: Vec<String> = (1..=rotor_count).map(|k| k.to_string()).collect();
+                let (last, first) = all.split_last().expect("3 rotors or more");
+                format!("{} or {last}", first.join(", "))
+            } else {
+                format!("1 to {rotor_count}")
+            };
             return Err(format!(
-                "--csv holds one rotor's data: give --rotor 1 to {rotor_count}"
+                "--csv holds one rotor's data: give --rotor {one_of}"
             ));
         }
         let points = load_csv(csv)?;

@@ -272,17 +272,7 @@ pub fn build(
         link_inertia.push(inertia);
     }
     // Depth first from the root, children in the order their joints are written.
-    let mut bodies: Vec<Body> = vec![Body {
-        link: robot.links[root].name.clone(),
-        joint: String::new(),
-        parent: 0,
-        parent_from_joint: Pose::identity(),
-        kind: JointKind::Revolute,
-        axis: Vec3::zeros(),
-        limits: JointLimits::none(),
-        rest: 0.0,
-        inertia: link_inertia[root],
-    }];
+    let mut bodies: Vec<Body> = vec![Body::base(&robot.links[root].name, link_inertia[root])];
     let mut frames: Vec<Frame> = vec![Frame {
         name: robot.links[root].name.clone(),
         body: 0,

@@ -97,6 +97,21 @@ pub struct Body {
 }
 
 impl Body {
+    /// The floating base: link `link` with `inertia` (its joint fields unused).
+    pub fn base(link: &str, inertia: Inertia) -> Self {
+        Self {
+            link: link.to_string(),
+            joint: String::new(),
+            parent: 0,
+            parent_from_joint: Pose::identity(),
+            kind: JointKind::Revolute,
+            axis: Vec3::zeros(),
+            limits: JointLimits::none(),
+            rest: 0.0,
+            inertia,
+        }
+    }
+
     /// The joint's motion subspace in the body's frame: a unit rotation about the axis
     /// (revolute, continuous) or a unit translation along it (prismatic).
     pub fn motion_subspace(&self) -> Motion {

@@ -44,17 +44,7 @@ pub fn from_params(p: &Params) -> Vehicle {
         )
     };
     let frame0 = Mat3::new(0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, -1.0, 0.0);
-    let base = Body {
-        link: "base_link".into(),
-        joint: String::new(),
-        parent: 0,
-        parent_from_joint: Pose::identity(),
-        kind: JointKind::Revolute,
-        axis: Vec3::zeros(),
-        limits: JointLimits::none(),
-        rest: 0.0,
-        inertia: body,
-    };
+    let base = Body::base("base_link", body);
     let joint = |name: &str, link: &str, parent, pose, lower, upper, effort, rest, inertia| Body {
         link: link.into(),
         joint: name.into(),

@@ -43,6 +43,20 @@ fn moving(v: &Vehicle, seed: u64) -> FloatingState {
     s
 }
 
+/// `steps` RK4 steps of 1 ms with `input` held.
+fn fly(
+    v: &Vehicle,
+    data: &mut Data,
+    s: &mut FloatingState,
+    input: &StepInput,
+    steps: usize,
+    motor_lag: bool,
+) {
+    for _ in 0..steps {
+        step(v, data, s, input, 1e-3, StepOptions { motor_lag });
+    }
+}
+
 fn accounts(v: &Vehicle, data: &mut Data, s: &FloatingState) -> articulated::energy::Accounts {
     let mut tau = vec![0.0; v.nv()];
     let zero = vec![0.0; v.joint_count()];
@@ -74,16 +88,7 @@ fn energy_is_kept_with_the_rotors_off_and_no_damping() {
         let input = StepInput::uniform(&v, 0.0);
         let e0 = accounts(&v, &mut data, &s).total_j();
         let ke0 = accounts(&v, &mut data, &s).kinetic_j;
-        for _ in 0..2000 {
-            step(
-                &v,
-                &mut data,
-                &mut s,
-                &input,
-                1e-3,
-                StepOptions { motor_lag: false },
-            );
-        }
+        fly(&v, &mut data, &mut s, &input, 2000, false);
         assert!(s.status.is_running(), "{name}: {:?}", s.status);
         let e1 = accounts(&v, &mut data, &s).total_j();
         // 2 s of free fall: the potential energy moved by about m g (g t^2 / 2) = 20 m g J.
@@ -103,16 +108,7 @@ fn momentum_is_kept_in_free_fall_without_gravity() {
         let mut s = moving(&v, 3);
         let input = StepInput::uniform(&v, 0.0);
         let a0 = accounts(&v, &mut data, &s);
-        for _ in 0..1000 {
-            step(
-                &v,
-                &mut data,
-                &mut s,
-                &input,
-                1e-3,
-                StepOptions { motor_lag: false },
-            );
-        }
+        fly(&v, &mut data, &mut s, &input, 1000, false);
         let a1 = accounts(&v, &mut data, &s);
         let dl = (a1.linear_momentum - a0.linear_momentum).norm();
         let dh = (a1.angular_momentum - a0.angular_momentum).norm();
@@ -138,16 +134,7 @@ fn a_symmetric_vehicle_at_its_hover_speed_stays_put() {
     let mut data = Data::new(&v);
     let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 2.0));
     let input = StepInput::uniform(&v, w);
-    for _ in 0..1000 {
-        step(
-            &v,
-            &mut data,
-            &mut s,
-            &input,
-            1e-3,
-            StepOptions { motor_lag: false },
-        );
-    }
+    fly(&v, &mut data, &mut s, &input, 1000, false);
     assert!(
         (s.position_m - Vec3::new(0.0, 0.0, 2.0)).norm() < 1e-9,
         "{:?}",
@@ -162,16 +149,7 @@ fn a_vehicle_with_its_rotors_off_falls_and_crashes_with_a_report() {
     let mut data = Data::new(&v);
     let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 1.0));
     let input = StepInput::uniform(&v, 0.0);
-    for _ in 0..2000 {
-        step(
-            &v,
-            &mut data,
-            &mut s,
-            &input,
-            1e-3,
-            StepOptions { motor_lag: true },
-        );
-    }
+    fly(&v, &mut data, &mut s, &input, 2000, true);
     let reason = s.status.reason().expect("it stopped").to_string();
     assert!(reason.contains("touched the ground"), "{reason}");
     // Free fall from 1 m: the gripper (0.31 m below the base) lands after sqrt(2 (1 - 0.31) / g).
@@ -247,16 +225,7 @@ fn a_push_changes_the_momentum_by_its_impulse_and_wind_carries_the_vehicle_downw
         wind_world_m_s: Vec3::new(5.0, 0.0, 0.0),
         push_world_n: push,
     });
-    for _ in 0..1000 {
-        step(
-            &v,
-            &mut data,
-            &mut s,
-            &input,
-            1e-3,
-            StepOptions { motor_lag: false },
-        );
-    }
+    fly(&v, &mut data, &mut s, &input, 1000, false);
     let p1 = accounts(&v, &mut data, &s).linear_momentum;
     assert!((p1 - p0 - push * 1.0).norm() < 1e-9, "{:?}", p1 - p0);
     // With drag, a vehicle at rest in a 4 m/s wind drifts downwind, slower than the wind.
@@ -268,16 +237,7 @@ fn a_push_changes_the_momentum_by_its_impulse_and_wind_carries_the_vehicle_downw
         wind_world_m_s: Vec3::new(0.0, 4.0, 0.0),
         push_world_n: Vec3::zeros(),
     });
-    for _ in 0..5000 {
-        step(
-            &v,
-            &mut data,
-            &mut s,
-            &input,
-            1e-3,
-            StepOptions { motor_lag: false },
-        );
-    }
+    fly(&v, &mut data, &mut s, &input, 5000, false);
     let vel = s.world_from_base().rotation * s.v_base.lin;
     assert!(vel.y > 0.5 && vel.y < 4.0 && vel.x.abs() < 1e-9, "{vel:?}");
 }
@@ -312,16 +272,7 @@ fn a_pick_keeps_the_momentum_of_the_vehicle_and_the_payload() {
         // Flying on with it, energy is kept; placing it keeps the velocity.
         let e0 = accounts(&v, &mut data, &s).total_j();
         let input = StepInput::uniform(&v, 0.0);
-        for _ in 0..500 {
-            step(
-                &v,
-                &mut data,
-                &mut s,
-                &input,
-                1e-3,
-                StepOptions { motor_lag: false },
-            );
-        }
+        fly(&v, &mut data, &mut s, &input, 500, false);
         let e1 = accounts(&v, &mut data, &s).total_j();
         assert!(
             (e1 - e0).abs() < 1e-7 * e0.abs().max(1.0),
@@ -369,16 +320,7 @@ fn a_failed_rotor_gives_no_thrust_and_its_neighbours_turn_the_vehicle() {
     let mut s = FloatingState::at_rest(&v, Vec3::new(0.0, 0.0, 20.0));
     let mut input = StepInput::uniform(&v, w);
     input.effectiveness[0] = 0.0;
-    for _ in 0..200 {
-        step(
-            &v,
-            &mut data,
-            &mut s,
-            &input,
-            1e-3,
-            StepOptions { motor_lag: false },
-        );
-    }
+    fly(&v, &mut data, &mut s, &input, 200, false);
     assert!(s.v_base.ang.y > 0.1, "{:?}", s.v_base.ang);
 }
 
