@@ -284,37 +284,29 @@ fn a_scenario_names_its_vehicle() {
         format!("vehicle = \"nope.urdf\"\n{base}"),
     )
     .unwrap();
-    let (_, err, ok) = qms(
-        &[
-            "run",
-            dir.join("ok.toml").to_str().unwrap(),
-            "--no-files",
-            "--controller",
-            "pid",
-        ],
-        "",
-    );
+    // Each scenario run with the PID controller, nothing written: (stderr, success).
+    let run = |name: &str| {
+        let path = dir.join(name);
+        let (_, err, ok) = qms(
+            &[
+                "run",
+                path.to_str().unwrap(),
+                "--no-files",
+                "--controller",
+                "pid",
+            ],
+            "",
+        );
+        (err, ok)
+    };
+    let (err, ok) = run("ok.toml");
     assert!(ok, "{err}");
-    let (_, err, ok) = qms(
-        &[
-            "run",
-            dir.join("other.toml").to_str().unwrap(),
-            "--no-files",
-        ],
-        "",
-    );
+    let (err, ok) = run("other.toml");
     assert!(
         !ok && err.contains(":1: field `vehicle`") && err.contains("paper's vehicle only"),
         "{err}"
     );
-    let (_, err, ok) = qms(
-        &[
-            "run",
-            dir.join("missing.toml").to_str().unwrap(),
-            "--no-files",
-        ],
-        "",
-    );
+    let (err, ok) = run("missing.toml");
     assert!(
         !ok && err.contains("field `vehicle`") && err.contains("neither a built-in"),
         "{err}"
